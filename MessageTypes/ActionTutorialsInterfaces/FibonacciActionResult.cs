@@ -1,0 +1,11 @@
+namespace RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+
+/// <summary>ROS 2 Fibonacci result as rosbridge carries it.</summary>
+public class FibonacciActionResult : ActionResult<FibonacciResult>
+{
+    /// <summary>The ROS type name.</summary>
+    public const string RosMessageName = "action_tutorials_interfaces/action/FibonacciActionResult";
+}

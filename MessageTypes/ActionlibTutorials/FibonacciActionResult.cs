@@ -1,0 +1,11 @@
+namespace RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
+
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
+
+/// <summary>ROS 1 Fibonacci result with its header and status.</summary>
+public class FibonacciActionResult : ActionResult<FibonacciResult>
+{
+    /// <summary>The ROS type name.</summary>
+    public const string RosMessageName = "actionlib_tutorials/FibonacciActionResult";
+}

@@ -1,0 +1,32 @@
+namespace RosSharp.RosBridgeClient.Protocols;
+
+using System;
+using System.Threading;
+using System.Threading.Tasks;
+
+/// <summary>
+/// A message transport to a rosbridge server: whole UTF-8 text messages in both directions.
+/// A <see cref="RosSocket"/> calls <see cref="SendAsync"/> from one writer at a time and
+/// <see cref="ReceiveAsync"/> from one reader at a time, so implementations need not lock.
+/// </summary>
+public interface IProtocol : IAsyncDisposable
+{
+    /// <summary>The server's address.</summary>
+    Uri Uri { get; }
+
+    /// <summary>Whether the connection is open.</summary>
+    bool IsAlive { get; }
+
+    /// <summary>Opens the connection.</summary>
+    /// <exception cref="RosConnectionException">The server cannot be reached; the message names the address and the cause.</exception>
+    Task ConnectAsync(CancellationToken cancellationToken);
+
+    /// <summary>Sends one text message (UTF-8 JSON), in as many frames as it takes.</summary>
+    Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken);
+
+    /// <summary>Receives the next whole text message, or <c>null</c> once the connection has closed.</summary>
+    Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken);
+
+    /// <summary>Closes the connection politely, waiting at most until <paramref name="cancellationToken"/> fires.</summary>
+    Task CloseAsync(CancellationToken cancellationToken);
+}

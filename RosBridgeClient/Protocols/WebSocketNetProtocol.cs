@@ -1,0 +1,142 @@
+namespace RosSharp.RosBridgeClient.Protocols;
+
+using System;
+using System.IO;
+using System.Net.Security;
+using System.Net.WebSockets;
+using System.Threading;
+using System.Threading.Tasks;
+
+/// <summary>The default transport, on <see cref="ClientWebSocket"/> (<c>ws://</c> and <c>wss://</c>).</summary>
+public sealed class WebSocketNetProtocol : IProtocol
+{
+    private const int ReceiveChunk = 64 * 1024;
+    private readonly ClientWebSocket socket = new();
+
+    /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
+    public WebSocketNetProtocol(string uri)
+        : this(new Uri(uri ?? throw new ArgumentNullException(nameof(uri))))
+    {
+    }
+
+    /// <summary>A transport to <paramref name="uri"/>.</summary>
+    public WebSocketNetProtocol(Uri uri)
+    {
+        Uri = uri ?? throw new ArgumentNullException(nameof(uri));
+        if (uri.Scheme != "ws" && uri.Scheme != "wss")
+        {
+            throw new ArgumentException($"A rosbridge address starts with ws:// or wss://, not {uri.Scheme}://.", nameof(uri));
+        }
+    }
+
+    /// <inheritdoc />
+    public Uri Uri { get; }
+
+    /// <summary>
+    /// Accepts or refuses the server's TLS certificate for <c>wss://</c>. Unset, the system's
+    /// validation applies; set it only to trust a test certificate.
+    /// </summary>
+    public RemoteCertificateValidationCallback? RemoteCertificateValidationCallback { get; set; }
+
+    /// <inheritdoc />
+    public bool IsAlive => socket.State == WebSocketState.Open;
+
+    /// <inheritdoc />
+    public async Task ConnectAsync(CancellationToken cancellationToken)
+    {
+        if (RemoteCertificateValidationCallback is not null)
+        {
+            socket.Options.RemoteCertificateValidationCallback = RemoteCertificateValidationCallback;
+        }
+
+        try
+        {
+            await socket.ConnectAsync(Uri, cancellationToken).ConfigureAwait(false);
+        }
+        catch (WebSocketException e)
+        {
+            throw new RosConnectionException(Uri, RosConnectionException.Describe(e), e);
+        }
+    }
+
+    /// <inheritdoc />
+    public async Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken)
+    {
+        try
+        {
+#if NET5_0_OR_GREATER
+            await socket.SendAsync(utf8Text, WebSocketMessageType.Text, endOfMessage: true, cancellationToken).ConfigureAwait(false);
+#else
+            var segment = System.Runtime.InteropServices.MemoryMarshal.TryGetArray(utf8Text, out ArraySegment<byte> array)
+                ? array
+                : new ArraySegment<byte>(utf8Text.ToArray());
+            await socket.SendAsync(segment, WebSocketMessageType.Text, endOfMessage: true, cancellationToken).ConfigureAwait(false);
+#endif
+        }
+        catch (WebSocketException e)
+        {
+            throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
+        }
+    }
+
+    /// <inheritdoc />
+    public async Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken)
+    {
+        var buffer = new byte[ReceiveChunk];
+        MemoryStream? message = null;
+        try
+        {
+            while (true)
+            {
+                WebSocketReceiveResult result = await socket.ReceiveAsync(new ArraySegment<byte>(buffer), cancellationToken).ConfigureAwait(false);
+                if (result.MessageType == WebSocketMessageType.Close)
+                {
+                    return null;
+                }
+
+                if (result.EndOfMessage && message is null)
+                {
+                    // The common case: the whole message in one read, copied once.
+                    var whole = new byte[result.Count];
+                    Buffer.BlockCopy(buffer, 0, whole, 0, result.Count);
+                    return whole;
+                }
+
+                message ??= new MemoryStream();
+                message.Write(buffer, 0, result.Count);
+                if (result.EndOfMessage)
+                {
+                    return message.ToArray();
+                }
+            }
+        }
+        catch (WebSocketException)
+        {
+            // A reset or an abrupt end: the connection is over, which the caller learns from null.
+            return null;
+        }
+    }
+
+    /// <inheritdoc />
+    public async Task CloseAsync(CancellationToken cancellationToken)
+    {
+        if (socket.State is WebSocketState.Open or WebSocketState.CloseReceived)
+        {
+            try
+            {
+                await socket.CloseOutputAsync(WebSocketCloseStatus.NormalClosure, "closing", cancellationToken).ConfigureAwait(false);
+            }
+            catch (Exception e) when (e is WebSocketException or OperationCanceledException or ObjectDisposedException)
+            {
+                socket.Abort();
+            }
+        }
+    }
+
+    /// <inheritdoc />
+    public ValueTask DisposeAsync()
+    {
+        socket.Dispose();
+        return default;
+    }
+}

@@ -1,0 +1,283 @@
+namespace RosSharp.RosBridgeClient;
+
+using System;
+using System.Collections.Concurrent;
+using RosSharp.RosBridgeClient.Actions;
+using RosSharp.RosBridgeClient.Internal;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Serializers;
+
+// ROS 2 actions through rosbridge's action operations, both as a client and as an advertiser.
+public sealed partial class RosSocket
+{
+    /// <summary>The status code rosbridge and this socket use for an aborted ROS 2 goal (<c>action_msgs/GoalStatus.STATUS_ABORTED</c>).</summary>
+    public const int ActionStatusAborted = 6;
+
+    private readonly ConcurrentDictionary<string, SentGoal> sentGoals = new(StringComparer.Ordinal);
+    private readonly ConcurrentDictionary<string, ActionProvider> actions = new(StringComparer.Ordinal);
+
+    /// <summary>Number of goals sent from here that have not ended; ended goals are removed at once.</summary>
+    public int PendingActionGoals => sentGoals.Count;
+
+    /// <summary>
+    /// Sends a goal to a ROS 2 action (<c>send_action_goal</c>). The goal's id is chosen here and
+    /// returned before anything is sent, so it can be canceled at once. Feedback and the result
+    /// reach the callbacks in order, off the receive loop. If the connection ends first,
+    /// <paramref name="onResult"/> receives status 6 (aborted), <c>result: false</c> and the reason.
+    /// </summary>
+    /// <returns>The goal's id, which <see cref="CancelActionGoal"/> takes.</returns>
+    public string SendActionGoal<TGoal, TFeedback, TResult>(
+        string action,
+        string actionType,
+        TGoal goal,
+        Action<TFeedback>? onFeedback,
+        Action<ActionResultReceived<TResult>> onResult,
+        bool feedback = true,
+        int? fragmentSize = null,
+        string? compression = null,
+        string? goalId = null)
+        where TResult : class
+    {
+        RequireName(action, nameof(action));
+        RequireName(actionType, nameof(actionType));
+        if (onResult is null)
+        {
+            throw new ArgumentNullException(nameof(onResult));
+        }
+
+        string id = goalId ?? NextId("send_action_goal", action);
+        var queue = new SerialQueue(log, $"goal {id}");
+        var sent = new SentGoal(
+            action,
+            values => queue.Post(() => onFeedback?.Invoke(values.Deserialize<TFeedback>())),
+            message => queue.Post(() => onResult(ReadResult<TResult>(id, message))),
+            reason => queue.Post(() => onResult(new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, reason))));
+        if (!sentGoals.TryAdd(id, sent))
+        {
+            throw new ArgumentException($"A goal with id '{id}' is already under way on this socket.", nameof(goalId));
+        }
+
+        try
+        {
+            _ = Send(
+                new ActionGoalRequest
+                {
+                    id = id,
+                    action = action,
+                    action_type = actionType,
+                    args = goal,
+                    feedback = feedback,
+                    fragment_size = fragmentSize,
+                    compression = compression,
+                },
+                track: false);
+        }
+        catch
+        {
+            sentGoals.TryRemove(id, out _);
+            throw;
+        }
+
+        return id;
+    }
+
+    /// <summary>Asks for a goal sent with <see cref="SendActionGoal"/> to be canceled. Its result still arrives, with the status it ended in.</summary>
+    public void CancelActionGoal(string action, string goalId)
+    {
+        RequireName(action, nameof(action));
+        RequireName(goalId, nameof(goalId));
+        _ = Send(new ActionCancelRequest { id = goalId, action = action }, track: false);
+    }
+
+    /// <summary>
+    /// Offers a ROS 2 action through the bridge (<c>advertise_action</c>). Goals and cancels reach
+    /// the callbacks in arrival order, one at a time, off the receive loop: return quickly from
+    /// <paramref name="onGoal"/> and do the work elsewhere, or cancels wait behind it. A goal whose
+    /// <c>args</c> do not fit <typeparamref name="TGoal"/> is answered at once with status 6 and
+    /// <c>result: false</c>.
+    /// </summary>
+    public void AdvertiseAction<TGoal>(string action, string actionType, Action<ActionGoalReceived<TGoal>> onGoal, Action<string> onCancel)
+        where TGoal : class
+    {
+        RequireName(action, nameof(action));
+        RequireName(actionType, nameof(actionType));
+        if (onGoal is null || onCancel is null)
+        {
+            throw new ArgumentNullException(onGoal is null ? nameof(onGoal) : nameof(onCancel));
+        }
+
+        var queue = new SerialQueue(log, $"action {action}");
+        var provider = new ActionProvider(
+            actionType,
+            message => queue.Post(() => AcceptGoal(action, message, onGoal)),
+            goalId => queue.Post(() => onCancel(goalId)));
+        actions[action] = provider;
+        _ = Send(new ActionAdvertisement { type = actionType, action = action }, track: false);
+    }
+
+    /// <summary>Withdraws an action offered with <see cref="AdvertiseAction{TGoal}"/>.</summary>
+    public void UnadvertiseAction(string action)
+    {
+        if (action is not null && actions.TryRemove(action, out _))
+        {
+            _ = Send(new ActionUnadvertisement { action = action }, track: false);
+        }
+    }
+
+    /// <summary>Sends feedback for a goal of an advertised action (<c>action_feedback</c>).</summary>
+    public void SendActionFeedback<TFeedback>(string action, string goalId, TFeedback feedback) =>
+        _ = Send(new ActionFeedbackMessage { id = goalId, action = action, values = feedback }, track: false);
+
+    /// <summary>Ends a goal of an advertised action (<c>action_result</c>). Pass an error text as <paramref name="result"/>'s values when <paramref name="succeeded"/> is false.</summary>
+    /// <param name="action">The action.</param>
+    /// <param name="goalId">The bridge's id of the goal.</param>
+    /// <param name="result">The result message (or an error text).</param>
+    /// <param name="status">The terminal <c>action_msgs/GoalStatus</c> code.</param>
+    /// <param name="succeeded">rosbridge's <c>result</c> flag: <c>true</c> when a result is delivered (also for canceled goals).</param>
+    public void SendActionResult(string action, string goalId, object? result, int status, bool succeeded) =>
+        _ = Send(new ActionResultMessage { id = goalId, action = action, values = result, status = status, result = succeeded }, track: false);
+
+    private static ActionResultReceived<TResult> ReadResult<TResult>(string id, IncomingMessage message)
+        where TResult : class
+    {
+        int status = (int)(message.GetInt64("status") ?? 0);
+        bool result = message.GetBoolean("result") ?? false;
+        MessagePayload? values = message.GetPayload("values");
+        if (!result || values is null || values.Kind != FieldKind.Object)
+        {
+            string error = values?.AsString() ?? (values is null ? "the bridge gave no reason" : values.GetRawText());
+            return new ActionResultReceived<TResult>(id, status, result, null, result ? "the result has no 'values' object: " + error : error);
+        }
+
+        try
+        {
+            return new ActionResultReceived<TResult>(id, status, true, values.Deserialize<TResult>(), null);
+        }
+        catch (RosSerializationException e)
+        {
+            return new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, "the result could not be read: " + e.Message);
+        }
+    }
+
+    private void AcceptGoal<TGoal>(string action, IncomingMessage message, Action<ActionGoalReceived<TGoal>> onGoal)
+        where TGoal : class
+    {
+        string? id = message.Id;
+        if (id is null)
+        {
+            log.Warn($"Skipped a goal for {action} without an id.");
+            return;
+        }
+
+        TGoal goal;
+        try
+        {
+            MessagePayload? args = message.GetPayload("args");
+            goal = args is null || args.Kind == FieldKind.Null ? Activator.CreateInstance<TGoal>() : args.Deserialize<TGoal>();
+        }
+        catch (RosSerializationException e)
+        {
+            log.Warn($"Refused goal {id} of {action}: {e.Message}");
+            SendActionResult(action, id, $"invalid goal: {e.Message}", ActionStatusAborted, false);
+            return;
+        }
+
+        onGoal(new ActionGoalReceived<TGoal>(id, action, goal, message.GetBoolean("feedback") ?? false));
+    }
+
+    private void OnActionGoal(IncomingMessage message)
+    {
+        string? action = message.GetString("action");
+        if (action is null || !actions.TryGetValue(action, out ActionProvider? provider))
+        {
+            log.Warn($"Skipped a goal for '{action}', which this socket does not offer.");
+            return;
+        }
+
+        provider.Goal(message);
+    }
+
+    private void OnActionCancel(IncomingMessage message)
+    {
+        string? action = message.GetString("action");
+        string? id = message.Id;
+        if (action is null || id is null || !actions.TryGetValue(action, out ActionProvider? provider))
+        {
+            log.Warn($"Skipped a cancel for '{action}', which this socket does not offer.");
+            return;
+        }
+
+        provider.Cancel(id);
+    }
+
+    private void OnActionFeedback(IncomingMessage message)
+    {
+        string? id = message.Id;
+        MessagePayload? values = message.GetPayload("values");
+        if (id is null || values is null || !sentGoals.TryGetValue(id, out SentGoal? goal))
+        {
+            log.Debug($"Skipped action_feedback for the unknown goal '{id}'.");
+            return;
+        }
+
+        goal.Feedback(values);
+    }
+
+    private void OnActionResult(IncomingMessage message)
+    {
+        string? id = message.Id;
+        if (id is null || !sentGoals.TryRemove(id, out SentGoal? goal))
+        {
+            log.Debug($"Skipped action_result for the unknown goal '{id}'.");
+            return;
+        }
+
+        goal.Result(message);
+    }
+
+    private void EndSentGoals(string reason)
+    {
+        foreach (string id in sentGoals.Keys)
+        {
+            if (sentGoals.TryRemove(id, out SentGoal? goal))
+            {
+                goal.Lost(reason);
+            }
+        }
+    }
+
+    private sealed class SentGoal
+    {
+        public SentGoal(string action, Action<MessagePayload> feedback, Action<IncomingMessage> result, Action<string> lost)
+        {
+            Action = action;
+            Feedback = feedback;
+            Result = result;
+            Lost = lost;
+        }
+
+        public string Action { get; }
+
+        public Action<MessagePayload> Feedback { get; }
+
+        public Action<IncomingMessage> Result { get; }
+
+        public Action<string> Lost { get; }
+    }
+
+    private sealed class ActionProvider
+    {
+        public ActionProvider(string type, Action<IncomingMessage> goal, Action<string> cancel)
+        {
+            Type = type;
+            Goal = goal;
+            Cancel = cancel;
+        }
+
+        public string Type { get; }
+
+        public Action<IncomingMessage> Goal { get; }
+
+        public Action<string> Cancel { get; }
+    }
+}

@@ -1,0 +1,257 @@
+namespace RosSharp.RosBridgeClient;
+
+using System;
+using System.Collections.Concurrent;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Internal;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Serializers;
+
+// Services: calls made from here, and services offered from here.
+public sealed partial class RosSocket
+{
+    private readonly ConcurrentDictionary<string, PendingCall> pendingCalls = new(StringComparer.Ordinal);
+    private readonly ConcurrentDictionary<string, ServiceProvider> services = new(StringComparer.Ordinal);
+
+    /// <summary>Number of service calls awaiting a response; finished calls are removed at once.</summary>
+    public int PendingServiceCalls => pendingCalls.Count;
+
+    /// <summary>
+    /// Calls <paramref name="service"/> and returns its response. Fails with a
+    /// <see cref="RosServiceException"/> when the call is refused (<c>result: false</c>), a
+    /// <see cref="RosTimeoutException"/> after <paramref name="timeout"/>
+    /// (<see cref="RosSocketOptions.ServiceCallTimeout"/> unless given), and a
+    /// <see cref="RosConnectionException"/> if the connection ends first.
+    /// </summary>
+    public async Task<TResponse> CallServiceAsync<TRequest, TResponse>(string service, TRequest request, TimeSpan? timeout = null, CancellationToken cancellationToken = default)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        RequireName(service, nameof(service));
+        string id = NextId("call_service", service);
+        TimeSpan limit = timeout ?? options.ServiceCallTimeout;
+        var call = new PendingCall(service);
+        // Registered before sending, so a response can never arrive before its call is known.
+        pendingCalls[id] = call;
+        try
+        {
+            await Send(new ServiceCall { id = id, service = service, args = request }, track: false).ConfigureAwait(false);
+            using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
+            wait.CancelAfter(limit);
+            IncomingMessage response;
+            try
+            {
+                await WaitAsync(call.Response.Task, wait.Token).ConfigureAwait(false);
+                response = await call.Response.Task.ConfigureAwait(false);
+            }
+            catch (OperationCanceledException) when (!cancellationToken.IsCancellationRequested)
+            {
+                throw new RosTimeoutException($"Service {service} did not answer within {limit.TotalSeconds:0.###} s (call {id}).");
+            }
+
+            MessagePayload? values = response.GetPayload("values");
+            if (response.GetBoolean("result") != true)
+            {
+                throw new RosServiceException(service, values?.AsString() ?? values?.GetRawText() ?? "no reason given");
+            }
+
+            if (values is null || values.Kind != FieldKind.Object)
+            {
+                throw new RosServiceException(service, "the response has no 'values' object");
+            }
+
+            return values.Deserialize<TResponse>();
+        }
+        finally
+        {
+            pendingCalls.TryRemove(id, out _);
+        }
+    }
+
+    /// <summary>
+    /// Calls <paramref name="service"/>, as ROS# does, and hands the response to
+    /// <paramref name="handler"/> off the receive loop. A failure or timeout is logged.
+    /// </summary>
+    /// <returns>The call's id.</returns>
+    public string CallService<TRequest, TResponse>(string service, ServiceResponseHandler<TResponse> handler, TRequest request)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        if (handler is null)
+        {
+            throw new ArgumentNullException(nameof(handler));
+        }
+
+        Task<TResponse> call = CallServiceAsync<TRequest, TResponse>(service, request);
+        _ = call.ContinueWith(
+            t =>
+            {
+                if (t.Status == TaskStatus.RanToCompletion)
+                {
+                    try
+                    {
+                        handler(t.Result);
+                    }
+#pragma warning disable CA1031 // A user handler may throw anything; log it.
+                    catch (Exception e)
+#pragma warning restore CA1031
+                    {
+                        log.Error($"The response handler of service {service} threw.", e);
+                    }
+                }
+                else
+                {
+                    log.Error($"Call to service {service} failed: {t.Exception?.GetBaseException().Message}");
+                }
+            },
+            CancellationToken.None,
+            TaskContinuationOptions.None,
+            TaskScheduler.Default);
+        return $"call_service:{service}";
+    }
+
+    /// <summary>Offers <paramref name="service"/> through the bridge; <paramref name="handler"/> answers each call, one at a time, off the receive loop.</summary>
+    /// <returns>The service name, which <see cref="UnadvertiseService"/> takes.</returns>
+    public string AdvertiseService<TRequest, TResponse>(string service, ServiceCallHandler<TRequest, TResponse> handler)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        if (handler is null)
+        {
+            throw new ArgumentNullException(nameof(handler));
+        }
+
+        return AdvertiseService<TRequest, TResponse>(service, (request, _) =>
+        {
+            bool ok = handler(request, out TResponse response);
+            return Task.FromResult(ok ? response : null);
+        });
+    }
+
+    /// <summary>
+    /// Offers <paramref name="service"/> with an asynchronous handler. A <c>null</c> response or an
+    /// exception answers the call with <c>result: false</c> and the error text.
+    /// </summary>
+    /// <returns>The service name, which <see cref="UnadvertiseService"/> takes.</returns>
+    public string AdvertiseService<TRequest, TResponse>(string service, Func<TRequest, CancellationToken, Task<TResponse?>> handler)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        RequireName(service, nameof(service));
+        if (handler is null)
+        {
+            throw new ArgumentNullException(nameof(handler));
+        }
+
+        string type = Message.GetRosMessageName<TRequest>();
+        var queue = new SerialQueue(log, $"service {service}");
+        services[service] = new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler)));
+        _ = Send(new ServiceAdvertisement { type = type, service = service }, track: false);
+        return service;
+    }
+
+    /// <summary>Withdraws a service offered with <c>AdvertiseService</c>.</summary>
+    public void UnadvertiseService(string service)
+    {
+        if (service is not null && services.TryRemove(service, out _))
+        {
+            _ = Send(new ServiceUnadvertisement { service = service }, track: false);
+        }
+    }
+
+    private void AnswerCall<TRequest, TResponse>(string service, string? id, MessagePayload? args, Func<TRequest, CancellationToken, Task<TResponse?>> handler)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        object? values;
+        bool result;
+        try
+        {
+            TRequest request = args is null || args.Kind == FieldKind.Null
+                ? Activator.CreateInstance<TRequest>()
+                : args.Deserialize<TRequest>();
+            // The queue runs one call at a time; waiting here keeps calls of one service in order.
+            TResponse? response = handler(request, lifetime.Token).GetAwaiter().GetResult();
+            values = response ?? (object)$"service {service} refused the call";
+            result = response is not null;
+        }
+#pragma warning disable CA1031 // The caller must hear of any failure, as result: false.
+        catch (Exception e)
+#pragma warning restore CA1031
+        {
+            log.Error($"Service {service} failed to answer call {id}.", e);
+            values = $"service {service} failed: {e.Message}";
+            result = false;
+        }
+
+        try
+        {
+            _ = Send(new ServiceResponse { id = id, service = service, values = values, result = result }, track: false);
+        }
+        catch (RosConnectionException e)
+        {
+            log.Warn($"Could not answer call {id} of service {service}: {e.Message}");
+        }
+    }
+
+    private void OnServiceResponse(IncomingMessage message)
+    {
+        string? id = message.Id;
+        if (id is null || !pendingCalls.TryRemove(id, out PendingCall? call))
+        {
+            log.Debug($"Skipped a service_response for the unknown call '{id}'.");
+            return;
+        }
+
+        call.Response.TrySetResult(message);
+    }
+
+    private void OnCallService(IncomingMessage message)
+    {
+        string? service = message.GetString("service");
+        if (service is null || !services.TryGetValue(service, out ServiceProvider? provider))
+        {
+            log.Warn($"Skipped a call_service for '{service}', which this socket does not offer.");
+            return;
+        }
+
+        provider.Call(message.Id, message.GetPayload("args"));
+    }
+
+    private void FailPendingCalls(RosConnectionException reason)
+    {
+        foreach (string id in pendingCalls.Keys)
+        {
+            if (pendingCalls.TryRemove(id, out PendingCall? call))
+            {
+                call.Response.TrySetException(reason);
+            }
+        }
+    }
+
+    private sealed class PendingCall
+    {
+        public PendingCall(string service)
+        {
+            Service = service;
+        }
+
+        public string Service { get; }
+
+        public TaskCompletionSource<IncomingMessage> Response { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
+    }
+
+    private sealed class ServiceProvider
+    {
+        public ServiceProvider(string type, Action<string?, MessagePayload?> call)
+        {
+            Type = type;
+            Call = call;
+        }
+
+        public string Type { get; }
+
+        public Action<string?, MessagePayload?> Call { get; }
+    }
+}

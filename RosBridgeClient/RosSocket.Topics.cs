@@ -1,0 +1,214 @@
+namespace RosSharp.RosBridgeClient;
+
+using System;
+using System.Collections.Concurrent;
+using System.Linq;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Internal;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Serializers;
+
+// Topics: advertise, publish, unadvertise, subscribe, unsubscribe.
+public sealed partial class RosSocket
+{
+    private readonly ConcurrentDictionary<string, Publisher> publishers = new(StringComparer.Ordinal);
+    private readonly ConcurrentDictionary<string, TopicSubscriber> subscribersById = new(StringComparer.Ordinal);
+    private readonly object topicLock = new();
+    private readonly ConcurrentDictionary<string, TopicSubscriber[]> subscribersByTopic = new(StringComparer.Ordinal);
+
+    /// <summary>Announces that this socket publishes <typeparamref name="T"/> on <paramref name="topic"/>.</summary>
+    /// <returns>The publication id that <see cref="Publish"/> and <see cref="Unadvertise"/> take.</returns>
+    public string Advertise<T>(string topic, bool latch = false, int queueSize = 1)
+        where T : Message
+    {
+        RequireName(topic, nameof(topic));
+        string type = Message.GetRosMessageName<T>();
+        string id = NextId("advertise", topic);
+        publishers[id] = new Publisher(topic, type);
+        _ = Send(new Advertisement { id = id, topic = topic, type = type, latch = latch ? true : null, queue_size = queueSize }, track: false);
+        return id;
+    }
+
+    /// <summary>Publishes <paramref name="message"/> under an advertisement made with <see cref="Advertise{T}"/>.</summary>
+    /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
+    public void Publish(string id, Message message) => _ = PublishAsync(id, message);
+
+    /// <summary>Publishes <paramref name="message"/>; the task completes when it has been written to the connection.</summary>
+    /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
+    /// <exception cref="RosConnectionException">The socket is closed.</exception>
+    public Task PublishAsync(string id, Message message, CancellationToken cancellationToken = default)
+    {
+        if (message is null)
+        {
+            throw new ArgumentNullException(nameof(message));
+        }
+
+        if (id is null || !publishers.TryGetValue(id, out Publisher? publisher))
+        {
+            throw new ArgumentException($"'{id}' is not an advertisement of this socket; call Advertise first.", nameof(id));
+        }
+
+        cancellationToken.ThrowIfCancellationRequested();
+        return Send(new Publication { id = id, topic = publisher.Topic, msg = message }, track: true);
+    }
+
+    /// <summary>Withdraws an advertisement.</summary>
+    public void Unadvertise(string id)
+    {
+        if (id is not null && publishers.TryRemove(id, out Publisher? publisher))
+        {
+            _ = Send(new Unadvertisement { id = id, topic = publisher.Topic }, track: false);
+        }
+    }
+
+    /// <summary>
+    /// Subscribes to <paramref name="topic"/>. <paramref name="handler"/> receives each message in
+    /// order, on its own queue, never on the receive loop; if it throws, the error is logged and
+    /// delivery goes on.
+    /// </summary>
+    /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
+    public string Subscribe<T>(string topic, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
+        where T : Message
+    {
+        RequireName(topic, nameof(topic));
+        if (handler is null)
+        {
+            throw new ArgumentNullException(nameof(handler));
+        }
+
+        if (compression != "none")
+        {
+            throw new NotSupportedException($"Compression '{compression}' is not supported; use \"none\".");
+        }
+
+        string type = Message.GetRosMessageName<T>();
+        string id = NextId("subscribe", topic);
+        var queue = new SerialQueue(log, $"subscription {id}");
+        var subscriber = new TopicSubscriber(id, topic, payload => queue.Post(() =>
+        {
+            // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
+            if (subscribersById.ContainsKey(id))
+            {
+                handler(payload.Deserialize<T>());
+            }
+        }));
+        subscribersById[id] = subscriber;
+        lock (topicLock)
+        {
+            subscribersByTopic[topic] = subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? existing)
+                ? existing.Append(subscriber).ToArray()
+                : new[] { subscriber };
+        }
+
+        _ = Send(
+            new Subscription
+            {
+                id = id,
+                topic = topic,
+                type = type,
+                throttle_rate = throttle_rate,
+                queue_length = queue_length,
+                fragment_size = fragment_size == int.MaxValue ? null : fragment_size,
+                compression = compression,
+            },
+            track: false);
+        return id;
+    }
+
+    /// <summary>Ends a subscription; messages already queued for it are not delivered.</summary>
+    public void Unsubscribe(string id)
+    {
+        if (id is null || !subscribersById.TryRemove(id, out TopicSubscriber? subscriber))
+        {
+            return;
+        }
+
+        subscriber.Active = false;
+        lock (topicLock)
+        {
+            TopicSubscriber[] rest = subscribersByTopic.TryGetValue(subscriber.Topic, out TopicSubscriber[]? existing)
+                ? existing.Where(s => s != subscriber).ToArray()
+                : Array.Empty<TopicSubscriber>();
+            if (rest.Length == 0)
+            {
+                subscribersByTopic.TryRemove(subscriber.Topic, out _);
+            }
+            else
+            {
+                subscribersByTopic[subscriber.Topic] = rest;
+            }
+        }
+
+        _ = Send(new Unsubscription { id = id, topic = subscriber.Topic }, track: false);
+    }
+
+    private static void RequireName(string name, string parameter)
+    {
+        if (string.IsNullOrWhiteSpace(name))
+        {
+            throw new ArgumentException("A name is required.", parameter);
+        }
+    }
+
+    private void OnPublish(IncomingMessage message)
+    {
+        string? topic = message.GetString("topic");
+        MessagePayload? payload = message.GetPayload("msg");
+        if (topic is null || payload is null)
+        {
+            log.Warn("Skipped a publish without a string 'topic' and a 'msg'.");
+            return;
+        }
+
+        if (!subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? subscribers))
+        {
+            log.Debug($"Skipped a message on {topic}, which has no subscription here.");
+            return;
+        }
+
+        foreach (TopicSubscriber subscriber in subscribers)
+        {
+            subscriber.Deliver(payload);
+        }
+    }
+
+    private sealed class Publisher
+    {
+        public Publisher(string topic, string type)
+        {
+            Topic = topic;
+            Type = type;
+        }
+
+        public string Topic { get; }
+
+        public string Type { get; }
+    }
+
+    private sealed class TopicSubscriber
+    {
+        private readonly Action<MessagePayload> deliver;
+
+        public TopicSubscriber(string id, string topic, Action<MessagePayload> deliver)
+        {
+            Id = id;
+            Topic = topic;
+            this.deliver = deliver;
+        }
+
+        public string Id { get; }
+
+        public string Topic { get; }
+
+        public volatile bool Active = true;
+
+        public void Deliver(MessagePayload payload)
+        {
+            if (Active)
+            {
+                deliver(payload);
+            }
+        }
+    }
+}

@@ -1,0 +1,529 @@
+namespace RosSharp.RosBridgeClient;
+
+using System;
+using System.Collections.Concurrent;
+using System.Collections.Generic;
+using System.Linq;
+using System.Text;
+using System.Threading;
+using System.Threading.Channels;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
+using RosSharp.RosBridgeClient.Internal;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Protocols;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// One connection to a rosbridge server, speaking protocol v2: topics, services, ROS 2 actions,
+/// status, fragments. Thread-safe: any thread may publish, subscribe or call at any time.
+/// </summary>
+/// <remarks>
+/// One task reads the connection and one task writes it. Handlers (subscriptions, services,
+/// actions, events) never run on the reading task: each consumer has its own ordered queue on the
+/// thread pool, so a handler that blocks or throws delays only itself.
+/// </remarks>
+public sealed partial class RosSocket : IAsyncDisposable, IDisposable
+{
+    private static readonly TimeSpan CloseGrace = TimeSpan.FromSeconds(2);
+
+    private readonly IProtocol protocol;
+    private readonly ISerializer serializer;
+    private readonly RosSocketOptions options;
+    private readonly SocketLog log;
+    private readonly SerialQueue events;
+    private readonly FragmentAssembler fragments;
+    private readonly Channel<Outgoing> outgoing = Channel.CreateUnbounded<Outgoing>(new UnboundedChannelOptions { SingleReader = true });
+    private readonly CancellationTokenSource lifetime = new();
+    private readonly object stateLock = new();
+    private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
+    private long nextId;
+    private RosSocketState state = RosSocketState.Disconnected;
+    private Task? connecting;
+    private Task? reader;
+    private Task? writer;
+    private Exception? closeReason;
+
+    /// <summary>
+    /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
+    /// <c>new RosSocket(new RosBridgeClient.Protocols.WebSocketNetProtocol(uri))</c>. It starts
+    /// connecting at once; what is sent meanwhile waits for the connection.
+    /// </summary>
+    public RosSocket(IProtocol protocol, SerializerEnum serializer = SerializerEnum.Microsoft)
+        : this(protocol, RosSocketOptions.Default with
+        {
+            Serializer = serializer == SerializerEnum.Newtonsoft_JSON ? NewtonsoftSerializer.Instance : MicrosoftSerializer.Instance,
+        })
+    {
+    }
+
+    /// <summary>A socket on <paramref name="protocol"/> that behaves as <paramref name="options"/> say.</summary>
+    public RosSocket(IProtocol protocol, RosSocketOptions options)
+    {
+        this.protocol = protocol ?? throw new ArgumentNullException(nameof(protocol));
+        this.options = options ?? throw new ArgumentNullException(nameof(options));
+        serializer = options.Serializer ?? throw new ArgumentException("Options name no serializer.", nameof(options));
+        log = new SocketLog(options.Logger, options.Log);
+        events = new SerialQueue(log, "RosSocket events");
+        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
+        if (options.AutoConnect)
+        {
+            _ = ConnectAsync(CancellationToken.None).ContinueWith(
+                t => _ = t.Exception,
+                CancellationToken.None,
+                TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
+                TaskScheduler.Default);
+        }
+    }
+
+    /// <summary>Raised when <see cref="State"/> changes; never on the receive loop.</summary>
+    public event EventHandler<RosSocketState>? StateChanged;
+
+    /// <summary>Raised for each <c>status</c> message from the bridge; never on the receive loop. Each is also logged.</summary>
+    public event EventHandler<RosStatusMessage>? StatusReceived;
+
+    /// <summary>The server's address.</summary>
+    public Uri Uri => protocol.Uri;
+
+    /// <summary>The serializer in use.</summary>
+    public ISerializer Serializer => serializer;
+
+    /// <summary>Where the connection stands.</summary>
+    public RosSocketState State
+    {
+        get
+        {
+            lock (stateLock)
+            {
+                return state;
+            }
+        }
+    }
+
+    /// <summary>Why the socket closed, when it closed because of a failure.</summary>
+    public Exception? CloseReason
+    {
+        get
+        {
+            lock (stateLock)
+            {
+                return closeReason;
+            }
+        }
+    }
+
+    /// <summary>Completes when the socket has closed, for whatever reason.</summary>
+    public Task Completion => closed.Task;
+
+    /// <summary>
+    /// Opens the connection, or awaits the attempt already under way. Fails with a
+    /// <see cref="RosConnectionException"/> naming the address and the cause.
+    /// </summary>
+    public Task ConnectAsync(CancellationToken cancellationToken = default)
+    {
+        Task attempt;
+        lock (stateLock)
+        {
+            if (state == RosSocketState.Closed && connecting is null)
+            {
+                return Task.FromException(new RosConnectionException(Uri, "the socket is closed"));
+            }
+
+            connecting ??= ConnectCoreAsync();
+            attempt = connecting;
+        }
+
+        return cancellationToken.CanBeCanceled ? WaitAsync(attempt, cancellationToken) : attempt;
+    }
+
+    /// <summary>Closes the connection after sending what is queued, as ROS#'s <c>Close</c> does; waits at most <paramref name="millisecondsWait"/> (at least 2 s) for the queue.</summary>
+    public void Close(int millisecondsWait = 0)
+    {
+        TimeSpan grace = TimeSpan.FromMilliseconds(Math.Max(millisecondsWait, CloseGrace.TotalMilliseconds));
+        // Sync over async is safe here: nothing inside captures a context.
+        Task.Run(() => CloseAsync(grace)).GetAwaiter().GetResult();
+    }
+
+    /// <summary>Sends what is queued, then closes the connection. Safe to call more than once.</summary>
+    public Task CloseAsync(CancellationToken cancellationToken = default) => CloseAsync(CloseGrace, cancellationToken);
+
+    /// <inheritdoc />
+    public async ValueTask DisposeAsync()
+    {
+        await CloseAsync().ConfigureAwait(false);
+        lifetime.Dispose();
+    }
+
+    /// <inheritdoc />
+    public void Dispose() => Close();
+
+    private static async Task WaitAsync(Task task, CancellationToken cancellationToken)
+    {
+        var canceled = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        using (cancellationToken.Register(static s => ((TaskCompletionSource<bool>)s!).TrySetResult(true), canceled))
+        {
+            if (await Task.WhenAny(task, canceled.Task).ConfigureAwait(false) != task)
+            {
+                cancellationToken.ThrowIfCancellationRequested();
+            }
+        }
+
+        await task.ConfigureAwait(false);
+    }
+
+    private async Task ConnectCoreAsync()
+    {
+        SetState(RosSocketState.Connecting);
+        using var timeout = CancellationTokenSource.CreateLinkedTokenSource(lifetime.Token);
+        timeout.CancelAfter(options.ConnectTimeout);
+        try
+        {
+            await protocol.ConnectAsync(timeout.Token).ConfigureAwait(false);
+        }
+        catch (Exception e)
+        {
+            RosConnectionException failure = e switch
+            {
+                RosConnectionException known => known,
+                OperationCanceledException when lifetime.IsCancellationRequested => new RosConnectionException(Uri, "the socket was closed while connecting", e),
+                OperationCanceledException => new RosConnectionException(Uri, $"timed out after {options.ConnectTimeout.TotalSeconds:0.###} s", e),
+                _ => new RosConnectionException(Uri, RosConnectionException.Describe(e), e),
+            };
+            log.Error(failure.Message);
+            Shutdown(failure);
+            throw failure;
+        }
+
+        SetState(RosSocketState.Connected);
+        log.Info($"Connected to {Uri}.");
+        reader = Task.Run(ReadLoopAsync);
+        writer = Task.Run(WriteLoopAsync);
+    }
+
+    private async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
+    {
+        Task? running;
+        lock (stateLock)
+        {
+            if (state == RosSocketState.Closed)
+            {
+                running = null;
+            }
+            else
+            {
+                running = writer;
+            }
+        }
+
+        if (running is not null)
+        {
+            // Let the writer send what was queued before the close, then stop it.
+            outgoing.Writer.TryComplete();
+            using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
+            wait.CancelAfter(grace);
+            try
+            {
+                await WaitAsync(running, wait.Token).ConfigureAwait(false);
+            }
+            catch (OperationCanceledException)
+            {
+                log.Warn("Closing before every queued message was sent.");
+            }
+
+            try
+            {
+                await protocol.CloseAsync(wait.Token).ConfigureAwait(false);
+            }
+#pragma warning disable CA1031 // The connection is going away; a failed goodbye changes nothing.
+            catch (Exception e)
+#pragma warning restore CA1031
+            {
+                log.Debug("Close handshake failed: " + e.Message);
+            }
+        }
+
+        Shutdown(null);
+        await protocol.DisposeAsync().ConfigureAwait(false);
+        if (reader is not null)
+        {
+            await reader.ConfigureAwait(false);
+        }
+    }
+
+    /// <summary>Ends everything that waits on this connection, once: calls fail, goals end, queued messages fail.</summary>
+    private void Shutdown(Exception? reason)
+    {
+        lock (stateLock)
+        {
+            if (state == RosSocketState.Closed)
+            {
+                return;
+            }
+
+            closeReason = reason;
+        }
+
+        SetState(RosSocketState.Closed);
+        lifetime.Cancel();
+        outgoing.Writer.TryComplete();
+        var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
+        while (outgoing.Reader.TryRead(out Outgoing item))
+        {
+            item.Sent?.TrySetException(lost);
+        }
+
+        FailPendingCalls(lost);
+        EndSentGoals(lost.Cause);
+        closed.TrySetResult(true);
+        if (reason is null)
+        {
+            log.Info($"Closed the connection to {Uri}.");
+        }
+    }
+
+    private void SetState(RosSocketState next)
+    {
+        lock (stateLock)
+        {
+            if (state == next)
+            {
+                return;
+            }
+
+            state = next;
+        }
+
+        events.Post(() => StateChanged?.Invoke(this, next));
+    }
+
+    private string NextId(string op, string name) => $"{op}:{name}:{Interlocked.Increment(ref nextId)}";
+
+    /// <summary>Queues an envelope for the writer; serialization errors surface here, at the caller.</summary>
+    private Task Send<T>(T envelope, bool track)
+    {
+        byte[] bytes = serializer.Serialize(envelope);
+        return SendRaw(bytes, track);
+    }
+
+    private Task SendRaw(byte[] bytes, bool track)
+    {
+        TaskCompletionSource<bool>? sent = track ? new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously) : null;
+        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent)))
+        {
+            throw new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
+        }
+
+        return sent?.Task ?? Task.CompletedTask;
+    }
+
+    private async Task WriteLoopAsync()
+    {
+        try
+        {
+            while (await outgoing.Reader.WaitToReadAsync(lifetime.Token).ConfigureAwait(false))
+            {
+                while (outgoing.Reader.TryRead(out Outgoing item))
+                {
+                    try
+                    {
+                        await protocol.SendAsync(item.Bytes, lifetime.Token).ConfigureAwait(false);
+                        item.Sent?.TrySetResult(true);
+                    }
+                    catch (Exception e)
+                    {
+                        item.Sent?.TrySetException(e);
+                        throw;
+                    }
+                }
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            // Closing.
+        }
+#pragma warning disable CA1031 // Any transport failure ends the connection the same way.
+        catch (Exception e)
+#pragma warning restore CA1031
+        {
+            log.Error($"Sending to {Uri} failed; closing the connection.", e);
+            Shutdown(e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
+        }
+    }
+
+    private async Task ReadLoopAsync()
+    {
+        try
+        {
+            while (!lifetime.IsCancellationRequested)
+            {
+                byte[]? message = await protocol.ReceiveAsync(lifetime.Token).ConfigureAwait(false);
+                if (message is null)
+                {
+                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested)
+                    {
+                        log.Warn($"The connection to {Uri} was closed by the server.");
+                        Shutdown(new RosConnectionException(Uri, "the connection was lost"));
+                    }
+
+                    return;
+                }
+
+                Receive(message);
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            // Closing.
+        }
+#pragma warning disable CA1031 // A transport failure ends the connection; it must not go unobserved.
+        catch (Exception e)
+#pragma warning restore CA1031
+        {
+            log.Error($"Receiving from {Uri} failed; closing the connection.", e);
+            Shutdown(new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
+        }
+    }
+
+    /// <summary>Parses and routes one message. Runs on the receive loop: it must never run user code or block.</summary>
+    private void Receive(byte[] utf8)
+    {
+        IncomingMessage message;
+        try
+        {
+            message = serializer.Parse(utf8);
+        }
+        catch (RosSerializationException e)
+        {
+            log.Warn($"Skipped a message from the bridge: {e.Message}");
+            return;
+        }
+
+        string? op = message.Op;
+        switch (op)
+        {
+            case "publish":
+                OnPublish(message);
+                break;
+            case "service_response":
+                OnServiceResponse(message);
+                break;
+            case "call_service":
+                OnCallService(message);
+                break;
+            case "send_action_goal":
+                OnActionGoal(message);
+                break;
+            case "cancel_action_goal":
+                OnActionCancel(message);
+                break;
+            case "action_feedback":
+                OnActionFeedback(message);
+                break;
+            case "action_result":
+                OnActionResult(message);
+                break;
+            case "fragment":
+                OnFragment(message);
+                break;
+            case "status":
+                OnStatus(message);
+                break;
+            case null:
+                log.Warn("Skipped a message from the bridge without an 'op' field.");
+                break;
+            default:
+                log.Warn($"Skipped a message from the bridge with the unknown op '{op}'.");
+                break;
+        }
+    }
+
+    private void OnFragment(IncomingMessage message)
+    {
+        string? id = message.Id;
+        string? data = message.GetString("data");
+        long? num = message.GetInt64("num");
+        long? total = message.GetInt64("total");
+        if (id is null || data is null || num is null || total is null)
+        {
+            log.Warn("Skipped a fragment without a string 'id' and 'data' and integer 'num' and 'total'.");
+            return;
+        }
+
+        string? whole;
+        try
+        {
+            whole = fragments.Add(id, num.Value, total.Value, data);
+        }
+        catch (FormatException e)
+        {
+            log.Warn($"Dropped a fragmented message: {e.Message}.");
+            return;
+        }
+
+        if (whole is not null)
+        {
+            Receive(Encoding.UTF8.GetBytes(whole));
+        }
+    }
+
+    private void OnStatus(IncomingMessage message)
+    {
+        string level = message.GetString("level") ?? "none";
+        string text = message.GetString("msg") ?? "";
+        var status = new RosStatusMessage(level, text, message.Id);
+        string line = $"rosbridge {level}: {text}" + (status.Id is null ? "" : $" (id {status.Id})");
+        if (level == "error")
+        {
+            log.Error(line);
+        }
+        else if (level == "warning")
+        {
+            log.Warn(line);
+        }
+        else
+        {
+            log.Info(line);
+        }
+
+        events.Post(() => StatusReceived?.Invoke(this, status));
+    }
+
+    /// <summary>Asks the bridge to send only <c>status</c> messages of <paramref name="level"/> and above.</summary>
+    /// <param name="level"><c>info</c>, <c>warning</c>, <c>error</c> or <c>none</c>.</param>
+    public void SetLevel(string level)
+    {
+        if (level is not ("info" or "warning" or "error" or "none"))
+        {
+            throw new ArgumentException($"The level is info, warning, error or none, not '{level}'.", nameof(level));
+        }
+
+        _ = Send(new SetLevel { id = NextId("set_level", level), level = level }, track: false);
+    }
+
+    /// <summary>
+    /// Sends a rosauth <c>auth</c> operation; it must be the first message on the connection, so
+    /// create the socket with <see cref="RosSocketOptions.AutoConnect"/> and call this before anything else.
+    /// </summary>
+    public Task AuthenticateAsync(Authentication authentication)
+    {
+        if (authentication is null)
+        {
+            throw new ArgumentNullException(nameof(authentication));
+        }
+
+        return Send(authentication, track: true);
+    }
+
+    private readonly struct Outgoing
+    {
+        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent)
+        {
+            Bytes = bytes;
+            Sent = sent;
+        }
+
+        public byte[] Bytes { get; }
+
+        public TaskCompletionSource<bool>? Sent { get; }
+    }
+}

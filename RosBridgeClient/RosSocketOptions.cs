@@ -1,0 +1,39 @@
+namespace RosSharp.RosBridgeClient;
+
+using System;
+using Microsoft.Extensions.Logging;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>How a <see cref="RosSocket"/> behaves. Immutable; derive variants with <c>with</c>.</summary>
+public sealed record RosSocketOptions
+{
+    /// <summary>The defaults: System.Text.Json, no logging, connect on construction, 10 s to connect, 30 s per service call.</summary>
+    public static RosSocketOptions Default { get; } = new();
+
+    /// <summary>The JSON serializer; <see cref="MicrosoftSerializer"/> unless set.</summary>
+    public ISerializer Serializer { get; init; } = MicrosoftSerializer.Instance;
+
+    /// <summary>A structured logger; none unless set.</summary>
+    public ILogger? Logger { get; init; }
+
+    /// <summary>A line-of-text logger, as ROS# takes it; none unless set.</summary>
+    public Log? Log { get; init; }
+
+    /// <summary>
+    /// Whether the constructor starts connecting at once, as ROS# does. Messages sent before the
+    /// connection opens wait for it. <see cref="RosSocket.ConnectAsync"/> awaits the same attempt.
+    /// </summary>
+    public bool AutoConnect { get; init; } = true;
+
+    /// <summary>How long a connection attempt may take.</summary>
+    public TimeSpan ConnectTimeout { get; init; } = TimeSpan.FromSeconds(10);
+
+    /// <summary>How long a service call waits for its response unless the call says otherwise.</summary>
+    public TimeSpan ServiceCallTimeout { get; init; } = TimeSpan.FromSeconds(30);
+
+    /// <summary>The largest message, in characters, that may be reassembled from <c>fragment</c>s.</summary>
+    public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
+
+    /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
+    public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
+}

@@ -1,0 +1,36 @@
+namespace RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// A received rosbridge envelope, parsed once. Scalar fields are read directly; nested values
+/// (<c>msg</c>, <c>args</c>, <c>values</c>) come as <see cref="MessagePayload"/>s that are
+/// converted to a type only by the consumer that knows it.
+/// </summary>
+public abstract class IncomingMessage
+{
+    /// <summary>The <c>op</c> field, or <c>null</c> when it is missing or not a string.</summary>
+    public string? Op => GetString("op");
+
+    /// <summary>The <c>id</c> field, or <c>null</c> when it is missing or not a string.</summary>
+    public string? Id => GetString("id");
+
+    /// <summary>The JSON kind of <paramref name="field"/>.</summary>
+    public abstract FieldKind KindOf(string field);
+
+    /// <summary>The field's value if it is a string, else <c>null</c>.</summary>
+    public abstract string? GetString(string field);
+
+    /// <summary>The field's value if it is a boolean, else <c>null</c>.</summary>
+    public abstract bool? GetBoolean(string field);
+
+    /// <summary>The field's value if it is an integer that fits <see cref="long"/>, else <c>null</c>.</summary>
+    public abstract long? GetInt64(string field);
+
+    /// <summary>The field's value if it is a number, else <c>null</c>.</summary>
+    public abstract double? GetDouble(string field);
+
+    /// <summary>The field as an unconverted payload, or <c>null</c> when it is missing.</summary>
+    public abstract MessagePayload? GetPayload(string field);
+
+    /// <summary>The whole envelope as compact JSON text.</summary>
+    public abstract string GetRawText();
+}

@@ -1,0 +1,91 @@
+namespace RosSharp.RosBridgeClient.Serializers;
+
+using System;
+using System.Text.Encodings.Web;
+using System.Text.Json;
+using System.Text.Json.Serialization;
+using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
+
+/// <summary>The default serializer, on System.Text.Json.</summary>
+public sealed class MicrosoftSerializer : ISerializer
+{
+    /// <summary>One shared instance; the serializer holds no per-call state.</summary>
+    public static MicrosoftSerializer Instance { get; } = new();
+
+    internal static readonly JsonSerializerOptions Options = CreateOptions();
+
+    /// <inheritdoc />
+    public string Name => "microsoft";
+
+    /// <inheritdoc />
+    public byte[] Serialize<T>(T value)
+    {
+        // The runtime type, not T: a Message passed as its base class must keep its fields.
+        return value is null
+            ? JsonSerializer.SerializeToUtf8Bytes<object?>(null, Options)
+            : JsonSerializer.SerializeToUtf8Bytes(value, value.GetType(), Options);
+    }
+
+    /// <inheritdoc />
+    public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json)
+    {
+        JsonDocument document;
+        try
+        {
+            document = JsonDocument.Parse(utf8Json, new JsonDocumentOptions { MaxDepth = 256 });
+        }
+        catch (JsonException e)
+        {
+            throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
+        }
+
+        if (document.RootElement.ValueKind != JsonValueKind.Object)
+        {
+            throw new RosSerializationException($"The message is JSON {document.RootElement.ValueKind}, not an object.");
+        }
+
+        return new MicrosoftIncomingMessage(document.RootElement);
+    }
+
+    /// <inheritdoc />
+    public T Deserialize<T>(ReadOnlyMemory<byte> utf8Json)
+    {
+        try
+        {
+            return JsonSerializer.Deserialize<T>(utf8Json.Span, Options)!;
+        }
+        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException)
+        {
+            throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
+        }
+    }
+
+    internal static T DeserializeElement<T>(JsonElement element)
+    {
+        try
+        {
+            return element.Deserialize<T>(Options)!;
+        }
+        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException)
+        {
+            throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
+        }
+    }
+
+    private static JsonSerializerOptions CreateOptions()
+    {
+        var options = new JsonSerializerOptions
+        {
+            IncludeFields = true,
+            DefaultIgnoreCondition = JsonIgnoreCondition.WhenWritingNull,
+            // rosbridge text is UTF-8: write non-ASCII characters as they are, as Newtonsoft does.
+            Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping,
+            NumberHandling = JsonNumberHandling.Strict,
+        };
+        options.Converters.Add(new RawJsonConverter());
+        options.Converters.Add(new ByteArrayConverter());
+        options.Converters.Add(new DoubleConverter());
+        options.Converters.Add(new SingleConverter());
+        return options;
+    }
+}

@@ -1,0 +1,109 @@
+namespace RosSharp.RosBridgeClient.Serializers;
+
+using System;
+using System.IO;
+using System.Runtime.InteropServices;
+using System.Text;
+using Newtonsoft.Json;
+using Newtonsoft.Json.Linq;
+using RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
+
+/// <summary>The serializer on Newtonsoft.Json, for code bases that already use it.</summary>
+public sealed class NewtonsoftSerializer : ISerializer
+{
+    private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false);
+
+    internal static readonly JsonSerializer Json = JsonSerializer.Create(new JsonSerializerSettings
+    {
+        NullValueHandling = NullValueHandling.Ignore,
+        Formatting = Formatting.None,
+        DateParseHandling = DateParseHandling.None,
+        FloatParseHandling = FloatParseHandling.Double,
+        MaxDepth = 256,
+        Converters = { new RawJsonConverter(), new DoubleConverter(), new SingleConverter() },
+    });
+
+    /// <summary>One shared instance; the serializer holds no per-call state.</summary>
+    public static NewtonsoftSerializer Instance { get; } = new();
+
+    /// <inheritdoc />
+    public string Name => "newtonsoft";
+
+    /// <inheritdoc />
+    public byte[] Serialize<T>(T value)
+    {
+        using var stream = new MemoryStream();
+        using (var writer = new StreamWriter(stream, Utf8, 4096, leaveOpen: true))
+        using (var json = new JsonTextWriter(writer))
+        {
+            Json.Serialize(json, value);
+        }
+
+        return stream.ToArray();
+    }
+
+    /// <inheritdoc />
+    public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json)
+    {
+        JToken token;
+        try
+        {
+            using JsonTextReader reader = CreateReader(utf8Json);
+            token = JToken.ReadFrom(reader);
+            if (reader.Read())
+            {
+                throw new JsonReaderException("Text follows the end of the JSON value.");
+            }
+        }
+        catch (JsonException e)
+        {
+            throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
+        }
+
+        if (token is not JObject root)
+        {
+            throw new RosSerializationException($"The message is JSON {token.Type}, not an object.");
+        }
+
+        return new NewtonsoftIncomingMessage(root);
+    }
+
+    /// <inheritdoc />
+    public T Deserialize<T>(ReadOnlyMemory<byte> utf8Json)
+    {
+        try
+        {
+            using JsonTextReader reader = CreateReader(utf8Json);
+            return Json.Deserialize<T>(reader)!;
+        }
+        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException)
+        {
+            throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
+        }
+    }
+
+    internal static T ToObject<T>(JToken token)
+    {
+        try
+        {
+            return token.ToObject<T>(Json)!;
+        }
+        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException)
+        {
+            throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
+        }
+    }
+
+    private static JsonTextReader CreateReader(ReadOnlyMemory<byte> utf8Json)
+    {
+        Stream stream = MemoryMarshal.TryGetArray(utf8Json, out ArraySegment<byte> segment)
+            ? new MemoryStream(segment.Array!, segment.Offset, segment.Count, writable: false)
+            : new MemoryStream(utf8Json.ToArray(), writable: false);
+        return new JsonTextReader(new StreamReader(stream, Utf8))
+        {
+            DateParseHandling = DateParseHandling.None,
+            FloatParseHandling = FloatParseHandling.Double,
+            MaxDepth = 256,
+        };
+    }
+}

@@ -1,0 +1,47 @@
+namespace RosSharp.RosBridgeClient.Serializers.SystemTextJson;
+
+using System.Text.Json;
+
+internal sealed class MicrosoftIncomingMessage : IncomingMessage
+{
+    private readonly JsonElement root;
+
+    public MicrosoftIncomingMessage(JsonElement root)
+    {
+        this.root = root;
+    }
+
+    public override FieldKind KindOf(string field) =>
+        root.TryGetProperty(field, out JsonElement value) ? MicrosoftPayload.KindOf(value) : FieldKind.Missing;
+
+    public override string? GetString(string field) =>
+        root.TryGetProperty(field, out JsonElement value) && value.ValueKind == JsonValueKind.String ? value.GetString() : null;
+
+    public override bool? GetBoolean(string field)
+    {
+        if (!root.TryGetProperty(field, out JsonElement value))
+        {
+            return null;
+        }
+
+        return value.ValueKind switch
+        {
+            JsonValueKind.True => true,
+            JsonValueKind.False => false,
+            _ => null,
+        };
+    }
+
+    public override long? GetInt64(string field) =>
+        root.TryGetProperty(field, out JsonElement value) && value.ValueKind == JsonValueKind.Number && value.TryGetInt64(out long number)
+            ? number
+            : null;
+
+    public override double? GetDouble(string field) =>
+        root.TryGetProperty(field, out JsonElement value) && value.ValueKind == JsonValueKind.Number ? value.GetDouble() : null;
+
+    public override MessagePayload? GetPayload(string field) =>
+        root.TryGetProperty(field, out JsonElement value) ? new MicrosoftPayload(value) : null;
+
+    public override string GetRawText() => root.GetRawText();
+}
