@@ -143,15 +143,18 @@ public sealed partial class RosSocket
         int status = (int)(message.GetInt64("status") ?? 0);
         bool result = message.GetBoolean("result") ?? false;
         MessagePayload? values = message.GetPayload("values");
-        if (!result || values is null || values.Kind != FieldKind.Object)
+        if (values is null || values.Kind != FieldKind.Object)
         {
-            string error = values?.AsString() ?? (values is null ? "the bridge gave no reason" : values.GetRawText());
-            return new ActionResultReceived<TResult>(id, status, result, null, result ? "the result has no 'values' object: " + error : error);
+            // rosbridge sends an error text instead of a result when it refuses a goal.
+            string error = values?.AsString() ?? (values is null ? "the bridge gave no result and no reason" : values.GetRawText());
+            return new ActionResultReceived<TResult>(id, status, result, null, error);
         }
 
         try
         {
-            return new ActionResultReceived<TResult>(id, status, true, values.Deserialize<TResult>(), null);
+            // An aborted goal (result: false) may still carry a partial result; keep it.
+            TResult typed = values.Deserialize<TResult>();
+            return new ActionResultReceived<TResult>(id, status, result, typed, result ? null : $"the goal failed with status {status}");
         }
         catch (RosSerializationException e)
         {

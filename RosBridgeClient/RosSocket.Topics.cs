@@ -20,10 +20,15 @@ public sealed partial class RosSocket
     /// <summary>Announces that this socket publishes <typeparamref name="T"/> on <paramref name="topic"/>.</summary>
     /// <returns>The publication id that <see cref="Publish"/> and <see cref="Unadvertise"/> take.</returns>
     public string Advertise<T>(string topic, bool latch = false, int queueSize = 1)
-        where T : Message
+        where T : Message =>
+        Advertise(topic, Message.GetRosMessageName<T>(), latch, queueSize);
+
+    /// <summary>Announces that this socket publishes messages of the ROS type <paramref name="type"/> on <paramref name="topic"/>.</summary>
+    /// <returns>The publication id that <see cref="Publish"/> and <see cref="Unadvertise"/> take.</returns>
+    public string Advertise(string topic, string type, bool latch = false, int queueSize = 1)
     {
         RequireName(topic, nameof(topic));
-        string type = Message.GetRosMessageName<T>();
+        RequireName(type, nameof(type));
         string id = NextId("advertise", topic);
         publishers[id] = new Publisher(topic, type);
         _ = Send(new Advertisement { id = id, topic = topic, type = type, latch = latch ? true : null, queue_size = queueSize }, track: false);
@@ -69,9 +74,19 @@ public sealed partial class RosSocket
     /// </summary>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
     public string Subscribe<T>(string topic, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
+        where T : Message =>
+        Subscribe(topic, Message.GetRosMessageName<T>(), handler, throttle_rate, queue_length, fragment_size, compression);
+
+    /// <summary>
+    /// Subscribes to <paramref name="topic"/>, naming the ROS type explicitly (for generic message
+    /// classes that declare no <c>RosMessageName</c>). Delivery is as for <see cref="Subscribe{T}(string, SubscriptionHandler{T}, int, int, int, string)"/>.
+    /// </summary>
+    /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
+    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
         where T : Message
     {
         RequireName(topic, nameof(topic));
+        RequireName(type, nameof(type));
         if (handler is null)
         {
             throw new ArgumentNullException(nameof(handler));
@@ -82,7 +97,6 @@ public sealed partial class RosSocket
             throw new NotSupportedException($"Compression '{compression}' is not supported; use \"none\".");
         }
 
-        string type = Message.GetRosMessageName<T>();
         string id = NextId("subscribe", topic);
         var queue = new SerialQueue(log, $"subscription {id}");
         var subscriber = new TopicSubscriber(id, topic, payload => queue.Post(() =>

@@ -30,7 +30,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly IProtocol protocol;
     private readonly ISerializer serializer;
     private readonly RosSocketOptions options;
-    private readonly SocketLog log;
+    private readonly LogSink log;
     private readonly SerialQueue events;
     private readonly FragmentAssembler fragments;
     private readonly Channel<Outgoing> outgoing = Channel.CreateUnbounded<Outgoing>(new UnboundedChannelOptions { SingleReader = true });
@@ -63,7 +63,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         this.protocol = protocol ?? throw new ArgumentNullException(nameof(protocol));
         this.options = options ?? throw new ArgumentNullException(nameof(options));
         serializer = options.Serializer ?? throw new ArgumentException("Options name no serializer.", nameof(options));
-        log = new SocketLog(options.Logger, options.Log);
+        log = new LogSink(options.Logger, options.Log);
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
         if (options.AutoConnect)
@@ -84,6 +84,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     /// <summary>The server's address.</summary>
     public Uri Uri => protocol.Uri;
+
+    /// <summary>Where this socket, and the action clients and servers on it, write their log lines.</summary>
+    public LogSink LogSink => log;
 
     /// <summary>The serializer in use.</summary>
     public ISerializer Serializer => serializer;

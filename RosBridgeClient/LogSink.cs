@@ -1,20 +1,25 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.RosBridgeClient;
 
 using System;
 using Microsoft.Extensions.Logging;
 
-/// <summary>Sends a socket's log lines to the user's <see cref="ILogger"/> and <see cref="Log"/> delegate, either or both.</summary>
-internal sealed class SocketLog
+/// <summary>
+/// Where a socket and the layers on it write their log lines: the user's <see cref="ILogger"/>,
+/// the ROS#-style <see cref="Log"/> delegate, either or both. A sink that throws is ignored.
+/// </summary>
+public sealed class LogSink
 {
     private readonly ILogger? logger;
     private readonly Log? log;
 
-    public SocketLog(ILogger? logger, Log? log)
+    /// <summary>A sink writing to either or both of <paramref name="logger"/> and <paramref name="log"/>.</summary>
+    public LogSink(ILogger? logger, Log? log)
     {
         this.logger = logger;
         this.log = log;
     }
 
+    /// <summary>Writes a debug line (to the <see cref="ILogger"/> only).</summary>
     public void Debug(string message)
     {
         if (logger?.IsEnabled(LogLevel.Debug) == true)
@@ -23,10 +28,13 @@ internal sealed class SocketLog
         }
     }
 
+    /// <summary>Writes an information line.</summary>
     public void Info(string message) => Write(LogLevel.Information, message, null);
 
+    /// <summary>Writes a warning.</summary>
     public void Warn(string message, Exception? exception = null) => Write(LogLevel.Warning, message, exception);
 
+    /// <summary>Writes an error.</summary>
     public void Error(string message, Exception? exception = null) => Write(LogLevel.Error, message, exception);
 
     private void Write(LogLevel level, string message, Exception? exception)

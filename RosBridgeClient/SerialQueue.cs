@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.RosBridgeClient;
 
 using System;
 using System.Collections.Concurrent;
@@ -9,19 +9,21 @@ using System.Threading;
 /// thread. Each consumer (a subscription, an advertised service, a goal) has its own queue, so a
 /// handler that blocks or throws delays only itself. An idle queue holds no thread and no task.
 /// </summary>
-internal sealed class SerialQueue
+public sealed class SerialQueue
 {
     private readonly ConcurrentQueue<Action> items = new();
-    private readonly SocketLog log;
+    private readonly LogSink log;
     private readonly string owner;
     private int draining;
 
-    public SerialQueue(SocketLog log, string owner)
+    /// <summary>A queue whose failures are logged to <paramref name="log"/> under the name <paramref name="owner"/>.</summary>
+    public SerialQueue(LogSink log, string owner)
     {
         this.log = log;
         this.owner = owner;
     }
 
+    /// <summary>Queues <paramref name="work"/>; it runs after everything posted before it, on the thread pool.</summary>
     public void Post(Action work)
     {
         items.Enqueue(work);
