@@ -1,0 +1,140 @@
+namespace RosSharp.RosBridgeClient.Actions.Ros2;
+
+using System;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions.Internal;
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+
+/// <summary>
+/// A ROS 2 action client over rosbridge's action operations. Any number of goals may be under
+/// way at once; each is a <see cref="GoalHandle{TFeedback, TResult}"/>.
+/// </summary>
+/// <example>
+/// <code>
+/// var client = new ActionClient&lt;FibonacciGoal, FibonacciFeedback, FibonacciResult&gt;(socket, "/fibonacci");
+/// var goal = await client.SendGoalAsync(new FibonacciGoal { order = 10 }, ct);
+/// await foreach (var feedback in goal.ReadFeedbackAsync(ct)) { … }
+/// var result = await goal.GetResultAsync(TimeSpan.FromSeconds(30), ct);
+/// </code>
+/// </example>
+/// <typeparam name="TGoal">The goal message type.</typeparam>
+/// <typeparam name="TFeedback">The feedback message type.</typeparam>
+/// <typeparam name="TResult">The result message type.</typeparam>
+public sealed class ActionClient<TGoal, TFeedback, TResult>
+    where TGoal : Message
+    where TFeedback : Message
+    where TResult : Message
+{
+    private static readonly GoalIds Ids = new();
+    private readonly RosSocket socket;
+
+    /// <summary>A client of the action <paramref name="actionName"/> on <paramref name="socket"/>.</summary>
+    /// <param name="socket">The connection to rosbridge.</param>
+    /// <param name="actionName">The action, for example <c>/fibonacci</c>.</param>
+    /// <param name="actionType">
+    /// The ROS 2 action type; by default derived from <typeparamref name="TGoal"/>'s name
+    /// (<c>pkg/action/FooGoal</c> → <c>pkg/action/Foo</c>).
+    /// </param>
+    public ActionClient(RosSocket socket, string actionName, string? actionType = null)
+    {
+        this.socket = socket ?? throw new ArgumentNullException(nameof(socket));
+        if (string.IsNullOrWhiteSpace(actionName))
+        {
+            throw new ArgumentException("An action name is required.", nameof(actionName));
+        }
+
+        ActionName = actionName;
+        ActionType = actionType ?? ActionTypeNames.BaseOf<TGoal>();
+    }
+
+    /// <summary>The action's name.</summary>
+    public string ActionName { get; }
+
+    /// <summary>The ROS 2 action type sent with each goal.</summary>
+    public string ActionType { get; }
+
+    /// <summary>Waits for the connection, then sends <paramref name="goal"/>.</summary>
+    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
+    public Task<GoalHandle<TFeedback, TResult>> SendGoalAsync(TGoal goal, CancellationToken cancellationToken = default) =>
+        SendGoalAsync(goal, null, cancellationToken);
+
+    /// <summary>
+    /// Waits for the connection, then sends <paramref name="goal"/>; <paramref name="onFeedback"/>
+    /// sees each feedback in order, off the socket's receive loop.
+    /// </summary>
+    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
+    public async Task<GoalHandle<TFeedback, TResult>> SendGoalAsync(TGoal goal, Action<TFeedback>? onFeedback, CancellationToken cancellationToken = default)
+    {
+        await socket.ConnectAsync(cancellationToken).ConfigureAwait(false);
+        return SendGoal(goal, onFeedback);
+    }
+
+    /// <summary>
+    /// Sends <paramref name="goal"/> without waiting: if the connection is still opening, the goal
+    /// leaves when it opens. The handle, with its id, exists at once, so the goal can be canceled
+    /// before any feedback.
+    /// </summary>
+    /// <param name="goal">The goal.</param>
+    /// <param name="onFeedback">Sees each feedback in order, off the socket's receive loop.</param>
+    /// <param name="onResult">Sees the result, after the last feedback, before <see cref="GoalHandle{TFeedback, TResult}.Result"/> completes.</param>
+    /// <param name="feedback">Whether to ask the server for feedback.</param>
+    /// <param name="fragmentSize">The largest message the bridge should send whole; <c>null</c> for its default.</param>
+    /// <param name="compression">The compression of messages to this client; <c>null</c> for none.</param>
+    public GoalHandle<TFeedback, TResult> SendGoal(
+        TGoal goal,
+        Action<TFeedback>? onFeedback = null,
+        Action<GoalResult<TResult>>? onResult = null,
+        bool feedback = true,
+        int? fragmentSize = null,
+        string? compression = null)
+    {
+        if (goal is null)
+        {
+            throw new ArgumentNullException(nameof(goal));
+        }
+
+        // The id is chosen here, so the handle exists before any feedback can arrive for it.
+        var handle = new GoalHandle<TFeedback, TResult>($"send_action_goal:{ActionName}:{Ids.Next(DateTime.UtcNow)}", Cancel);
+        socket.SendActionGoal<TGoal, TFeedback, TResult>(
+            ActionName,
+            ActionType,
+            goal,
+            value =>
+            {
+                handle.OnFeedback(value);
+                onFeedback?.Invoke(value);
+            },
+            received =>
+            {
+                GoalResult<TResult> result = ToResult(received);
+                try
+                {
+                    onResult?.Invoke(result);
+                }
+                finally
+                {
+                    handle.OnResult(result);
+                }
+            },
+            feedback,
+            fragmentSize == int.MaxValue ? null : fragmentSize,
+            compression == "none" ? null : compression,
+            handle.GoalId);
+        return handle;
+    }
+
+    private void Cancel(string goalId) => socket.CancelActionGoal(ActionName, goalId);
+
+    private static GoalResult<TResult> ToResult(RosBridgeClient.Actions.ActionResultReceived<TResult> received)
+    {
+        var status = (ActionStatus)received.Status;
+        if (!received.Result && !GoalTransitions.IsTerminal(status))
+        {
+            // rosbridge refuses a goal (no server, invalid goal, bridge error) with status 0.
+            status = ActionStatus.STATUS_ABORTED;
+        }
+
+        return new GoalResult<TResult>(status, received.Values, received.Error);
+    }
+}
