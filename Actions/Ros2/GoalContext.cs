@@ -152,6 +152,10 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         onCancelRequested?.Invoke(this);
     }
 
+    /// <summary>Ends, as canceled, a goal whose cancel came before anyone started it.</summary>
+    internal bool CancelBeforeStart() =>
+        Fire(GoalEvent.Accept) && Fire(GoalEvent.CancelRequest) && SetCanceled();
+
     /// <summary>Ends a goal that can no longer go on (server stopping, connection lost) in the nearest legal way.</summary>
     internal void End(string reason)
     {
