@@ -1,0 +1,112 @@
+namespace RosSharp.Samples.Fibonacci.Ros2;
+
+using System;
+using System.Collections.Generic;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions.Ros2;
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+
+/// <summary>
+/// The ROS 2 Fibonacci server of the reference, with its defects fixed: each goal has its own
+/// cancellation, set before the worker starts, so no cancel is lost; the worker never blocks a hook.
+/// </summary>
+public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionServer
+{
+    private CancellationTokenSource goalCanceled = new();
+
+    /// <summary>A server of <paramref name="actionName"/> that logs through <paramref name="log"/>.</summary>
+    public FibonacciActionServer(string actionName, RosSocket rosSocket, Log log)
+    {
+        this.actionName = actionName;
+        this.rosSocket = rosSocket;
+        this.log = log;
+        action = new FibonacciAction();
+    }
+
+    /// <summary>The pause between two terms; the reference's 0.5 s unless set (zero is allowed).</summary>
+    public TimeSpan StepDelay { get; set; } = TimeSpan.FromMilliseconds(500);
+
+    /// <summary>The feedback sequence so far, <c>0, 1, 1, 2</c>.</summary>
+    public string GetFeedbackSequenceString() => action != null ? string.Join(", ", action.action_feedback.values.partial_sequence) : "";
+
+    /// <summary>The result sequence, <c>0, 1, 1, 2, 3</c>.</summary>
+    public string GetResultSequenceString() => action != null ? string.Join(", ", action.action_result.values.sequence) : "";
+
+    /// <summary>Whether the current goal's order can be computed: 1 to <see cref="FibonacciSequence.MaxOrder"/>.</summary>
+    protected bool IsGoalValid() => FibonacciSequence.Refusal(action.action_goal.args.order) is null;
+
+    /// <inheritdoc />
+    protected override void OnGoalReceived()
+    {
+        string? refusal = FibonacciSequence.Refusal(action.action_goal.args.order);
+        if (refusal is null)
+        {
+            SetExecuting();
+        }
+        else
+        {
+            SetAborted(refusal);
+            log("Fibonacci Action Server: " + refusal);
+        }
+    }
+
+    /// <inheritdoc />
+    protected override void OnGoalExecuting()
+    {
+        log("Fibonacci Action Server: Accepted, executing.");
+        // A fresh token per goal, made before the worker starts: a cancel can never slip past it.
+        goalCanceled = new CancellationTokenSource();
+        CancellationToken token = goalCanceled.Token;
+        _ = Task.Run(() => ExecuteFibonacciGoal(token));
+    }
+
+    /// <inheritdoc />
+    protected override void OnGoalCanceling()
+    {
+        log("Fibonacci Action Server: Cancelling.");
+        goalCanceled.Cancel();
+    }
+
+    /// <inheritdoc />
+    protected override void OnGoalSucceeded() => log("Fibonacci Action Server: Succeeded.");
+
+    /// <inheritdoc />
+    protected override void OnGoalAborted() => log("Fibonacci Action Server: Aborted.");
+
+    /// <inheritdoc />
+    protected override void OnGoalCanceled() => log("Fibonacci Action Server: Canceled.");
+
+    /// <summary>Computes the sequence term by term, with feedback after each, until done or canceled.</summary>
+    private async Task ExecuteFibonacciGoal(CancellationToken canceled)
+    {
+        try
+        {
+            List<int> sequence = FibonacciSequence.Start();
+            action.action_feedback.values.partial_sequence = sequence.ToArray();
+            PublishFeedback();
+            for (int i = 1; i < action.action_goal.args.order; i++)
+            {
+                await Task.Delay(StepDelay, canceled).ConfigureAwait(false);
+                FibonacciSequence.AddNext(sequence);
+                action.action_feedback.values.partial_sequence = sequence.ToArray();
+                PublishFeedback();
+                log("Fibonacci Action Server: Publishing feedback: " + GetFeedbackSequenceString());
+            }
+
+            action.action_result.values.sequence = sequence.ToArray();
+            SetSucceeded();
+            log("Final result: " + GetResultSequenceString());
+        }
+        catch (OperationCanceledException)
+        {
+            action.action_result.values.sequence = action.action_feedback.values.partial_sequence;
+            if (GetStatus() != ActionStatus.STATUS_ABORTED)
+            {
+                SetCanceled();
+            }
+        }
+    }
+}

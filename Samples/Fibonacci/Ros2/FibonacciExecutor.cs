@@ -1,0 +1,65 @@
+namespace RosSharp.Samples.Fibonacci.Ros2;
+
+using System;
+using System.Collections.Generic;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions.Ros2;
+using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+
+/// <summary>
+/// The Fibonacci work for the async face, <see cref="ActionServer{TGoal, TFeedback, TResult}"/>:
+/// one call per goal, so any number of goals run at once.
+/// </summary>
+/// <example>
+/// <code>
+/// var executor = new FibonacciExecutor(TimeSpan.Zero);
+/// await using var server = new ActionServer&lt;FibonacciGoal, FibonacciFeedback, FibonacciResult&gt;(
+///     socket, "/fibonacci", executor.ExecuteAsync, validate: FibonacciExecutor.Validate);
+/// server.Start();
+/// </code>
+/// </example>
+public sealed class FibonacciExecutor
+{
+    private readonly TimeSpan step;
+
+    /// <summary>An executor pausing <paramref name="step"/> between two terms.</summary>
+    public FibonacciExecutor(TimeSpan step)
+    {
+        this.step = step;
+    }
+
+    /// <summary>Refuses orders outside 1 to <see cref="FibonacciSequence.MaxOrder"/>, with the reason.</summary>
+    public static string? Validate(FibonacciGoal goal) => FibonacciSequence.Refusal(goal?.order ?? 0);
+
+    /// <summary>Computes the sequence of the goal's order with feedback after each term; a cancel returns the partial sequence.</summary>
+    public async Task<FibonacciResult> ExecuteAsync(GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult> goal)
+    {
+        if (goal is null)
+        {
+            throw new ArgumentNullException(nameof(goal));
+        }
+
+        List<int> sequence = FibonacciSequence.Start();
+        goal.PublishFeedback(new FibonacciFeedback { partial_sequence = sequence.ToArray() });
+        for (int i = 1; i < goal.Goal.order && !goal.CancellationToken.IsCancellationRequested; i++)
+        {
+            if (step > TimeSpan.Zero)
+            {
+                try
+                {
+                    await Task.Delay(step, goal.CancellationToken).ConfigureAwait(false);
+                }
+                catch (OperationCanceledException)
+                {
+                    break;
+                }
+            }
+
+            FibonacciSequence.AddNext(sequence);
+            goal.PublishFeedback(new FibonacciFeedback { partial_sequence = sequence.ToArray() });
+        }
+
+        // After a cancel the server ends the goal canceled, with this partial sequence.
+        return new FibonacciResult { sequence = sequence.ToArray() };
+    }
+}

@@ -1,0 +1,94 @@
+// The Fibonacci action client: sends one goal to a rosbridge, prints the feedback and the result.
+// Exit codes: 0 the goal ended as asked (succeeded; canceled with --cancel-after), 1 it ended
+// otherwise, 2 usage error, unreachable bridge or timeout.
+using System;
+using System.CommandLine;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.Samples.Fibonacci;
+using RosSharp.Samples.Fibonacci.CommandLine;
+
+var connection = new ConnectionOptions();
+var order = new Option<int>("--order")
+{
+    Description = $"the Fibonacci order to ask for, 1 to {FibonacciSequence.MaxOrder} (others are sent, and refused by the server)",
+    Required = true,
+};
+var cancelAfter = new Option<TimeSpan?>("--cancel-after")
+{
+    Description = "cancel the goal after this long, for example 1.5s; the goal should then end canceled",
+    CustomParser = DurationParser.Parse,
+};
+var timeout = new Option<TimeSpan?>("--timeout")
+{
+    Description = "give up when the goal has not ended after this long [default: 30s]",
+    CustomParser = DurationParser.Parse,
+};
+
+var root = new RootCommand("Sends a Fibonacci goal through rosbridge and prints its feedback and result.");
+connection.AddTo(root);
+root.Options.Add(order);
+root.Options.Add(cancelAfter);
+root.Options.Add(timeout);
+root.SetAction(async (parsed, stop) =>
+{
+    await using RosSocket socket = connection.CreateSocket(parsed);
+    try
+    {
+        await socket.ConnectAsync(stop);
+    }
+    catch (RosConnectionException e)
+    {
+        Console.Error.WriteLine("error: " + e.Message);
+        return ProgramRunner.UsageOrConnectionError;
+    }
+
+    string actionName = parsed.GetValue(connection.Action)!;
+    IFibonacciActionClient client = parsed.GetValue(connection.Ros) == 1
+        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, Console.WriteLine)
+        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, Console.WriteLine);
+    client.SendGoal(parsed.GetValue(order));
+    Task<FibonacciOutcome> outcome = client.Outcome;
+
+    TimeSpan? cancelDelay = parsed.GetValue(cancelAfter);
+    if (cancelDelay is { } delay)
+    {
+        _ = Task.Delay(delay, stop).ContinueWith(
+            _ =>
+            {
+                Console.WriteLine("Canceling the goal.");
+                client.CancelGoal();
+            },
+            CancellationToken.None,
+            TaskContinuationOptions.OnlyOnRanToCompletion,
+            TaskScheduler.Default);
+    }
+
+    TimeSpan limit = parsed.GetValue(timeout) ?? TimeSpan.FromSeconds(30);
+    Task finished = await Task.WhenAny(outcome, Task.Delay(limit, stop));
+    if (finished != outcome)
+    {
+        if (stop.IsCancellationRequested)
+        {
+            client.CancelGoal();
+            Console.Error.WriteLine("Interrupted; asked the server to cancel the goal.");
+            return 1;
+        }
+
+        Console.Error.WriteLine($"error: the goal did not end within {limit.TotalSeconds:0.###} s.");
+        return ProgramRunner.UsageOrConnectionError;
+    }
+
+    FibonacciOutcome result = await outcome;
+    bool asAsked = cancelDelay is null ? result.Succeeded : result.Canceled;
+    if (!asAsked)
+    {
+        Console.Error.WriteLine($"The goal ended {result.Status}" + (result.Error is null ? "." : $": {result.Error}"));
+    }
+
+    await socket.CloseAsync();
+    return asAsked ? 0 : 1;
+});
+
+return await ProgramRunner.RunAsync(root, args);

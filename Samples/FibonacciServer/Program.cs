@@ -1,0 +1,64 @@
+// The Fibonacci action server: serves goals through a rosbridge until Ctrl+C or SIGTERM.
+using System;
+using System.CommandLine;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.Samples.Fibonacci;
+using RosSharp.Samples.Fibonacci.CommandLine;
+
+var connection = new ConnectionOptions();
+var step = new Option<TimeSpan?>("--step")
+{
+    Description = "pause between two terms, for example 500ms or 0 [default: 1s for ROS 1, 500ms for ROS 2, as the reference]",
+    CustomParser = DurationParser.Parse,
+};
+
+var root = new RootCommand("Serves the Fibonacci action through rosbridge, logging as the reference server does.");
+connection.AddTo(root);
+root.Options.Add(step);
+root.SetAction(async (parsed, stop) =>
+{
+    await using RosSocket socket = connection.CreateSocket(parsed);
+    try
+    {
+        await socket.ConnectAsync(stop);
+    }
+    catch (RosConnectionException e)
+    {
+        Console.Error.WriteLine("error: " + e.Message);
+        return ProgramRunner.UsageOrConnectionError;
+    }
+
+    int ros = parsed.GetValue(connection.Ros);
+    string actionName = parsed.GetValue(connection.Action)!;
+    var log = new Log(line => Console.WriteLine(line));
+    IFibonacciActionServer server = ros == 1
+        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(actionName, socket, log)
+        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer(actionName, socket, log);
+    if (parsed.GetValue(step) is { } delay)
+    {
+        server.StepDelay = delay;
+    }
+
+    server.Initialize();
+    Console.WriteLine($"Fibonacci action server (ROS {ros}) on {actionName} at {socket.Uri}. Waiting for goals; Ctrl+C stops.");
+    var stopped = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+    using (stop.Register(() => stopped.TrySetResult(true)))
+    {
+        await Task.WhenAny(stopped.Task, socket.Completion);
+    }
+
+    server.Terminate();
+    if (!stop.IsCancellationRequested)
+    {
+        Console.Error.WriteLine("error: the connection to rosbridge was lost" + (socket.CloseReason is null ? "." : $": {socket.CloseReason.Message}"));
+        return 1;
+    }
+
+    await socket.CloseAsync();
+    Console.WriteLine("Fibonacci action server stopped.");
+    return 0;
+});
+
+return await ProgramRunner.RunAsync(root, args);
