@@ -43,6 +43,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Task? reader;
     private Task? writer;
     private Exception? closeReason;
+    private volatile bool closing;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -218,6 +219,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             }
         }
 
+        closing = true;
         if (running is not null)
         {
             // Let the writer send what was queued before the close, then stop it.
@@ -362,7 +364,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 byte[]? message = await protocol.ReceiveAsync(lifetime.Token).ConfigureAwait(false);
                 if (message is null)
                 {
-                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested)
+                    // After our own close handshake the server's close is expected, not a loss.
+                    if (!closing && State != RosSocketState.Closed && !lifetime.IsCancellationRequested)
                     {
                         log.Warn($"The connection to {Uri} was closed by the server.");
                         Shutdown(new RosConnectionException(Uri, "the connection was lost"));
