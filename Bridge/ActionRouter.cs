@@ -1,0 +1,213 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// ROS 2 actions as rosbridge relays them: a client advertises an action, other clients'
+/// <c>send_action_goal</c>s reach it under the bridge's id <c>action_goal:&lt;action&gt;:&lt;n&gt;</c>,
+/// and its <c>action_feedback</c> and <c>action_result</c> go back under the sender's own id.
+/// </summary>
+/// <remarks>
+/// Where the Python rosbridge falls short, this does better:
+/// <list type="bullet">
+/// <item>A cancel is relayed while the goal runs: no read loop ever waits for a goal to finish.</item>
+/// <item>Goals of a sender that disconnects are cancelled at the advertiser (<c>cancel_action_goal</c>).</item>
+/// <item>Goals of an advertiser that disconnects or unadvertises end at once at the sender, with
+/// status 6 (ABORTED), <c>result: false</c> and the reason in <c>values</c>.</item>
+/// <item>Goal ids are scoped per connection: two clients using the same id never collide.</item>
+/// </list>
+/// </remarks>
+internal sealed class ActionRouter
+{
+    private const int StatusUnknown = 0;
+    private const int StatusAborted = 6;
+
+    private readonly object gate = new();
+    private readonly Dictionary<string, Advertiser> advertisers = new(StringComparer.Ordinal);
+    private readonly Dictionary<string, Goal> goals = new(StringComparer.Ordinal);
+    private readonly Dictionary<(BridgeConnection Sender, string Id), Goal> goalsBySender = new();
+    private long nextGoal;
+
+    public void Advertise(BridgeConnection client, string action, string type)
+    {
+        lock (gate)
+        {
+            if (advertisers.TryGetValue(action, out Advertiser? existing) && existing.Client != client)
+            {
+                throw new OperationRefusedException($"advertise_action: action {action} is already offered by another client, with type {existing.Type}.");
+            }
+
+            advertisers[action] = new Advertiser(client, type);
+        }
+    }
+
+    public void Unadvertise(BridgeConnection client, string action)
+    {
+        lock (gate)
+        {
+            if (!advertisers.TryGetValue(action, out Advertiser? advertiser) || advertiser.Client != client)
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise_action: this client does not offer action {action}.");
+            }
+
+            advertisers.Remove(action);
+            AbortGoals(goal => goal.Advertiser == client && goal.Action == action, name => $"action {name} was withdrawn while the goal ran");
+        }
+    }
+
+    public void SendGoal(BridgeConnection client, string action, string actionType, string? id, RawJson? args, bool feedback)
+    {
+        lock (gate)
+        {
+            if (!advertisers.TryGetValue(action, out Advertiser? advertiser))
+            {
+                Refuse(client, action, id, $"no client offers action {action}");
+                return;
+            }
+
+            if (!RosTypeName.AreSame(advertiser.Type, actionType))
+            {
+                Refuse(client, action, id, $"action {action} has type {advertiser.Type}, not {actionType}");
+                return;
+            }
+
+            if (id is not null && goalsBySender.ContainsKey((client, id)))
+            {
+                throw new OperationRefusedException($"send_action_goal: a goal with id '{id}' is already under way on this connection.");
+            }
+
+            var goal = new Goal($"action_goal:{action}:{++nextGoal}", action, client, id, advertiser.Client, feedback);
+            goals[goal.BridgeId] = goal;
+            if (id is not null)
+            {
+                goalsBySender[(client, id)] = goal;
+            }
+
+            // The bridge always asks for feedback; whether it reaches the sender is its own choice.
+            advertiser.Client.Send(new ActionGoalRequest { id = goal.BridgeId, action = action, action_type = actionType, args = args, feedback = true });
+        }
+    }
+
+    public void Cancel(BridgeConnection client, string action, string id)
+    {
+        lock (gate)
+        {
+            if (!goalsBySender.TryGetValue((client, id), out Goal? goal) || goal.Action != action)
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"cancel_action_goal: no goal '{id}' of action {action} is under way on this connection.");
+            }
+
+            goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = action });
+        }
+    }
+
+    public void Feedback(BridgeConnection client, string action, string id, RawJson values)
+    {
+        lock (gate)
+        {
+            Goal goal = RunningAt(client, action, id, "action_feedback");
+            if (goal.FeedbackWanted && goal.Sender is { } sender)
+            {
+                sender.Send(new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
+            }
+        }
+    }
+
+    public void Result(BridgeConnection client, string action, string id, RawJson? values, int status, bool result)
+    {
+        lock (gate)
+        {
+            Goal goal = RunningAt(client, action, id, "action_result");
+            Forget(goal);
+            goal.Sender?.Send(new ActionResultMessage { id = goal.SenderId ?? "", action = goal.Action, values = values, status = status, result = result });
+        }
+    }
+
+    public void Disconnected(BridgeConnection client)
+    {
+        lock (gate)
+        {
+            foreach (string action in advertisers.Where(a => a.Value.Client == client).Select(a => a.Key).ToArray())
+            {
+                advertisers.Remove(action);
+            }
+
+            AbortGoals(goal => goal.Advertiser == client, name => $"the client offering action {name} disconnected while the goal ran");
+            foreach (Goal goal in goals.Values.Where(g => g.Sender == client).ToArray())
+            {
+                // Nobody waits for this goal any more: stop the work. The advertiser's answer is absorbed.
+                if (goal.SenderId is not null)
+                {
+                    goalsBySender.Remove((client, goal.SenderId));
+                }
+
+                goal.Sender = null;
+                goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = goal.Action });
+            }
+        }
+    }
+
+    private static void Refuse(BridgeConnection client, string action, string? id, string reason) =>
+        client.Send(new ActionResultMessage { id = id ?? "", action = action, values = reason, status = StatusUnknown, result = false });
+
+    private Goal RunningAt(BridgeConnection client, string action, string id, string op)
+    {
+        // Only the advertiser the goal was sent to may speak for it: ids are scoped to their connection.
+        if (!goals.TryGetValue(id, out Goal? goal) || goal.Advertiser != client || goal.Action != action)
+        {
+            throw new OperationRefusedException(StatusLevel.Warning, $"{op}: no goal '{id}' of action {action} is running at this client.");
+        }
+
+        return goal;
+    }
+
+    private void AbortGoals(Func<Goal, bool> affected, Func<string, string> reason)
+    {
+        foreach (Goal goal in goals.Values.Where(affected).ToArray())
+        {
+            Forget(goal);
+            goal.Sender?.Send(new ActionResultMessage { id = goal.SenderId ?? "", action = goal.Action, values = reason(goal.Action), status = StatusAborted, result = false });
+        }
+    }
+
+    private void Forget(Goal goal)
+    {
+        goals.Remove(goal.BridgeId);
+        if (goal.Sender is not null && goal.SenderId is not null)
+        {
+            goalsBySender.Remove((goal.Sender, goal.SenderId));
+        }
+    }
+
+    private sealed record Advertiser(BridgeConnection Client, string Type);
+
+    private sealed class Goal
+    {
+        public Goal(string bridgeId, string action, BridgeConnection sender, string? senderId, BridgeConnection advertiser, bool feedbackWanted)
+        {
+            BridgeId = bridgeId;
+            Action = action;
+            Sender = sender;
+            SenderId = senderId;
+            Advertiser = advertiser;
+            FeedbackWanted = feedbackWanted;
+        }
+
+        public string BridgeId { get; }
+
+        public string Action { get; }
+
+        /// <summary>The client that sent the goal, or <c>null</c> once it has disconnected.</summary>
+        public BridgeConnection? Sender { get; set; }
+
+        public string? SenderId { get; }
+
+        public BridgeConnection Advertiser { get; }
+
+        public bool FeedbackWanted { get; }
+    }
+}

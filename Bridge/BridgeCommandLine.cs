@@ -1,0 +1,102 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Globalization;
+
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--help]</c>.</summary>
+internal sealed record BridgeCommandLine
+{
+    public const string Usage = """
+        Usage: RosSharp.Bridge [--host ADDRESS] [--port N]
+
+        A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
+        between its WebSocket clients.
+
+        Options:
+          --host ADDRESS   IP address or 'localhost' to listen on (default 127.0.0.1)
+          --port N         TCP port, 0 to let the system choose (default 9090)
+          -h, --help       Show this help and exit
+
+        Prints 'Listening on ws://HOST:PORT' once it accepts connections; Ctrl+C stops it.
+        """;
+
+    public RosBridgeServerOptions Options { get; init; } = RosBridgeServerOptions.Default;
+
+    public bool ShowHelp { get; init; }
+
+    /// <summary>The options in <paramref name="args"/>; <paramref name="error"/> says what is wrong when they cannot be read.</summary>
+    public static BridgeCommandLine? Parse(string[] args, out string? error)
+    {
+        var result = new BridgeCommandLine();
+        error = null;
+        for (int i = 0; i < args.Length; i++)
+        {
+            string arg = args[i];
+            string name = arg;
+            string? value = null;
+            int equals = arg.IndexOf('=', StringComparison.Ordinal);
+            if (arg.StartsWith("--", StringComparison.Ordinal) && equals > 0)
+            {
+                name = arg[..equals];
+                value = arg[(equals + 1)..];
+            }
+
+            switch (name)
+            {
+                case "-h" or "--help":
+                    result = result with { ShowHelp = true };
+                    break;
+                case "--host":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { Host = value! } };
+                    break;
+                case "--port":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    if (!int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int port) || port > 65535)
+                    {
+                        error = $"--port takes a number from 0 to 65535, not '{value}'";
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { Port = port } };
+                    break;
+                default:
+                    error = $"unknown option '{arg}'";
+                    return null;
+            }
+        }
+
+        return result;
+    }
+
+    private static bool TryValue(string[] args, ref int i, ref string? value, string name, out string? error)
+    {
+        error = null;
+        if (value is null)
+        {
+            if (i + 1 >= args.Length || args[i + 1].StartsWith("--", StringComparison.Ordinal))
+            {
+                error = $"{name} needs a value";
+                return false;
+            }
+
+            value = args[++i];
+        }
+
+        if (value.Length == 0)
+        {
+            error = $"{name} needs a value";
+            return false;
+        }
+
+        return true;
+    }
+}

@@ -1,0 +1,217 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Text;
+using Microsoft.Extensions.Logging;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// Parses each message a client sends, checks its fields and routes it to the topic, service or
+/// action router. Anything it cannot carry out is answered with a <c>status</c> message to that
+/// client alone; the connection stays usable.
+/// </summary>
+internal sealed class OperationDispatcher
+{
+    private readonly ISerializer serializer;
+    private readonly TopicRouter topics;
+    private readonly ServiceRouter services;
+    private readonly ActionRouter actions;
+    private readonly ILogger logger;
+
+    public OperationDispatcher(ISerializer serializer, TopicRouter topics, ServiceRouter services, ActionRouter actions, ILogger logger)
+    {
+        this.serializer = serializer;
+        this.topics = topics;
+        this.services = services;
+        this.actions = actions;
+        this.logger = logger;
+    }
+
+    /// <summary>Handles one whole message. Runs on the client's read loop: it never waits on another client.</summary>
+    public void Dispatch(BridgeConnection client, ReadOnlyMemory<byte> utf8Json)
+    {
+        IncomingMessage message;
+        try
+        {
+            message = serializer.Parse(utf8Json);
+        }
+        catch (RosSerializationException e)
+        {
+            Refuse(client, StatusLevel.Error, e.Message, null);
+            return;
+        }
+
+        string? id = message.Id;
+        string op = message.Op ?? "";
+        try
+        {
+            if (message.KindOf("op") != FieldKind.String)
+            {
+                throw new OperationRefusedException(message.KindOf("op") == FieldKind.Missing
+                    ? "The message has no 'op' field; every rosbridge operation names its op."
+                    : "The message's 'op' field is not a string.");
+            }
+
+            var fields = new OperationReader(message, op);
+            fields.OptionalString("id");
+            Route(client, op, id, fields);
+        }
+        catch (OperationRefusedException e)
+        {
+            Refuse(client, e.Level, e.Message, id);
+        }
+#pragma warning disable CA1031 // A bug in one operation must not end the connection; the client hears of it.
+        catch (Exception e)
+#pragma warning restore CA1031
+        {
+            logger.LogError(e, "Client {Number}: the bridge failed to carry out '{Op}'.", client.Number, op);
+            client.SendStatus(StatusLevel.Error, $"{op}: the bridge failed: {e.Message}", id);
+        }
+    }
+
+    /// <summary>Ends everything the client took part in; called once, when it has gone.</summary>
+    public void Disconnected(BridgeConnection client)
+    {
+        topics.Disconnected(client);
+        services.Disconnected(client);
+        actions.Disconnected(client);
+    }
+
+    private static void RequireNoCompression(OperationReader fields)
+    {
+        string? compression = fields.OptionalString("compression");
+        if (compression is not null and not "none")
+        {
+            throw new OperationRefusedException($"{fields.Op}: compression '{compression}' is not supported by this bridge; use 'none'.");
+        }
+    }
+
+    private void Route(BridgeConnection client, string op, string? id, OperationReader fields)
+    {
+        switch (op)
+        {
+            case "advertise":
+                fields.OptionalInteger("queue_size", 0, int.MaxValue);
+                topics.Advertise(client, fields.RequireString("topic"), fields.RequireString("type"), id, fields.OptionalBoolean("latch") ?? false);
+                break;
+            case "unadvertise":
+                topics.Unadvertise(client, fields.RequireString("topic"), id);
+                break;
+            case "publish":
+                topics.Publish(client, fields.RequireString("topic"), fields.RequireJson("msg"));
+                break;
+            case "subscribe":
+                // fragment_size is accepted and ignored: this bridge sends every message whole.
+                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
+                RequireNoCompression(fields);
+                topics.Subscribe(
+                    client,
+                    fields.RequireString("topic"),
+                    id,
+                    fields.OptionalString("type"),
+                    (int)(fields.OptionalInteger("throttle_rate", 0, int.MaxValue) ?? 0),
+                    (int)(fields.OptionalInteger("queue_length", 0, int.MaxValue) ?? 0));
+                break;
+            case "unsubscribe":
+                topics.Unsubscribe(client, fields.RequireString("topic"), id);
+                break;
+            case "call_service":
+                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
+                fields.OptionalNumber("timeout");
+                RequireNoCompression(fields);
+                services.Call(client, fields.RequireString("service"), id, fields.OptionalJson("args"));
+                break;
+            case "advertise_service":
+                services.Advertise(client, fields.RequireString("service"), fields.RequireString("type"));
+                break;
+            case "unadvertise_service":
+                services.Unadvertise(client, fields.RequireString("service"));
+                break;
+            case "service_response":
+                services.Respond(client, fields.RequireString("service"), id, fields.OptionalJson("values"), fields.RequireBoolean("result"));
+                break;
+            case "advertise_action":
+                actions.Advertise(client, fields.RequireString("action"), fields.RequireString("type"));
+                break;
+            case "unadvertise_action":
+                actions.Unadvertise(client, fields.RequireString("action"));
+                break;
+            case "send_action_goal":
+                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
+                RequireNoCompression(fields);
+                actions.SendGoal(
+                    client,
+                    fields.RequireString("action"),
+                    fields.RequireString("action_type"),
+                    id,
+                    fields.OptionalJson("args"),
+                    fields.OptionalBoolean("feedback") ?? false);
+                break;
+            case "cancel_action_goal":
+                actions.Cancel(client, fields.RequireString("action"), fields.RequireString("id"));
+                break;
+            case "action_feedback":
+                actions.Feedback(client, fields.RequireString("action"), fields.RequireString("id"), fields.RequireJson("values"));
+                break;
+            case "action_result":
+                actions.Result(
+                    client,
+                    fields.RequireString("action"),
+                    fields.RequireString("id"),
+                    fields.OptionalJson("values"),
+                    (int)fields.RequireInteger("status", 0, 6),
+                    fields.RequireBoolean("result"));
+                break;
+            case "fragment":
+                Reassemble(client, fields);
+                break;
+            case "set_level":
+                string level = fields.RequireString("level");
+                client.StatusLevel = StatusLevel.Parse(level)
+                    ?? throw new OperationRefusedException($"set_level: the level '{level}' is unknown; it must be info, warning, error or none.");
+                break;
+            case "auth":
+                // No secret is configured, so every client is let in; rosauth checking comes later.
+                logger.LogDebug("Client {Number} sent auth; accepted without checking.", client.Number);
+                break;
+            default:
+                throw new OperationRefusedException($"The op '{op}' is unknown to this bridge.");
+        }
+    }
+
+    private void Reassemble(BridgeConnection client, OperationReader fields)
+    {
+        string id = fields.RequireString("id");
+        string data = fields.RequireString("data");
+        long num = fields.RequireInteger("num", 0, long.MaxValue);
+        long total = fields.RequireInteger("total", 1, long.MaxValue);
+        string? whole;
+        try
+        {
+            whole = client.Fragments.Add(id, num, total, data);
+        }
+        catch (FormatException e)
+        {
+            throw new OperationRefusedException($"fragment: {e.Message}; the series was dropped.");
+        }
+
+        if (whole is not null)
+        {
+            Dispatch(client, Encoding.UTF8.GetBytes(whole));
+        }
+    }
+
+    private void Refuse(BridgeConnection client, StatusLevel level, string text, string? id)
+    {
+        if (level == StatusLevel.Error)
+        {
+            logger.LogWarning("Client {Number}: {Text}", client.Number, text);
+        }
+        else
+        {
+            logger.LogDebug("Client {Number}: {Text}", client.Number, text);
+        }
+
+        client.SendStatus(level, text, id);
+    }
+}

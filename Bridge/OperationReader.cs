@@ -1,0 +1,77 @@
+namespace RosSharp.Bridge;
+
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// Reads the fields of one received operation and refuses, with a message naming the operation
+/// and the field, any that is missing or of the wrong JSON kind. Values leave as strings, numbers
+/// and <see cref="RawJson"/>, so nothing downstream holds on to the parsed document.
+/// </summary>
+internal readonly struct OperationReader
+{
+    private readonly IncomingMessage message;
+
+    public OperationReader(IncomingMessage message, string op)
+    {
+        this.message = message;
+        Op = op;
+    }
+
+    public string Op { get; }
+
+    public string RequireString(string field) =>
+        message.GetString(field) ?? throw Refuse(field, "a string");
+
+    public string? OptionalString(string field) => IsAbsent(field)
+        ? null
+        : message.GetString(field) ?? throw Refuse(field, "a string");
+
+    public bool RequireBoolean(string field) =>
+        message.GetBoolean(field) ?? throw Refuse(field, "true or false");
+
+    public bool? OptionalBoolean(string field) => IsAbsent(field)
+        ? null
+        : message.GetBoolean(field) ?? throw Refuse(field, "true or false");
+
+    public long RequireInteger(string field, long min, long max) =>
+        Bounded(field, message.GetInt64(field) ?? throw Refuse(field, "an integer"), min, max);
+
+    public long? OptionalInteger(string field, long min, long max) => IsAbsent(field)
+        ? null
+        : Bounded(field, message.GetInt64(field) ?? throw Refuse(field, "an integer"), min, max);
+
+    public double? OptionalNumber(string field) => IsAbsent(field)
+        ? null
+        : message.GetDouble(field) ?? throw Refuse(field, "a number");
+
+    /// <summary>Any JSON value, forwarded verbatim; <c>null</c> when the field is missing.</summary>
+    public RawJson? OptionalJson(string field) =>
+        message.GetPayload(field) is { } payload ? new RawJson(payload.GetRawText()) : null;
+
+    public RawJson RequireJson(string field) =>
+        OptionalJson(field) ?? throw Refuse(field, "a JSON value");
+
+    // JSON null counts as absent for optional fields, as rosbridge's own .get(field, default) does.
+    private bool IsAbsent(string field) => message.KindOf(field) is FieldKind.Missing or FieldKind.Null;
+
+    private long Bounded(string field, long value, long min, long max) => value >= min && value <= max
+        ? value
+        : throw new OperationRefusedException($"{Op}: the field '{field}' is {value}; it must be between {min} and {max}.");
+
+    private OperationRefusedException Refuse(string field, string expected)
+    {
+        FieldKind kind = message.KindOf(field);
+        string found = kind switch
+        {
+            FieldKind.Missing => "missing",
+            FieldKind.Null => "null",
+            FieldKind.String => "a string",
+            FieldKind.Number => "a number",
+            FieldKind.Boolean => "a boolean",
+            FieldKind.Object => "an object",
+            FieldKind.Array => "an array",
+            _ => kind.ToString(),
+        };
+        return new OperationRefusedException($"{Op}: the field '{field}' is {found}; it must be {expected}.");
+    }
+}

@@ -1,0 +1,171 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Collections.Concurrent;
+using System.Linq;
+using System.Net;
+using System.Net.WebSockets;
+using System.Threading;
+using System.Threading.Tasks;
+using Microsoft.AspNetCore.Builder;
+using Microsoft.AspNetCore.Hosting;
+using Microsoft.AspNetCore.Hosting.Server;
+using Microsoft.AspNetCore.Hosting.Server.Features;
+using Microsoft.AspNetCore.Http;
+using Microsoft.AspNetCore.Http.Features;
+using Microsoft.Extensions.DependencyInjection;
+using Microsoft.Extensions.Hosting;
+using Microsoft.Extensions.Logging;
+using Microsoft.Extensions.Logging.Abstractions;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// A rosbridge v2 protocol server on Kestrel that relays topics, services and ROS 2 actions
+/// between its own WebSocket clients, so RosSharp programs can talk to each other without ROS.
+/// </summary>
+/// <example>
+/// <code>
+/// await using var bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 }, ct);
+/// var socket = new RosSocket(new WebSocketNetProtocol(bridge.Uri));
+/// </code>
+/// </example>
+public sealed class RosBridgeServer : IAsyncDisposable
+{
+    private static readonly TimeSpan StopTimeout = TimeSpan.FromSeconds(5);
+
+    private readonly WebApplication app;
+    private readonly OperationDispatcher dispatcher;
+    private readonly ISerializer serializer;
+    private readonly RosBridgeServerOptions options;
+    private readonly ILogger logger;
+    private readonly CancellationTokenSource stopping = new();
+    private readonly ConcurrentDictionary<long, Task> running = new();
+    private long nextClient;
+    private int disposed;
+
+    private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger)
+    {
+        this.app = app;
+        this.options = options;
+        this.logger = logger;
+        serializer = MicrosoftSerializer.Instance;
+        dispatcher = new OperationDispatcher(serializer, new TopicRouter(serializer), new ServiceRouter(), new ActionRouter(), logger);
+    }
+
+    /// <summary>The address clients connect to, with the port the operating system chose when <see cref="RosBridgeServerOptions.Port"/> was 0.</summary>
+    public Uri Uri { get; private set; } = null!;
+
+    /// <summary>How many clients are connected now.</summary>
+    public int ConnectionCount => running.Count;
+
+    /// <summary>Starts a bridge and returns once it accepts connections.</summary>
+    /// <exception cref="ArgumentException">The options are invalid (host, port or sizes).</exception>
+    /// <exception cref="System.IO.IOException">The address is in use or cannot be bound.</exception>
+    public static async Task<RosBridgeServer> StartAsync(RosBridgeServerOptions options, CancellationToken cancellationToken = default)
+    {
+        ArgumentNullException.ThrowIfNull(options);
+        IPAddress address = ParseHost(options.Host);
+        if (options.Port is < 0 or > 65535)
+        {
+            throw new ArgumentException($"The port is {options.Port}; it must be 0 to 65535.", nameof(options));
+        }
+
+        if (options.MaxMessageSize < 1)
+        {
+            throw new ArgumentException("MaxMessageSize must be at least 1 byte.", nameof(options));
+        }
+
+        ILogger logger = options.Logger ?? options.LoggerFactory?.CreateLogger("RosSharp.Bridge") ?? NullLogger.Instance;
+        WebApplicationBuilder builder = WebApplication.CreateEmptyBuilder(new WebApplicationOptions());
+        builder.WebHost.UseKestrelCore().ConfigureKestrel(kestrel =>
+        {
+            kestrel.AddServerHeader = false;
+            kestrel.Listen(address, options.Port);
+        });
+        builder.Services.AddSingleton<IHostLifetime, EmbeddedHostLifetime>();
+        builder.Services.AddSingleton(options.LoggerFactory ?? NullLoggerFactory.Instance);
+        WebApplication app = builder.Build();
+        var server = new RosBridgeServer(app, options, logger);
+        app.UseWebSockets(new WebSocketOptions { KeepAliveInterval = TimeSpan.FromSeconds(30) });
+        app.Run(server.AcceptAsync);
+        try
+        {
+            await app.StartAsync(cancellationToken).ConfigureAwait(false);
+        }
+        catch
+        {
+            await app.DisposeAsync().ConfigureAwait(false);
+            throw;
+        }
+
+        string bound = app.Services.GetRequiredService<IServer>().Features.GetRequiredFeature<IServerAddressesFeature>().Addresses.First();
+        int port = new Uri(bound).Port;
+        server.Uri = new UriBuilder("ws", address.ToString(), port).Uri;
+        logger.LogInformation("rosbridge listening on {Uri}.", server.Uri);
+        return server;
+    }
+
+    /// <summary>Closes every connection (flushing what is queued for it) and stops listening. Safe to call more than once.</summary>
+    public async ValueTask DisposeAsync()
+    {
+        if (Interlocked.Exchange(ref disposed, 1) != 0)
+        {
+            return;
+        }
+
+        await stopping.CancelAsync().ConfigureAwait(false);
+        await Task.WhenAll(running.Values).ConfigureAwait(false);
+        using (var timeout = new CancellationTokenSource(StopTimeout))
+        {
+            await app.StopAsync(timeout.Token).ConfigureAwait(false);
+        }
+
+        await app.DisposeAsync().ConfigureAwait(false);
+        stopping.Dispose();
+        logger.LogInformation("rosbridge on {Uri} stopped.", Uri);
+    }
+
+    private static IPAddress ParseHost(string host)
+    {
+        if (string.Equals(host, "localhost", StringComparison.OrdinalIgnoreCase))
+        {
+            return IPAddress.Loopback;
+        }
+
+        return IPAddress.TryParse(host, out IPAddress? address)
+            ? address
+            : throw new ArgumentException($"The host '{host}' is neither an IP address nor 'localhost'.", nameof(host));
+    }
+
+    private async Task AcceptAsync(HttpContext context)
+    {
+        if (!context.WebSockets.IsWebSocketRequest)
+        {
+            context.Response.StatusCode = StatusCodes.Status400BadRequest;
+            await context.Response.WriteAsync("This is a rosbridge v2 WebSocket endpoint; connect with a WebSocket client.\n", context.RequestAborted).ConfigureAwait(false);
+            return;
+        }
+
+        if (stopping.IsCancellationRequested)
+        {
+            context.Response.StatusCode = StatusCodes.Status503ServiceUnavailable;
+            return;
+        }
+
+        WebSocket socket = await context.WebSockets.AcceptWebSocketAsync().ConfigureAwait(false);
+        long number = Interlocked.Increment(ref nextClient);
+        string remote = $"{context.Connection.RemoteIpAddress}:{context.Connection.RemotePort}";
+        var client = new BridgeConnection(number, remote, socket, dispatcher, serializer, options, logger);
+        logger.LogInformation("Client {Number} ({Remote}) connected.", number, remote);
+        Task run = client.RunAsync(stopping.Token);
+        running[number] = run;
+        try
+        {
+            await run.ConfigureAwait(false);
+        }
+        finally
+        {
+            running.TryRemove(number, out _);
+        }
+    }
+}

@@ -1,0 +1,223 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// Topics among the bridge's clients: who advertises, who subscribes, each topic's type and its
+/// latched messages. A publish is serialized once and queued, in the publisher's order, to every
+/// client subscribed to the topic — the publisher itself included.
+/// </summary>
+/// <remarks>
+/// One lock guards every topic. Work under it is only bookkeeping and enqueueing to clients'
+/// send queues, never socket I/O, so holding it while delivering is cheap and keeps each
+/// publisher's messages in order at every subscriber.
+/// </remarks>
+internal sealed class TopicRouter
+{
+    private readonly object gate = new();
+    private readonly Dictionary<string, Topic> topics = new(StringComparer.Ordinal);
+    private readonly ISerializer serializer;
+
+    public TopicRouter(ISerializer serializer)
+    {
+        this.serializer = serializer;
+    }
+
+    public void Advertise(BridgeConnection client, string topic, string type, string? id, bool latch)
+    {
+        lock (gate)
+        {
+            Topic state = Open(topic);
+            try
+            {
+                RequireType(state, topic, type, "advertise");
+                if (!state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements))
+                {
+                    advertisements = new Dictionary<string, bool>(StringComparer.Ordinal);
+                    state.Publishers[client] = advertisements;
+                }
+
+                advertisements[id ?? ""] = latch;
+            }
+            finally
+            {
+                CloseIfUnused(topic, state);
+            }
+        }
+    }
+
+    public void Unadvertise(BridgeConnection client, string topic, string? id)
+    {
+        lock (gate)
+        {
+            if (!topics.TryGetValue(topic, out Topic? state) || !state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements))
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise: this client does not advertise {topic}.");
+            }
+
+            // An id this client never advertised under (some clients send a fresh one) withdraws all of its advertisements of the topic.
+            if (id is null || !advertisements.Remove(id))
+            {
+                advertisements.Clear();
+            }
+
+            if (advertisements.Count == 0)
+            {
+                state.Publishers.Remove(client);
+            }
+
+            if (!advertisements.ContainsValue(true))
+            {
+                state.Latched.Remove(client);
+            }
+
+            CloseIfUnused(topic, state);
+        }
+    }
+
+    public void Publish(BridgeConnection client, string topic, RawJson msg)
+    {
+        byte[] publish = serializer.Serialize(new Publication { topic = topic, msg = msg });
+        lock (gate)
+        {
+            if (!topics.TryGetValue(topic, out Topic? state))
+            {
+                return; // Nobody advertises or subscribes: nothing to deliver or latch.
+            }
+
+            if (state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements) && advertisements.ContainsValue(true))
+            {
+                state.Latched[client] = publish;
+            }
+
+            foreach (TopicSubscriber subscriber in state.Subscribers.Values)
+            {
+                subscriber.Deliver(publish);
+            }
+        }
+    }
+
+    public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength)
+    {
+        lock (gate)
+        {
+            Topic state = Open(topic);
+            try
+            {
+                if (type is not null)
+                {
+                    RequireType(state, topic, type, "subscribe");
+                }
+
+                bool first = !state.Subscribers.TryGetValue(client, out TopicSubscriber? subscriber);
+                if (subscriber is null)
+                {
+                    subscriber = new TopicSubscriber(client);
+                    state.Subscribers[client] = subscriber;
+                }
+
+                subscriber.Add(id, throttleRate, queueLength);
+                if (first)
+                {
+                    // A new subscriber hears each latching publisher's last message, as in ROS.
+                    foreach (byte[] latched in state.Latched.Values)
+                    {
+                        subscriber.Deliver(latched);
+                    }
+                }
+            }
+            finally
+            {
+                CloseIfUnused(topic, state);
+            }
+        }
+    }
+
+    public void Unsubscribe(BridgeConnection client, string topic, string? id)
+    {
+        lock (gate)
+        {
+            if (!topics.TryGetValue(topic, out Topic? state) || !state.Subscribers.TryGetValue(client, out TopicSubscriber? subscriber))
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"unsubscribe: this client has no subscription to {topic}.");
+            }
+
+            if (!subscriber.Remove(id))
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"unsubscribe: this client has no subscription '{id}' to {topic}.");
+            }
+
+            if (subscriber.IsEmpty)
+            {
+                subscriber.Dispose();
+                state.Subscribers.Remove(client);
+                CloseIfUnused(topic, state);
+            }
+        }
+    }
+
+    public void Disconnected(BridgeConnection client)
+    {
+        lock (gate)
+        {
+            foreach ((string name, Topic state) in topics.ToArray())
+            {
+                state.Publishers.Remove(client);
+                state.Latched.Remove(client);
+                if (state.Subscribers.Remove(client, out TopicSubscriber? subscriber))
+                {
+                    subscriber.Dispose();
+                }
+
+                CloseIfUnused(name, state);
+            }
+        }
+    }
+
+    private static void RequireType(Topic state, string topic, string type, string op)
+    {
+        if (state.Type is { } established && !RosTypeName.AreSame(established, type))
+        {
+            throw new OperationRefusedException($"{op}: topic {topic} is already established with type {established}; refused {type}.");
+        }
+
+        state.Type ??= type;
+    }
+
+    private Topic Open(string topic)
+    {
+        if (!topics.TryGetValue(topic, out Topic? state))
+        {
+            state = new Topic();
+            topics[topic] = state;
+        }
+
+        return state;
+    }
+
+    // A topic nobody advertises or subscribes to is forgotten, type and latch included, as ROS forgets it.
+    private void CloseIfUnused(string topic, Topic state)
+    {
+        if (state.Publishers.Count == 0 && state.Subscribers.Count == 0)
+        {
+            topics.Remove(topic);
+        }
+    }
+
+    private sealed class Topic
+    {
+        public string? Type { get; set; }
+
+        /// <summary>Each advertising client's advertisements of the topic: id → latch.</summary>
+        public Dictionary<BridgeConnection, Dictionary<string, bool>> Publishers { get; } = new();
+
+        /// <summary>The last message of each client that advertised the topic with <c>latch</c>.</summary>
+        public Dictionary<BridgeConnection, byte[]> Latched { get; } = new();
+
+        public Dictionary<BridgeConnection, TopicSubscriber> Subscribers { get; } = new();
+    }
+}

@@ -1,0 +1,83 @@
+namespace RosSharp.Bridge;
+
+using System;
+using System.Collections.Generic;
+using System.Linq;
+
+/// <summary>
+/// Everything one client subscribed to on one topic. However many <c>subscribe</c>s a client
+/// makes to a topic, it gets each message once, as rosbridge does; like rosbridge, the client's
+/// subscriptions share the smallest <c>throttle_rate</c> and the largest <c>queue_length</c>.
+/// </summary>
+/// <remarks>Used only under <see cref="TopicRouter"/>'s lock.</remarks>
+internal sealed class TopicSubscriber : IDisposable
+{
+    // A subscribe without an id is kept under the empty key, as rosbridge keeps it under None.
+    private readonly Dictionary<string, (int ThrottleRate, int QueueLength)> subscriptions = new(StringComparer.Ordinal);
+    private MessageThrottle? throttle;
+
+    public TopicSubscriber(BridgeConnection client)
+    {
+        Client = client;
+    }
+
+    public BridgeConnection Client { get; }
+
+    public bool IsEmpty => subscriptions.Count == 0;
+
+    public void Add(string? id, int throttleRate, int queueLength)
+    {
+        subscriptions[id ?? ""] = (throttleRate, queueLength);
+        Reconfigure();
+    }
+
+    /// <summary>Removes one subscription, or all of them when <paramref name="id"/> is <c>null</c>; <c>false</c> if there was none such.</summary>
+    public bool Remove(string? id)
+    {
+        bool removed;
+        if (id is null)
+        {
+            removed = subscriptions.Count > 0;
+            subscriptions.Clear();
+        }
+        else
+        {
+            removed = subscriptions.Remove(id);
+        }
+
+        Reconfigure();
+        return removed;
+    }
+
+    public void Deliver(byte[] publish)
+    {
+        if (throttle is null)
+        {
+            Client.Send(publish);
+        }
+        else
+        {
+            throttle.Offer(publish);
+        }
+    }
+
+    public void Dispose()
+    {
+        throttle?.Dispose();
+        throttle = null;
+    }
+
+    private void Reconfigure()
+    {
+        int rate = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.ThrottleRate);
+        int queue = subscriptions.Count == 0 ? 0 : subscriptions.Values.Max(s => s.QueueLength);
+        if (throttle is not null && throttle.ThrottleRate == rate && throttle.QueueLength == queue)
+        {
+            return;
+        }
+
+        throttle?.Dispose();
+        // Without a throttle rate, messages go straight to the client's send queue.
+        throttle = rate > 0 ? new MessageThrottle(Client, rate, queue) : null;
+    }
+}
