@@ -1,0 +1,123 @@
+namespace RosSharp.Tests.Bridge;
+
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Net.WebSockets;
+using System.Text;
+using System.Text.Json;
+using System.Threading;
+using System.Threading.Tasks;
+
+/// <summary>A bare WebSocket client that speaks the rosbridge wire by hand, to send what RosSocket never would and to see exactly what the bridge sends.</summary>
+internal sealed class RawClient : IAsyncDisposable
+{
+    private readonly ClientWebSocket socket = new();
+    private int probes;
+
+    private RawClient()
+    {
+    }
+
+    public static async Task<RawClient> ConnectAsync(Uri uri)
+    {
+        var client = new RawClient();
+        using var cts = new CancellationTokenSource(Wait.Default);
+        await client.socket.ConnectAsync(uri, cts.Token);
+        return client;
+    }
+
+    public Task SendAsync(object envelope) => SendTextAsync(JsonSerializer.Serialize(envelope));
+
+    public Task SendTextAsync(string text) => SendBytesAsync(Encoding.UTF8.GetBytes(text), WebSocketMessageType.Text);
+
+    public async Task SendBytesAsync(byte[] bytes, WebSocketMessageType type)
+    {
+        using var cts = new CancellationTokenSource(Wait.Default);
+        await socket.SendAsync(bytes, type, endOfMessage: true, cts.Token);
+    }
+
+    /// <summary>The next message from the bridge, parsed.</summary>
+    public async Task<JsonElement> ReceiveAsync(TimeSpan? timeout = null)
+    {
+        using var cts = new CancellationTokenSource(timeout ?? Wait.Default);
+        using var message = new MemoryStream();
+        var buffer = new byte[16 * 1024];
+        try
+        {
+            while (true)
+            {
+                WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cts.Token);
+                if (result.MessageType == WebSocketMessageType.Close)
+                {
+                    throw new InvalidOperationException("The bridge closed the connection.");
+                }
+
+                message.Write(buffer, 0, result.Count);
+                if (result.EndOfMessage)
+                {
+                    using JsonDocument document = JsonDocument.Parse(message.ToArray());
+                    return document.RootElement.Clone();
+                }
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            throw new TimeoutException("The bridge sent nothing in time.");
+        }
+    }
+
+    /// <summary>The next message, which must be of <paramref name="op"/>.</summary>
+    public async Task<JsonElement> ExpectAsync(string op, TimeSpan? timeout = null)
+    {
+        JsonElement message = await ReceiveAsync(timeout);
+        string? actual = message.TryGetProperty("op", out JsonElement value) ? value.GetString() : null;
+        if (actual != op)
+        {
+            throw new Xunit.Sdk.XunitException($"Expected '{op}' from the bridge, got {message.GetRawText()}");
+        }
+
+        return message;
+    }
+
+    /// <summary>
+    /// Sends a call to a service nobody offers and returns every message that came before its
+    /// answer: the bridge handles one connection in order, so this proves the connection still
+    /// works and shows all it sent in reply to what came before.
+    /// </summary>
+    public async Task<List<JsonElement>> CaughtUpAsync()
+    {
+        string id = $"probe:{Interlocked.Increment(ref probes)}";
+        await SendAsync(new { op = "call_service", id, service = Names.Unique("/nobody_offers") });
+        var before = new List<JsonElement>();
+        while (true)
+        {
+            JsonElement message = await ReceiveAsync();
+            if (message.Str("op") == "service_response" && message.Str("id") == id)
+            {
+                Xunit.Assert.False(message.GetProperty("result").GetBoolean());
+                return before;
+            }
+
+            before.Add(message);
+        }
+    }
+
+    public async ValueTask DisposeAsync()
+    {
+        try
+        {
+            using var cts = new CancellationTokenSource(TimeSpan.FromSeconds(2));
+            if (socket.State == WebSocketState.Open)
+            {
+                await socket.CloseAsync(WebSocketCloseStatus.NormalClosure, "done", cts.Token);
+            }
+        }
+        catch (Exception e) when (e is WebSocketException or OperationCanceledException)
+        {
+            // The test is over; the bridge side copes with an abrupt end.
+        }
+
+        socket.Dispose();
+    }
+}
