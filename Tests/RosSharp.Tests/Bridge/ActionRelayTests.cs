@@ -1,0 +1,234 @@
+namespace RosSharp.Tests.Bridge;
+
+using System;
+using System.Diagnostics;
+using System.Text.Json;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions;
+using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Xunit;
+
+public class ActionRelayTests : IClassFixture<BridgeFixture>
+{
+    private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";
+    private readonly BridgeFixture bridge;
+
+    public ActionRelayTests(BridgeFixture bridge)
+    {
+        this.bridge = bridge;
+    }
+
+    [Theory]
+    [InlineData(SerializerEnum.Microsoft)]
+    [InlineData(SerializerEnum.Newtonsoft_JSON)]
+    public async Task A_goal_reaches_the_advertiser_under_the_bridges_id_and_feedback_and_result_return_under_the_senders_id(SerializerEnum serializer)
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri, serializer);
+        var feedback = new Inbox<int[]>();
+        var results = new Inbox<ActionResultReceived<FibonacciResult>>();
+
+        string goalId = sender.SendActionGoal<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            action, FibonacciType, new FibonacciGoal { order = 3 }, f => feedback.Add(f.partial_sequence), results.Add, feedback: true);
+        JsonElement goal = await advertiser.ExpectAsync("send_action_goal");
+        string bridgeId = goal.Str("id")!;
+        await advertiser.SendAsync(new { op = "action_feedback", id = bridgeId, action, values = new { partial_sequence = new[] { 0, 1 } } });
+        await advertiser.SendAsync(new { op = "action_result", id = bridgeId, action, values = new { sequence = new[] { 0, 1, 1, 2 } }, status = 4, result = true });
+
+        Assert.Matches($"^action_goal:{action}:[0-9]+$", bridgeId);
+        Assert.NotEqual(goalId, bridgeId);
+        Assert.Equal(action, goal.Str("action"));
+        Assert.Equal(FibonacciType, goal.Str("action_type"));
+        Assert.True(goal.GetProperty("feedback").GetBoolean());
+        Assert.Equal(3, goal.GetProperty("args").GetProperty("order").GetInt32());
+        Assert.Equal(new[] { 0, 1 }, await feedback.NextAsync());
+        ActionResultReceived<FibonacciResult> result = await results.NextAsync();
+        Assert.Equal(goalId, result.GoalId);
+        Assert.Equal(4, result.Status);
+        Assert.True(result.Result);
+        Assert.Equal(new[] { 0, 1, 1, 2 }, result.Values!.sequence);
+    }
+
+    [Fact]
+    public async Task A_cancel_reaches_the_advertiser_while_the_goal_runs_and_the_goal_ends_canceled()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RosSocket advertiser = await BridgeClient.ConnectAsync(bridge.Uri);
+        var canceled = new Inbox<string>();
+        advertiser.AdvertiseAction<FibonacciGoal>(
+            action,
+            FibonacciType,
+            goal => advertiser.SendActionFeedback(action, goal.GoalId, new FibonacciFeedback { partial_sequence = new[] { 0 } }),
+            goalId =>
+            {
+                canceled.Add(goalId);
+                advertiser.SendActionResult(action, goalId, new FibonacciResult(), 5, true);
+            });
+        await advertiser.CaughtUpAsync();
+        await using RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri);
+        var running = new Inbox<int[]>();
+        var results = new Inbox<ActionResultReceived<FibonacciResult>>();
+        string goalId = sender.SendActionGoal<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            action, FibonacciType, new FibonacciGoal { order = 10 }, f => running.Add(f.partial_sequence), results.Add);
+        await running.NextAsync();
+
+        sender.CancelActionGoal(action, goalId);
+
+        Assert.StartsWith($"action_goal:{action}:", await canceled.NextAsync());
+        ActionResultReceived<FibonacciResult> result = await results.NextAsync();
+        Assert.Equal(goalId, result.GoalId);
+        Assert.Equal(5, result.Status);
+        Assert.True(result.Result);
+    }
+
+    [Fact]
+    public async Task A_goal_to_an_action_nobody_advertises_ends_at_once_with_result_false_and_status_0()
+    {
+        string action = Names.Unique("/nobody");
+        await using RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri);
+        var results = new Inbox<ActionResultReceived<FibonacciResult>>();
+        var clock = Stopwatch.StartNew();
+
+        string goalId = sender.SendActionGoal<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            action, FibonacciType, new FibonacciGoal { order = 1 }, null, results.Add);
+        ActionResultReceived<FibonacciResult> result = await results.NextAsync(TimeSpan.FromSeconds(1));
+
+        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(1));
+        Assert.Equal(goalId, result.GoalId);
+        Assert.Equal(0, result.Status);
+        Assert.False(result.Result);
+        Assert.Contains(action, result.Error);
+    }
+
+    [Fact]
+    public async Task A_goal_whose_advertiser_disconnects_ends_within_a_second_as_aborted_with_result_false()
+    {
+        string action = Names.Unique("/fibonacci");
+        RosSocket advertiser = await BridgeClient.ConnectAsync(bridge.Uri);
+        var started = new Inbox<string>();
+        advertiser.AdvertiseAction<FibonacciGoal>(action, FibonacciType, goal => started.Add(goal.GoalId), _ => { });
+        await advertiser.CaughtUpAsync();
+        await using RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri);
+        var results = new Inbox<ActionResultReceived<FibonacciResult>>();
+        string goalId = sender.SendActionGoal<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            action, FibonacciType, new FibonacciGoal { order = 5 }, null, results.Add);
+        await started.NextAsync();
+
+        await advertiser.DisposeAsync();
+        ActionResultReceived<FibonacciResult> result = await results.NextAsync(TimeSpan.FromSeconds(1));
+
+        Assert.Equal(goalId, result.GoalId);
+        Assert.Equal(6, result.Status);
+        Assert.False(result.Result);
+        Assert.Contains("disconnected", result.Error);
+    }
+
+    [Fact]
+    public async Task A_goal_whose_advertiser_unadvertises_ends_as_aborted_with_the_reason()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+        await sender.SendAsync(new { op = "send_action_goal", id = "g", action, action_type = FibonacciType, args = new { order = 2 } });
+        await advertiser.ExpectAsync("send_action_goal");
+
+        await advertiser.SendAsync(new { op = "unadvertise_action", action });
+        JsonElement result = await sender.ExpectAsync("action_result");
+
+        Assert.Equal("g", result.Str("id"));
+        Assert.Equal(6, result.GetProperty("status").GetInt32());
+        Assert.False(result.GetProperty("result").GetBoolean());
+        Assert.Contains("withdrawn", result.Str("values"));
+    }
+
+    [Fact]
+    public async Task The_goals_of_a_sender_that_disconnects_are_cancelled_at_the_advertiser()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri);
+        sender.SendActionGoal<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            action, FibonacciType, new FibonacciGoal { order = 5 }, null, _ => { });
+        string bridgeId = (await advertiser.ExpectAsync("send_action_goal")).Str("id")!;
+
+        await sender.DisposeAsync();
+        JsonElement cancel = await advertiser.ExpectAsync("cancel_action_goal");
+
+        Assert.Equal(bridgeId, cancel.Str("id"));
+        Assert.Equal(action, cancel.Str("action"));
+        // The advertiser's late answer for the orphaned goal is absorbed without complaint.
+        await advertiser.SendAsync(new { op = "action_result", id = bridgeId, action, values = new { sequence = Array.Empty<int>() }, status = 5, result = true });
+        Assert.Empty(await advertiser.CaughtUpAsync());
+    }
+
+    [Fact]
+    public async Task Two_clients_using_the_same_goal_id_each_get_their_own_result_and_cancel_only_their_own_goal()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient first = await RawClient.ConnectAsync(bridge.Uri);
+        await using RawClient second = await RawClient.ConnectAsync(bridge.Uri);
+        await first.SendAsync(new { op = "send_action_goal", id = "same", action, action_type = FibonacciType, args = new { order = 1 } });
+        JsonElement firstGoal = await advertiser.ExpectAsync("send_action_goal");
+        await second.SendAsync(new { op = "send_action_goal", id = "same", action, action_type = FibonacciType, args = new { order = 2 } });
+        JsonElement secondGoal = await advertiser.ExpectAsync("send_action_goal");
+        Assert.NotEqual(firstGoal.Str("id"), secondGoal.Str("id"));
+
+        await second.SendAsync(new { op = "cancel_action_goal", id = "same", action });
+        JsonElement cancel = await advertiser.ExpectAsync("cancel_action_goal");
+        Assert.Equal(secondGoal.Str("id"), cancel.Str("id"));
+        await advertiser.SendAsync(new { op = "action_result", id = secondGoal.Str("id"), action, values = new { sequence = new[] { 2 } }, status = 5, result = true });
+        await advertiser.SendAsync(new { op = "action_result", id = firstGoal.Str("id"), action, values = new { sequence = new[] { 1 } }, status = 4, result = true });
+
+        JsonElement firstResult = await first.ExpectAsync("action_result");
+        JsonElement secondResult = await second.ExpectAsync("action_result");
+        Assert.Equal("same", firstResult.Str("id"));
+        Assert.Equal(4, firstResult.GetProperty("status").GetInt32());
+        Assert.Equal(1, firstResult.GetProperty("values").GetProperty("sequence")[0].GetInt32());
+        Assert.Equal("same", secondResult.Str("id"));
+        Assert.Equal(5, secondResult.GetProperty("status").GetInt32());
+        Assert.Equal(2, secondResult.GetProperty("values").GetProperty("sequence")[0].GetInt32());
+    }
+
+    [Fact]
+    public async Task Feedback_reaches_only_a_sender_that_asked_for_it()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+        await sender.SendAsync(new { op = "send_action_goal", id = "quiet", action, action_type = FibonacciType, args = new { order = 2 } });
+        string bridgeId = (await advertiser.ExpectAsync("send_action_goal")).Str("id")!;
+
+        await advertiser.SendAsync(new { op = "action_feedback", id = bridgeId, action, values = new { partial_sequence = new[] { 0 } } });
+        await advertiser.SendAsync(new { op = "action_result", id = bridgeId, action, values = new { sequence = new[] { 0, 1 } }, status = 4, result = true });
+
+        Assert.Equal("quiet", (await sender.ExpectAsync("action_result")).Str("id"));
+    }
+
+    [Fact]
+    public async Task A_goal_of_another_action_type_than_the_advertised_one_is_refused_at_once()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+
+        await sender.SendAsync(new { op = "send_action_goal", id = "wrong", action, action_type = "example_interfaces/action/Fibonacci" });
+        JsonElement result = await sender.ExpectAsync("action_result");
+
+        Assert.Equal("wrong", result.Str("id"));
+        Assert.Equal(0, result.GetProperty("status").GetInt32());
+        Assert.False(result.GetProperty("result").GetBoolean());
+        Assert.Contains(FibonacciType, result.Str("values"));
+        Assert.Empty(await advertiser.CaughtUpAsync());
+    }
+
+    private async Task<RawClient> AdvertiseRawAsync(string action)
+    {
+        RawClient advertiser = await RawClient.ConnectAsync(bridge.Uri);
+        await advertiser.SendAsync(new { op = "advertise_action", action, type = FibonacciType });
+        Assert.Empty(await advertiser.CaughtUpAsync());
+        return advertiser;
+    }
+}
