@@ -1,0 +1,145 @@
+namespace RosSharp.Tests.Bridge;
+
+using System;
+using System.Diagnostics;
+using System.IO;
+using System.Runtime.InteropServices;
+using System.Text.RegularExpressions;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.Bridge;
+using RosSharp.RosBridgeClient;
+using Xunit;
+
+/// <summary>The console program, run as users run it: <c>dotnet RosSharp.Bridge.dll …</c>.</summary>
+public class BridgeProgramTests
+{
+    [Fact]
+    public async Task Help_prints_the_options_and_exits_0()
+    {
+        (int exit, string output, _) = await RunToEndAsync("--help");
+
+        Assert.Equal(0, exit);
+        Assert.Contains("--host", output);
+        Assert.Contains("--port", output);
+    }
+
+    [Theory]
+    [InlineData("--bogus")]
+    [InlineData("--port")]
+    [InlineData("--port", "http")]
+    [InlineData("--port", "70000")]
+    public async Task A_bad_option_prints_one_line_and_exits_2(params string[] args)
+    {
+        (int exit, string output, string error) = await RunToEndAsync(args);
+
+        Assert.Equal(2, exit);
+        Assert.Equal("", output);
+        Assert.Single(error.Split('\n', StringSplitOptions.RemoveEmptyEntries));
+    }
+
+    [Fact]
+    public async Task With_port_0_it_prints_the_actual_address_serves_clients_and_stops_cleanly_on_a_signal()
+    {
+        using Process bridge = Start("--port", "0");
+        try
+        {
+            Uri uri = await ReadAddressAsync(bridge);
+            Assert.Equal("127.0.0.1", uri.Host);
+            Assert.NotEqual(0, uri.Port);
+            await using (RosSocket client = await BridgeClient.ConnectAsync(uri))
+            {
+                await client.CaughtUpAsync();
+            }
+
+            if (!OperatingSystem.IsWindows())
+            {
+                // SIGTERM takes the same path as Ctrl+C; SIGINT may be ignored in a background job.
+                Assert.Equal(0, Signals.Terminate(bridge.Id));
+                await Wait.ForAsync(bridge.WaitForExitAsync(), "the bridge to stop");
+                Assert.Equal(0, bridge.ExitCode);
+            }
+        }
+        finally
+        {
+            if (!bridge.HasExited)
+            {
+                bridge.Kill(entireProcessTree: true);
+            }
+        }
+    }
+
+    [Fact]
+    public void The_command_line_reads_host_and_port_in_both_spellings()
+    {
+        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--host", "0.0.0.0", "--port=9191" }, out string? error);
+
+        Assert.Null(error);
+        Assert.Equal("0.0.0.0", parsed!.Options.Host);
+        Assert.Equal(9191, parsed.Options.Port);
+        Assert.False(parsed.ShowHelp);
+    }
+
+    private static Process Start(params string[] args)
+    {
+        string dll = Path.Combine(AppContext.BaseDirectory, "RosSharp.Bridge.dll");
+        var start = new ProcessStartInfo(Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet")
+        {
+            RedirectStandardOutput = true,
+            RedirectStandardError = true,
+            UseShellExecute = false,
+        };
+        start.ArgumentList.Add(dll);
+        foreach (string arg in args)
+        {
+            start.ArgumentList.Add(arg);
+        }
+
+        return Process.Start(start) ?? throw new InvalidOperationException("The bridge did not start.");
+    }
+
+    private static async Task<(int Exit, string Output, string Error)> RunToEndAsync(params string[] args)
+    {
+        using Process process = Start(args);
+        using var cts = new CancellationTokenSource(Wait.Default);
+        try
+        {
+            Task<string> output = process.StandardOutput.ReadToEndAsync(cts.Token);
+            Task<string> error = process.StandardError.ReadToEndAsync(cts.Token);
+            await process.WaitForExitAsync(cts.Token);
+            return (process.ExitCode, await output, await error);
+        }
+        finally
+        {
+            if (!process.HasExited)
+            {
+                process.Kill(entireProcessTree: true);
+            }
+        }
+    }
+
+    private static async Task<Uri> ReadAddressAsync(Process bridge)
+    {
+        using var cts = new CancellationTokenSource(Wait.Default);
+        while (await bridge.StandardOutput.ReadLineAsync(cts.Token) is { } line)
+        {
+            Match match = Regex.Match(line, @"^Listening on (ws://\S+)$");
+            if (match.Success)
+            {
+                return new Uri(match.Groups[1].Value);
+            }
+        }
+
+        throw new InvalidOperationException("The bridge ended without printing its address.");
+    }
+
+    private static class Signals
+    {
+        private const int SigTerm = 15;
+
+        public static int Terminate(int pid) => kill(pid, SigTerm);
+
+        [DllImport("libc", SetLastError = true)]
+        private static extern int kill(int pid, int sig);
+    }
+}
