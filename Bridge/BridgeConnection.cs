@@ -94,6 +94,10 @@ internal sealed class BridgeConnection
             try
             {
                 reason = await ReadLoopAsync().ConfigureAwait(false);
+                if (stopping.IsCancellationRequested)
+                {
+                    reason = "the bridge is stopping";
+                }
             }
             catch (OperationCanceledException)
             {

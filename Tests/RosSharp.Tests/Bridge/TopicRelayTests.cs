@@ -202,4 +202,29 @@ public class TopicRelayTests : IClassFixture<BridgeFixture>
 
         Assert.Equal("hello", (await listener.ExpectAsync("publish")).GetProperty("msg").Str("data"));
     }
+
+    [Fact]
+    public async Task A_subscriber_that_stops_reading_does_not_hold_up_the_others()
+    {
+        string topic = Names.Unique("/flood");
+        const int Count = 400;
+        string payload = new('x', 64 * 1024);
+        await using RawClient stalled = await RawClient.ConnectAsync(bridge.Uri);
+        await stalled.SendAsync(new { op = "subscribe", topic });
+        Assert.Empty(await stalled.CaughtUpAsync());
+        await using RosSocket reader = await BridgeClient.ConnectAsync(bridge.Uri);
+        var received = new Inbox<int>();
+        reader.Subscribe<Std.String>(topic, m => received.Add(m.data.Length));
+        await reader.CaughtUpAsync();
+        await using RosSocket talker = await BridgeClient.ConnectAsync(bridge.Uri);
+        string id = talker.Advertise<Std.String>(topic);
+
+        // About 26 MB: far more than the stalled client's socket buffers hold, so its writer blocks.
+        for (int n = 0; n < Count; n++)
+        {
+            await talker.PublishAsync(id, new Std.String { data = payload });
+        }
+
+        Assert.Equal(Count, (await received.TakeAsync(Count)).Count);
+    }
 }
