@@ -27,7 +27,7 @@ internal sealed class ActionRouter
     private const int StatusAborted = 6;
 
     private readonly object gate = new();
-    private readonly Dictionary<string, Advertiser> advertisers = new(StringComparer.Ordinal);
+    private readonly OfferRegistry advertisers = new("action");
     private readonly Dictionary<string, Goal> goals = new(StringComparer.Ordinal);
     private readonly Dictionary<(BridgeConnection Sender, string Id), Goal> goalsBySender = new();
     private long nextGoal;
@@ -36,12 +36,7 @@ internal sealed class ActionRouter
     {
         lock (gate)
         {
-            if (advertisers.TryGetValue(action, out Advertiser? existing) && existing.Client != client)
-            {
-                throw new OperationRefusedException($"advertise_action: action {action} is already offered by another client, with type {existing.Type}.");
-            }
-
-            advertisers[action] = new Advertiser(client, type);
+            advertisers.Add("advertise_action", client, action, type);
         }
     }
 
@@ -49,12 +44,7 @@ internal sealed class ActionRouter
     {
         lock (gate)
         {
-            if (!advertisers.TryGetValue(action, out Advertiser? advertiser) || advertiser.Client != client)
-            {
-                throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise_action: this client does not offer action {action}.");
-            }
-
-            advertisers.Remove(action);
+            advertisers.Remove("unadvertise_action", client, action);
             AbortGoals(goal => goal.Advertiser == client && goal.Action == action, name => $"action {name} was withdrawn while the goal ran");
         }
     }
@@ -63,7 +53,7 @@ internal sealed class ActionRouter
     {
         lock (gate)
         {
-            if (!advertisers.TryGetValue(action, out Advertiser? advertiser))
+            if (!advertisers.TryGet(action, out OfferRegistry.Offer? advertiser))
             {
                 Refuse(client, action, id, $"no client offers action {action}");
                 return;
@@ -131,11 +121,7 @@ internal sealed class ActionRouter
     {
         lock (gate)
         {
-            foreach (string action in advertisers.Where(a => a.Value.Client == client).Select(a => a.Key).ToArray())
-            {
-                advertisers.Remove(action);
-            }
-
+            advertisers.RemoveAll(client);
             AbortGoals(goal => goal.Advertiser == client, name => $"the client offering action {name} disconnected while the goal ran");
             foreach (Goal goal in goals.Values.Where(g => g.Sender == client).ToArray())
             {
@@ -182,8 +168,6 @@ internal sealed class ActionRouter
             goalsBySender.Remove((goal.Sender, goal.SenderId));
         }
     }
-
-    private sealed record Advertiser(BridgeConnection Client, string Type);
 
     private sealed class Goal
     {

@@ -18,7 +18,7 @@ using RosSharp.RosBridgeClient.Serializers;
 internal sealed class ServiceRouter
 {
     private readonly object gate = new();
-    private readonly Dictionary<string, Provider> providers = new(StringComparer.Ordinal);
+    private readonly OfferRegistry providers = new("service");
     private readonly Dictionary<string, PendingCall> pending = new(StringComparer.Ordinal);
     private long nextCall;
 
@@ -26,12 +26,7 @@ internal sealed class ServiceRouter
     {
         lock (gate)
         {
-            if (providers.TryGetValue(service, out Provider? existing) && existing.Client != client)
-            {
-                throw new OperationRefusedException($"advertise_service: service {service} is already offered by another client, with type {existing.Type}.");
-            }
-
-            providers[service] = new Provider(client, type);
+            providers.Add("advertise_service", client, service, type);
         }
     }
 
@@ -39,12 +34,7 @@ internal sealed class ServiceRouter
     {
         lock (gate)
         {
-            if (!providers.TryGetValue(service, out Provider? provider) || provider.Client != client)
-            {
-                throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise_service: this client does not offer service {service}.");
-            }
-
-            providers.Remove(service);
+            providers.Remove("unadvertise_service", client, service);
             FailCalls(call => call.Provider == client && call.Service == service, name => $"service {name} was withdrawn before it answered");
         }
     }
@@ -53,7 +43,7 @@ internal sealed class ServiceRouter
     {
         lock (gate)
         {
-            if (!providers.TryGetValue(service, out Provider? provider))
+            if (!providers.TryGet(service, out OfferRegistry.Offer? provider))
             {
                 client.Send(new ServiceResponse { id = id, service = service, values = $"no client offers service {service}", result = false });
                 return;
@@ -84,11 +74,7 @@ internal sealed class ServiceRouter
     {
         lock (gate)
         {
-            foreach (string service in providers.Where(p => p.Value.Client == client).Select(p => p.Key).ToArray())
-            {
-                providers.Remove(service);
-            }
-
+            providers.RemoveAll(client);
             FailCalls(call => call.Provider == client, name => $"the client offering service {name} disconnected before it answered");
 
             // Calls this client made can no longer be answered; a late response is ignored.
@@ -107,8 +93,6 @@ internal sealed class ServiceRouter
             call.Caller.Send(new ServiceResponse { id = call.CallerId, service = call.Service, values = reason(call.Service), result = false });
         }
     }
-
-    private sealed record Provider(BridgeConnection Client, string Type);
 
     private sealed record PendingCall(BridgeConnection Caller, string? CallerId, string Service, BridgeConnection Provider);
 }

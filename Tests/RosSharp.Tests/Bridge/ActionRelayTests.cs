@@ -131,8 +131,7 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         string action = Names.Unique("/fibonacci");
         await using RawClient advertiser = await AdvertiseRawAsync(action);
         await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
-        await sender.SendAsync(new { op = "send_action_goal", id = "g", action, action_type = FibonacciType, args = new { order = 2 } });
-        await advertiser.ExpectAsync("send_action_goal");
+        await SendRawGoalAsync(sender, advertiser, action, "g");
 
         await advertiser.SendAsync(new { op = "unadvertise_action", action });
         JsonElement result = await sender.ExpectAsync("action_result");
@@ -198,8 +197,7 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         string action = Names.Unique("/fibonacci");
         await using RawClient advertiser = await AdvertiseRawAsync(action);
         await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
-        await sender.SendAsync(new { op = "send_action_goal", id = "quiet", action, action_type = FibonacciType, args = new { order = 2 } });
-        string bridgeId = (await advertiser.ExpectAsync("send_action_goal")).Str("id")!;
+        string bridgeId = await SendRawGoalAsync(sender, advertiser, action, "quiet");
 
         await advertiser.SendAsync(new { op = "action_feedback", id = bridgeId, action, values = new { partial_sequence = new[] { 0 } } });
         await advertiser.SendAsync(new { op = "action_result", id = bridgeId, action, values = new { sequence = new[] { 0, 1 } }, status = 4, result = true });
@@ -230,5 +228,12 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         await advertiser.SendAsync(new { op = "advertise_action", action, type = FibonacciType });
         Assert.Empty(await advertiser.CaughtUpAsync());
         return advertiser;
+    }
+
+    /// <summary>Sends a goal from a raw client (without feedback) and returns the bridge's id for it, as the advertiser sees it.</summary>
+    private static async Task<string> SendRawGoalAsync(RawClient sender, RawClient advertiser, string action, string id)
+    {
+        await sender.SendAsync(new { op = "send_action_goal", id, action, action_type = FibonacciType, args = new { order = 2 } });
+        return (await advertiser.ExpectAsync("send_action_goal")).Str("id")!;
     }
 }

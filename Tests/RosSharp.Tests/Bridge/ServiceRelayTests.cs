@@ -43,9 +43,7 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
     public async Task The_provider_is_called_under_the_bridges_id_and_the_caller_answered_under_its_own()
     {
         string service = Names.Unique("/raw_service");
-        await using RawClient provider = await RawClient.ConnectAsync(bridge.Uri);
-        await provider.SendAsync(new { op = "advertise_service", service, type = "example_interfaces/srv/AddTwoInts" });
-        Assert.Empty(await provider.CaughtUpAsync());
+        await using RawClient provider = await AdvertiseRawAsync(service, "example_interfaces/srv/AddTwoInts");
         await using RawClient first = await RawClient.ConnectAsync(bridge.Uri);
         await using RawClient second = await RawClient.ConnectAsync(bridge.Uri);
 
@@ -131,10 +129,8 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
     public async Task A_call_pending_at_a_provider_that_unadvertises_fails_with_the_reason()
     {
         string service = Names.Unique("/withdrawn");
-        await using RawClient provider = await RawClient.ConnectAsync(bridge.Uri);
-        await provider.SendAsync(new { op = "advertise_service", service, type = "example_interfaces/srv/AddTwoInts" });
+        await using RawClient provider = await AdvertiseRawAsync(service, "example_interfaces/srv/AddTwoInts");
         await using RawClient caller = await RawClient.ConnectAsync(bridge.Uri);
-        Assert.Empty(await provider.CaughtUpAsync());
         await caller.SendAsync(new { op = "call_service", id = "c", service });
         await provider.ExpectAsync("call_service");
 
@@ -149,9 +145,7 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
     public async Task A_second_client_cannot_take_over_a_service_another_offers()
     {
         string service = Names.Unique("/taken");
-        await using RawClient owner = await RawClient.ConnectAsync(bridge.Uri);
-        await owner.SendAsync(new { op = "advertise_service", service, type = "std_srvs/Trigger" });
-        Assert.Empty(await owner.CaughtUpAsync());
+        await using RawClient owner = await AdvertiseRawAsync(service, "std_srvs/Trigger");
         await using RawClient rival = await RawClient.ConnectAsync(bridge.Uri);
 
         await rival.SendAsync(new { op = "advertise_service", service, type = "std_srvs/Trigger" });
@@ -159,5 +153,13 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
         JsonElement status = Assert.Single(await rival.CaughtUpAsync());
         Assert.Equal("error", status.Str("level"));
         Assert.Contains(service, status.Str("msg"));
+    }
+
+    private async Task<RawClient> AdvertiseRawAsync(string service, string type)
+    {
+        RawClient provider = await RawClient.ConnectAsync(bridge.Uri);
+        await provider.SendAsync(new { op = "advertise_service", service, type });
+        Assert.Empty(await provider.CaughtUpAsync());
+        return provider;
     }
 }
