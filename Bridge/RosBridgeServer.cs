@@ -23,6 +23,14 @@ using RosSharp.RosBridgeClient.Serializers;
 /// A rosbridge v2 protocol server on Kestrel that relays topics, services and ROS 2 actions
 /// between its own WebSocket clients, so RosSharp programs can talk to each other without ROS.
 /// </summary>
+/// <remarks>
+/// It follows the Python rosbridge server where clients can tell, and does better where that
+/// server falls short: cancels are relayed while goals run, a departing client's goals are
+/// cancelled at their advertiser, a departing advertiser's goals and a departing provider's calls
+/// end at once with a reason, and ids are scoped per connection (see <see cref="ActionRouter"/>,
+/// <see cref="ServiceRouter"/>). Each client is served by its own read loop and writer loop, so a
+/// slow client delays only itself.
+/// </remarks>
 /// <example>
 /// <code>
 /// await using var bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 }, ct);

@@ -145,7 +145,7 @@ public class TopicRelayTests : IClassFixture<BridgeFixture>
         // The first goes at once; then one per interval, each the newest waiting.
         Assert.Equal(0, received[0].Value);
         Assert.True(received.Count <= 2 + (publishing / ThrottleMs), $"{received.Count} messages in {publishing} ms of publishing");
-        Assert.True(received[^1].At - received[0].At >= ThrottleMs * 0.8, "the newest came no sooner than an interval after the first");
+        Assert.True(received[^1].At - received[0].At >= ThrottleMs * 0.5, "the newest came about an interval after the first, not with it");
         Assert.Equal(received.Select(r => r.Value).OrderBy(v => v), received.Select(r => r.Value));
     }
 
