@@ -1,0 +1,263 @@
+namespace RosSharp.Tests.EndToEnd;
+
+using System;
+using System.Collections.Concurrent;
+using System.Collections.Generic;
+using System.Linq;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions.Ros2;
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.Samples.Fibonacci;
+using RosSharp.Samples.Fibonacci.Ros2;
+using Xunit;
+using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient;
+using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer;
+
+// ROS 2 goals through the embedded bridge over real WebSockets: our reference-face Fibonacci
+// server and clients of both faces.
+public class Ros2ActionTests
+{
+    private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
+
+    public static IEnumerable<object[]> Orders() => new[]
+    {
+        new object[] { 1, new[] { 0, 1 } },
+        new object[] { 5, new[] { 0, 1, 1, 2, 3, 5 } },
+        new object[] { 46, null! },
+    };
+
+    [Theory]
+    [MemberData(nameof(Orders))]
+    public async Task A_goal_succeeds_with_the_whole_sequence_and_feedback_in_order(int order, int[]? expected)
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(NewtonsoftSerializer.Instance), name);
+
+        var feedback = new ConcurrentQueue<int[]>();
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order }, f => feedback.Enqueue(f.partial_sequence));
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
+        Assert.Null(result.Error);
+        Assert.Equal(order + 1, result.Result!.sequence.Length);
+        if (expected is not null)
+        {
+            Assert.Equal(expected, result.Result.sequence);
+        }
+        else
+        {
+            Assert.Equal(1_836_311_903, result.Result.sequence[^1]);
+        }
+
+        // One feedback per term after the first, each one term longer than the last.
+        Assert.Equal(Enumerable.Range(2, order).ToArray(), feedback.Select(f => f.Length).ToArray());
+        Assert.Equal(ActionStatus.STATUS_SUCCEEDED, goal.Status);
+    }
+
+    [Fact]
+    public async Task Cancel_in_the_middle_ends_canceled_with_the_partial_sequence()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        int seen = 0;
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(
+            new FibonacciGoal { order = 40 },
+            _ =>
+            {
+                if (Interlocked.Increment(ref seen) == 3)
+                {
+                    thirdFeedback.TrySetResult(true);
+                }
+            });
+        await thirdFeedback.Task.WaitAsync(Limit);
+        await goal.CancelAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.STATUS_CANCELED, result.Status);
+        int[] partial = result.Result!.sequence;
+        Assert.InRange(partial.Length, 4, 40);
+        Assert.Equal(FibonacciPrefix(partial.Length), partial);
+    }
+
+    [Fact]
+    public async Task Cancel_before_the_first_feedback_ends_canceled()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(200));
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = 20 });
+        await goal.CancelAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.STATUS_CANCELED, result.Status);
+        Assert.True(result.Result!.sequence.Length < 21);
+    }
+
+    [Theory]
+    [InlineData(0, FibonacciSequence.OrderTooSmall)]
+    [InlineData(47, FibonacciSequence.OrderTooLarge)]
+    public async Task An_order_the_server_refuses_ends_aborted_with_the_reason(int order, string reason)
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order });
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.Contains(reason, result.Error, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public async Task A_goal_for_an_action_nobody_serves_fails_within_a_second()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), BridgeSession.UniqueName("nobody"));
+
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 });
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
+
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.False(string.IsNullOrWhiteSpace(result.Error));
+    }
+
+    [Fact]
+    public async Task When_the_server_disconnects_mid_goal_the_goal_ends_with_a_reason_within_a_second()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        RosSocket serverSocket = await session.ConnectAsync();
+        StartServer(serverSocket, name, TimeSpan.FromMilliseconds(100));
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 40 }, _ => firstFeedback.TrySetResult(true));
+        await firstFeedback.Task.WaitAsync(Limit);
+
+        await serverSocket.CloseAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
+
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.False(string.IsNullOrWhiteSpace(result.Error));
+    }
+
+    [Fact]
+    public async Task When_the_client_disconnects_mid_goal_the_server_goal_is_canceled()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        var ended = new TaskCompletionSource<ActionStatus>(TaskCreationOptions.RunContinuationsAsynchronously);
+        var started = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            await session.ConnectAsync(),
+            name,
+            async goal =>
+            {
+                _ = goal.Completion.ContinueWith(t => ended.TrySetResult(t.Result), TaskScheduler.Default);
+                started.TrySetResult(true);
+                await Task.Delay(Timeout.Infinite, goal.CancellationToken);
+                return new FibonacciResult();
+            });
+        server.Start();
+        RosSocket clientSocket = await session.ConnectAsync();
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(clientSocket, name);
+        await client.SendGoalAsync(new FibonacciGoal { order = 5 });
+        await started.Task.WaitAsync(Limit);
+
+        await clientSocket.CloseAsync();
+
+        Assert.Equal(ActionStatus.STATUS_CANCELED, await ended.Task.WaitAsync(Limit));
+    }
+
+    [Fact]
+    public async Task A_hundred_concurrent_goals_on_one_server_each_get_their_own_correct_result()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        var executor = new FibonacciExecutor(TimeSpan.FromMilliseconds(5));
+        await using var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name, executor.ExecuteAsync, validate: FibonacciExecutor.Validate);
+        server.Start();
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        int[] orders = Enumerable.Range(0, 100).Select(i => 1 + (i % FibonacciSequence.MaxOrder)).ToArray();
+        GoalHandle<FibonacciFeedback, FibonacciResult>[] goals = await Task.WhenAll(orders.Select(o => client.SendGoalAsync(new FibonacciGoal { order = o })));
+        GoalResult<FibonacciResult>[] results = await Task.WhenAll(goals.Select(g => g.GetResultAsync(TimeSpan.FromSeconds(30))));
+
+        Assert.Equal(100, goals.Select(g => g.GoalId).Distinct().Count());
+        for (int i = 0; i < orders.Length; i++)
+        {
+            Assert.Equal(ActionStatus.STATUS_SUCCEEDED, results[i].Status);
+            Assert.Equal(FibonacciPrefix(orders[i] + 1), results[i].Result!.sequence);
+        }
+    }
+
+    [Fact]
+    public async Task The_reference_face_client_reports_status_result_and_success()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        var lines = new ConcurrentQueue<string>();
+        var client = new FibonacciActionClient(name, await session.ConnectAsync(), lines.Enqueue);
+        client.Initialize();
+
+        client.SetActionGoal(new FibonacciGoal { order = 3 });
+        client.SendGoal();
+        FibonacciOutcome outcome = await client.Outcome.WaitAsync(Limit);
+
+        Assert.True(outcome.Succeeded);
+        Assert.True(client.lastResultSuccess);
+        Assert.Equal("STATUS_SUCCEEDED", client.GetStatusString());
+        Assert.Equal("0, 1, 1, 2", client.GetResultString());
+        Assert.Contains("Frame ID: " + client.GoalId, lines);
+        Assert.Contains("Feedback received: 0, 1, 1", lines);
+        Assert.Contains("Result received: 0, 1, 1, 2", lines);
+        Assert.Contains("Status: STATUS_SUCCEEDED", lines);
+    }
+
+    [Fact]
+    public async Task The_reference_face_client_surfaces_a_refusal_instead_of_dropping_it()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        var client = new FibonacciActionClient(BridgeSession.UniqueName("nobody"), await session.ConnectAsync(), _ => { });
+
+        client.SendGoal(5);
+        FibonacciOutcome outcome = await client.Outcome.WaitAsync(Limit);
+
+        Assert.False(client.lastResultSuccess);
+        Assert.Equal("STATUS_ABORTED", client.GetStatusString());
+        Assert.False(string.IsNullOrWhiteSpace(client.lastResultError));
+        Assert.Equal(outcome.Error, client.lastResultError);
+    }
+
+    private static int[] FibonacciPrefix(int length)
+    {
+        var terms = new List<int> { 0, 1 };
+        while (terms.Count < length)
+        {
+            terms.Add(terms[^1] + terms[^2]);
+        }
+
+        return terms.Take(length).ToArray();
+    }
+
+    private static FibonacciActionServer StartServer(RosSocket socket, string name, TimeSpan step)
+    {
+        var server = new FibonacciActionServer(name, socket, _ => { }) { StepDelay = step };
+        server.Initialize();
+        return server;
+    }
+}
