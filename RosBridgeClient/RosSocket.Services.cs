@@ -70,6 +70,25 @@ public sealed partial class RosSocket
     }
 
     /// <summary>
+    /// A round trip to the bridge: completes once the bridge has answered a call sent after
+    /// everything this socket queued before, so it has processed those — for example an
+    /// <c>advertise_action</c> that another client's goal must not overtake. It calls a service
+    /// nobody offers, which rosbridge refuses at once.
+    /// </summary>
+    /// <exception cref="RosTimeoutException">The bridge did not answer within <paramref name="timeout"/> (5 s unless given).</exception>
+    public async Task PingAsync(TimeSpan? timeout = null, CancellationToken cancellationToken = default)
+    {
+        try
+        {
+            await CallServiceAsync<EmptyMessage, EmptyMessage>("/rossharp/ping/" + Guid.NewGuid().ToString("N"), new EmptyMessage(), timeout ?? TimeSpan.FromSeconds(5), cancellationToken).ConfigureAwait(false);
+        }
+        catch (RosServiceException)
+        {
+            // The expected answer: the call was refused, and so every earlier message was handled.
+        }
+    }
+
+    /// <summary>
     /// Calls <paramref name="service"/>, as ROS# does, and hands the response to
     /// <paramref name="handler"/> off the receive loop. A failure or timeout is logged.
     /// </summary>

@@ -369,6 +369,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                     {
                         log.Warn($"The connection to {Uri} was closed by the server.");
                         Shutdown(new RosConnectionException(Uri, "the connection was lost"));
+                        await AnswerServerCloseAsync().ConfigureAwait(false);
                     }
 
                     return;
@@ -387,6 +388,28 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             log.Error($"Receiving from {Uri} failed; closing the connection.", e);
             Shutdown(new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
+        }
+    }
+
+    /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
+    private async Task AnswerServerCloseAsync()
+    {
+        // The writer stops on Shutdown; only then may the close frame be sent.
+        if (writer is not null)
+        {
+            await writer.ConfigureAwait(false);
+        }
+
+        using var wait = new CancellationTokenSource(CloseGrace);
+        try
+        {
+            await protocol.CloseAsync(wait.Token).ConfigureAwait(false);
+        }
+#pragma warning disable CA1031 // The server is gone either way.
+        catch (Exception e)
+#pragma warning restore CA1031
+        {
+            log.Debug("Answering the server's close failed: " + e.Message);
         }
     }
 

@@ -95,6 +95,16 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
     }
 
+    /// <summary>
+    /// Advertises the action and returns once the bridge has processed the advertisement, so a
+    /// goal sent after this by any client finds the action.
+    /// </summary>
+    public async Task StartAsync(CancellationToken cancellationToken = default)
+    {
+        Start();
+        await socket.PingAsync(cancellationToken: cancellationToken).ConfigureAwait(false);
+    }
+
     /// <summary>Withdraws the action and ends every goal still under way (aborted, with the reason that the server stopped).</summary>
     public Task StopAsync()
     {

@@ -36,7 +36,7 @@ public class Ros2ActionTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.Zero);
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(NewtonsoftSerializer.Instance), name);
 
         var feedback = new ConcurrentQueue<int[]>();
@@ -65,7 +65,7 @@ public class Ros2ActionTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
 
         var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -94,7 +94,7 @@ public class Ros2ActionTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(200));
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(200));
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
 
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = 20 });
@@ -112,7 +112,7 @@ public class Ros2ActionTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.Zero);
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
 
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order });
@@ -141,7 +141,7 @@ public class Ros2ActionTests
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
         RosSocket serverSocket = await session.ConnectAsync();
-        StartServer(serverSocket, name, TimeSpan.FromMilliseconds(100));
+        await StartServerAsync(serverSocket, name, TimeSpan.FromMilliseconds(100));
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
         var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 40 }, _ => firstFeedback.TrySetResult(true));
@@ -171,7 +171,7 @@ public class Ros2ActionTests
                 await Task.Delay(Timeout.Infinite, goal.CancellationToken);
                 return new FibonacciResult();
             });
-        server.Start();
+        await server.StartAsync();
         RosSocket clientSocket = await session.ConnectAsync();
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(clientSocket, name);
         await client.SendGoalAsync(new FibonacciGoal { order = 5 });
@@ -189,7 +189,7 @@ public class Ros2ActionTests
         string name = BridgeSession.UniqueName("fibonacci");
         var executor = new FibonacciExecutor(TimeSpan.FromMilliseconds(5));
         await using var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name, executor.ExecuteAsync, validate: FibonacciExecutor.Validate);
-        server.Start();
+        await server.StartAsync();
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
 
         int[] orders = Enumerable.Range(0, 100).Select(i => 1 + (i % FibonacciSequence.MaxOrder)).ToArray();
@@ -209,7 +209,7 @@ public class Ros2ActionTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.Zero);
         var lines = new ConcurrentQueue<string>();
         var client = new FibonacciActionClient(name, await session.ConnectAsync(), lines.Enqueue);
         client.Initialize();
@@ -254,10 +254,12 @@ public class Ros2ActionTests
         return terms.Take(length).ToArray();
     }
 
-    private static FibonacciActionServer StartServer(RosSocket socket, string name, TimeSpan step)
+    private static async Task<FibonacciActionServer> StartServerAsync(RosSocket socket, string name, TimeSpan step)
     {
         var server = new FibonacciActionServer(name, socket, _ => { }) { StepDelay = step };
         server.Initialize();
+        // A client's goal must not overtake the advertisement on its way through the bridge.
+        await socket.PingAsync();
         return server;
     }
 }
