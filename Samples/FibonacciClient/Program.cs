@@ -5,6 +5,7 @@ using System;
 using System.CommandLine;
 using System.Threading;
 using System.Threading.Tasks;
+using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
@@ -33,7 +34,9 @@ root.Options.Add(cancelAfter);
 root.Options.Add(timeout);
 root.SetAction(async (parsed, stop) =>
 {
-    await using RosSocket socket = connection.CreateSocket(parsed);
+    bool verbose = parsed.GetValue(connection.Verbose);
+    using ILoggerFactory logging = ConsoleLogging.Create(verbose);
+    await using RosSocket socket = connection.CreateSocket(parsed, logging);
     try
     {
         await socket.ConnectAsync(stop);
@@ -45,10 +48,14 @@ root.SetAction(async (parsed, stop) =>
     }
 
     string actionName = parsed.GetValue(connection.Action)!;
+    int goalOrder = parsed.GetValue(order);
+
+    // A progress bar at a terminal, the reference's lines when redirected.
+    var progress = FeedbackProgress.ForConsole(goalOrder, verbose);
     IFibonacciActionClient client = parsed.GetValue(connection.Ros) == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, Console.WriteLine)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, Console.WriteLine);
-    client.SendGoal(parsed.GetValue(order));
+        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, progress.WriteLine)
+        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, progress.WriteLine);
+    client.SendGoal(goalOrder);
     Task<FibonacciOutcome> outcome = client.Outcome;
 
     TimeSpan? cancelDelay = parsed.GetValue(cancelAfter);
@@ -57,7 +64,7 @@ root.SetAction(async (parsed, stop) =>
         _ = Task.Delay(delay, stop).ContinueWith(
             _ =>
             {
-                Console.WriteLine("Canceling the goal.");
+                progress.WriteLine("Canceling the goal.");
                 client.CancelGoal();
             },
             CancellationToken.None,
@@ -67,6 +74,7 @@ root.SetAction(async (parsed, stop) =>
 
     TimeSpan limit = parsed.GetValue(timeout) ?? TimeSpan.FromSeconds(30);
     Task finished = await Task.WhenAny(outcome, Task.Delay(limit, stop));
+    progress.Complete();
     if (finished != outcome)
     {
         if (stop.IsCancellationRequested)

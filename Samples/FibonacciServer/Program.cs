@@ -3,6 +3,7 @@ using System;
 using System.CommandLine;
 using System.Threading;
 using System.Threading.Tasks;
+using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
@@ -19,7 +20,8 @@ connection.AddTo(root);
 root.Options.Add(step);
 root.SetAction(async (parsed, stop) =>
 {
-    await using RosSocket socket = connection.CreateSocket(parsed);
+    using ILoggerFactory logging = ConsoleLogging.Create(parsed.GetValue(connection.Verbose));
+    await using RosSocket socket = connection.CreateSocket(parsed, logging);
     try
     {
         await socket.ConnectAsync(stop);

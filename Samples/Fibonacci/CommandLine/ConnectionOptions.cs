@@ -2,6 +2,7 @@ namespace RosSharp.Samples.Fibonacci.CommandLine;
 
 using System;
 using System.CommandLine;
+using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;
@@ -58,7 +59,7 @@ public sealed class ConnectionOptions
     /// <summary><c>--verbose</c>.</summary>
     public Option<bool> Verbose { get; } = new("--verbose")
     {
-        Description = "log the connection's own lines to standard error",
+        Description = "log the connection's own lines (Debug and up) to standard error; quiet by default",
     };
 
     /// <summary>Adds these options to <paramref name="command"/>, with their accepted values.</summary>
@@ -75,9 +76,13 @@ public sealed class ConnectionOptions
         command.Options.Add(Verbose);
     }
 
-    /// <summary>A socket as the parsed options describe, not yet connected.</summary>
-    public RosSocket CreateSocket(ParseResult parsed)
+    /// <summary>A socket as the parsed options describe, not yet connected, logging through <paramref name="logging"/>.</summary>
+    /// <param name="parsed">The parsed command line.</param>
+    /// <param name="logging">From <see cref="ConsoleLogging.Create"/> with the <c>--verbose</c> value; the caller disposes it after the socket.</param>
+    public RosSocket CreateSocket(ParseResult parsed, ILoggerFactory logging)
     {
+        ArgumentNullException.ThrowIfNull(parsed);
+        ArgumentNullException.ThrowIfNull(logging);
         Uri uri = parsed.GetValue(Uri)!;
         IProtocol protocol = parsed.GetValue(Protocol) == "websocket-sharp" ? new WebSocketSharpProtocol(uri) : new WebSocketNetProtocol(uri);
         ISerializer serializer = parsed.GetValue(Serializer) == "newtonsoft" ? NewtonsoftSerializer.Instance : MicrosoftSerializer.Instance;
@@ -85,7 +90,7 @@ public sealed class ConnectionOptions
         {
             Serializer = serializer,
             AutoConnect = false,
-            Log = parsed.GetValue(Verbose) ? line => Console.Error.WriteLine(line) : null,
+            Logger = parsed.GetValue(Verbose) ? logging.CreateLogger(ConsoleLogging.SocketCategory) : null,
         });
     }
 }
