@@ -18,37 +18,23 @@ public class FeedbackProgressTests
     [Fact]
     public void Redirected_output_gets_the_reference_lines_verbatim()
     {
-        var output = new StringWriter { NewLine = "\n" };
-        var progress = new FeedbackProgress(output, order: 3, interactive: false);
+        string output = WriteClientLines(interactive: false);
 
-        foreach (string line in ClientLines)
-        {
-            progress.WriteLine(line);
-        }
-
-        progress.Complete();
-
-        Assert.Equal(string.Join("\n", ClientLines) + "\n", output.ToString());
+        Assert.Equal(string.Join("\n", ClientLines) + "\n", output);
     }
 
     [Fact]
     public void At_a_terminal_feedback_redraws_one_bar_in_place_and_the_next_line_starts_below_it()
     {
-        var output = new StringWriter { NewLine = "\n" };
-        var progress = new FeedbackProgress(output, order: 3, interactive: true);
-
-        foreach (string line in ClientLines)
-        {
-            progress.WriteLine(line);
-        }
+        string output = WriteClientLines(interactive: true);
 
         Assert.Equal(
             "\r" + FeedbackProgress.Bar(2, 4, "1")
             + "\r" + FeedbackProgress.Bar(3, 4, "1")
             + "\r" + FeedbackProgress.Bar(4, 4, "2")
             + "\nResult received: 0, 1, 1, 2\nStatus: STATUS_SUCCEEDED\n",
-            output.ToString());
-        Assert.DoesNotContain("Feedback received", output.ToString());
+            output);
+        Assert.DoesNotContain("Feedback received", output);
     }
 
     [Fact]
@@ -97,5 +83,19 @@ public class FeedbackProgressTests
         progress.Complete();
         progress.Complete();
         Assert.Equal("\r" + FeedbackProgress.Bar(2, 2, "1") + "\n", output.ToString());
+    }
+
+    /// <summary>What a client of order 3 writes, through a progress at a terminal or not, completed at the end.</summary>
+    private static string WriteClientLines(bool interactive)
+    {
+        var output = new StringWriter { NewLine = "\n" };
+        var progress = new FeedbackProgress(output, order: 3, interactive);
+        foreach (string line in ClientLines)
+        {
+            progress.WriteLine(line);
+        }
+
+        progress.Complete();
+        return output.ToString();
     }
 }
