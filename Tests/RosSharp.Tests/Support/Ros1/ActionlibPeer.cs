@@ -33,6 +33,7 @@ public sealed class ActionlibPeer
         socket.Subscribe<FibonacciActionResult>(action + "/result", ActionType + "Result", Results.Enqueue, queue_length: 0);
         socket.Subscribe<FibonacciActionFeedback>(action + "/feedback", ActionType + "Feedback", Feedback.Enqueue, queue_length: 0);
         socket.Subscribe<FibonacciActionGoal>(action + "/goal", ActionType + "Goal", Goals.Enqueue, queue_length: 0);
+        socket.Subscribe<GoalID>(action + "/cancel", GoalID.RosMessageName, Cancels.Enqueue, queue_length: 0);
         goalPublication = socket.Advertise(action + "/goal", ActionType + "Goal");
         cancelPublication = socket.Advertise(action + "/cancel", GoalID.RosMessageName);
         statusPublication = socket.Advertise(action + "/status", GoalStatusArray.RosMessageName);
@@ -47,6 +48,8 @@ public sealed class ActionlibPeer
     public ConcurrentQueue<FibonacciActionFeedback> Feedback { get; } = new();
 
     public ConcurrentQueue<FibonacciActionGoal> Goals { get; } = new();
+
+    public ConcurrentQueue<GoalID> Cancels { get; } = new();
 
     public static async Task<ActionlibPeer> ConnectAsync(RelayFixture fixture, string action) =>
         new(await fixture.ConnectAsync(), action);
