@@ -62,6 +62,18 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     // an older goal's.
     private object? currentTicket;
 
+    /// <summary>The engine under this adapter, once initialized (tests wait on it for the server).</summary>
+    internal ActionClient<TGoal, TFeedback, TResult>? Engine
+    {
+        get
+        {
+            lock (gate)
+            {
+                return engine;
+            }
+        }
+    }
+
     /// <summary>Starts listening on the action's topics. <see cref="SendGoal"/> does it too, if need be.</summary>
     /// <exception cref="InvalidOperationException">The constructor left <see cref="rosSocket"/>, <see cref="actionName"/> or <see cref="action"/> unset.</exception>
     public void Initialize()

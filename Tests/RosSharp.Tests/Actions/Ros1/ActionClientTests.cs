@@ -66,6 +66,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
         server.Start();
         var socket = await fixture.ConnectAsync();
         var client = new Client(socket, name);
+        Assert.True(await client.WaitForServerAsync(Bound));
         var handle = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
 
@@ -82,7 +83,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     {
         string name = RelayFixture.UniqueActionName("by_id");
         ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
         var feedback = new ConcurrentQueue<int[]>();
 
         var handle = client.SendGoal(new FibonacciGoal { order = 4 }, onFeedback: f => feedback.Enqueue(f.sequence));
@@ -112,7 +113,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     {
         string name = RelayFixture.UniqueActionName("late_status");
         ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
 
         var first = client.SendGoal(new FibonacciGoal { order = 1 });
         var second = client.SendGoal(new FibonacciGoal { order = 2 });
@@ -132,13 +133,15 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     {
         string name = RelayFixture.UniqueActionName("forgotten");
         ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = TimeSpan.FromMilliseconds(300) };
+        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
         await AnnounceUntilAsync(server, () => !server.Goals.IsEmpty);
         GoalID mine = server.Goals.Single().goal_id;
         server.PublishStatus(Status(mine, GoalStatus.ACTIVE));
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
+        // Short only now, so a slow start cannot lose the goal before it was listed.
+        client.ServerTimeout = TimeSpan.FromMilliseconds(300);
         // A restarted server: it publishes its status, without the goal.
         await AnnounceUntilAsync(server, () => handle.Result.IsCompleted);
         GoalResult<FibonacciResult> result = await handle.Result;
@@ -152,7 +155,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     {
         string name = RelayFixture.UniqueActionName("cancel_wire");
         ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
         await AnnounceUntilAsync(server, () => !server.Goals.IsEmpty);
@@ -173,7 +176,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     {
         string name = RelayFixture.UniqueActionName("unsent");
         ActionlibPeer listener = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
         await handle.CancelAsync();
@@ -218,6 +221,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
         var server = new Server(await fixture.ConnectAsync(), name, ActionServerTests.WaitForCancelAsync);
         server.Start();
         var client = new Client(await fixture.ConnectAsync(), name);
+        Assert.True(await client.WaitForServerAsync(Bound));
         var handle = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
 

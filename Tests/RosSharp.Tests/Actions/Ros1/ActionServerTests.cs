@@ -226,20 +226,32 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     }
 
     [Fact]
-    public async Task Ended_goals_stay_listed_for_the_retention_and_then_drop()
+    public async Task Ended_goals_drop_from_the_status_array_after_the_retention()
     {
-        var retention = TimeSpan.FromMilliseconds(400);
-        (string name, _) = await StartAsync(_ => Task.FromResult(Result(1)), ActionServerOptions.Default with { StatusRetention = retention });
+        (string name, _) = await StartAsync(_ => Task.FromResult(Result(1)), ActionServerOptions.Default with { StatusRetention = TimeSpan.FromMilliseconds(300) });
         ActionlibPeer peer = await ActionlibPeer.ConnectAsync(fixture, name);
         await peer.WaitForServerAsync();
 
         peer.SendGoal("brief", ActionlibPeer.Stamp(DateTime.UtcNow), 1);
         await peer.WaitForResultAsync("brief");
-        var ended = System.Diagnostics.Stopwatch.StartNew();
         await peer.WaitForStatusAsync("brief", GoalStatus.SUCCEEDED);
         await Eventually.TrueAsync(() => peer.Statuses.Last().status_list.All(s => s.goal_id.id != "brief"), "the ended goal drops from the array");
+    }
 
-        Assert.True(ended.Elapsed >= retention - TimeSpan.FromMilliseconds(100), $"dropped after {ended.Elapsed.TotalMilliseconds} ms");
+    [Fact]
+    public async Task Ended_goals_stay_listed_with_their_end_while_the_retention_lasts()
+    {
+        (string name, _) = await StartAsync(_ => Task.FromResult(Result(1)));
+        ActionlibPeer peer = await ActionlibPeer.ConnectAsync(fixture, name);
+        await peer.WaitForServerAsync();
+
+        peer.SendGoal("kept", ActionlibPeer.Stamp(DateTime.UtcNow), 1);
+        await peer.WaitForStatusAsync("kept", GoalStatus.SUCCEEDED);
+        int listed = peer.Statuses.Count;
+        // Counted in arrays, not in time: three periodic arrays (0.6 s) are well inside 5 s.
+        await Eventually.TrueAsync(() => peer.Statuses.Count >= listed + 3, "three more arrays arrive");
+
+        Assert.All(peer.Statuses.Skip(listed - 1), array => Assert.Contains(array.status_list, s => s.goal_id.id == "kept" && s.status == GoalStatus.SUCCEEDED));
     }
 
     [Fact]

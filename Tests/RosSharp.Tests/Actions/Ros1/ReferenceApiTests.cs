@@ -3,6 +3,7 @@ namespace RosSharp.Tests.Actions.Ros1;
 using System;
 using System.Linq;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
@@ -24,7 +25,6 @@ public class ReferenceApiTests : IClassFixture<RelayFixture>
         (SteppedFibonacciServer server, RecordingFibonacciClient client) = await StartAsync();
         client.fibonacciOrder = 3;
 
-        // No Initialize: ROS#'s ROS 1 console never calls it.
         client.SendGoal();
         for (int k = 1; k <= 2; k++)
         {
@@ -156,6 +156,23 @@ public class ReferenceApiTests : IClassFixture<RelayFixture>
     }
 
     [Fact]
+    public async Task SendGoal_initializes_a_client_whose_Initialize_was_never_called()
+    {
+        string name = RelayFixture.UniqueActionName("lazy");
+        var server = new SteppedFibonacciServer(name, await fixture.ConnectAsync());
+        server.Initialize();
+        // As ROS#'s ROS 1 console does: construct, set the order, send.
+        var client = new RecordingFibonacciClient(name, await fixture.ConnectAsync()) { fibonacciOrder = 1 };
+
+        Assert.Null(client.Engine);
+        client.SendGoal();
+        await Eventually.TrueAsync(() => client.goalStatus.status == GoalStatus.SUCCEEDED, "the goal succeeds");
+
+        Assert.NotNull(client.Engine);
+        Assert.Equal(new[] { 0, 1 }, client.Action.action_result.result.sequence);
+    }
+
+    [Fact]
     public async Task Before_any_goal_the_reference_server_reports_no_goal()
     {
         var server = new SteppedFibonacciServer(RelayFixture.UniqueActionName("idle"), await fixture.ConnectAsync());
@@ -172,6 +189,7 @@ public class ReferenceApiTests : IClassFixture<RelayFixture>
         var server = new SeedServer(name, await fixture.ConnectAsync(), line => fixture.LogLines.Enqueue(line));
         server.Initialize();
         var client = new SeedClient(name, await fixture.ConnectAsync());
+        await HearServerAsync(client);
 
         client.fibonacciOrder = 2;
         client.SendGoal();
@@ -189,6 +207,7 @@ public class ReferenceApiTests : IClassFixture<RelayFixture>
         var server = new SeedServer(name, await fixture.ConnectAsync(), line => fixture.LogLines.Enqueue(line));
         server.Initialize();
         var client = new SeedClient(name, await fixture.ConnectAsync());
+        await HearServerAsync(client);
 
         client.fibonacciOrder = 20;
         client.SendGoal();
@@ -221,6 +240,26 @@ public class ReferenceApiTests : IClassFixture<RelayFixture>
         server.Initialize();
         ActionlibPeer observer = await ActionlibPeer.ConnectAsync(fixture, name);
         await observer.WaitForServerAsync();
-        return (server, new RecordingFibonacciClient(name, await fixture.ConnectAsync()), observer);
+        var client = new RecordingFibonacciClient(name, await fixture.ConnectAsync());
+        await HearServerAsync(client);
+        return (server, client, observer);
+    }
+
+    /// <summary>
+    /// Lets the client hear the server before the test sends: a goal that hears no server within a
+    /// second ends LOST, and a loaded test machine must not turn that into a failure here.
+    /// </summary>
+    private static async Task HearServerAsync<TAction, TActionGoal, TActionResult, TActionFeedback, TGoal, TResult, TFeedback>(
+        ActionClient<TAction, TActionGoal, TActionResult, TActionFeedback, TGoal, TResult, TFeedback> client)
+        where TAction : RosSharp.RosBridgeClient.MessageTypes.Actionlib.Action<TActionGoal, TActionResult, TActionFeedback, TGoal, TResult, TFeedback>
+        where TActionGoal : ActionGoal<TGoal>, new()
+        where TActionResult : ActionResult<TResult>, new()
+        where TActionFeedback : ActionFeedback<TFeedback>, new()
+        where TGoal : RosSharp.RosBridgeClient.Message, new()
+        where TResult : RosSharp.RosBridgeClient.Message, new()
+        where TFeedback : RosSharp.RosBridgeClient.Message, new()
+    {
+        client.Initialize();
+        Assert.True(await client.Engine!.WaitForServerAsync(TimeSpan.FromSeconds(10)), "the client hears the server");
     }
 }
