@@ -158,39 +158,37 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         _ = Task.Run(() => RunAsync(context));
     }
 
-    private async Task RunAsync(GoalContext<TGoal, TFeedback, TResult> context)
-    {
-        try
-        {
-            TResult result = await execute!(context).ConfigureAwait(false);
-            if (context.Status == ActionStatus.STATUS_CANCELING)
+    private Task RunAsync(GoalContext<TGoal, TFeedback, TResult> context) =>
+        GoalExecution.RunAsync(
+            () => execute!(context),
+            () => context.IsCancelRequested,
+            result =>
             {
-                context.SetCanceled(result);
-            }
-            else if (context.Status == ActionStatus.STATUS_EXECUTING)
+                if (context.Status == ActionStatus.STATUS_CANCELING)
+                {
+                    context.SetCanceled(result);
+                }
+                else if (context.Status == ActionStatus.STATUS_EXECUTING)
+                {
+                    context.SetSucceeded(result);
+                }
+            },
+            () =>
             {
-                context.SetSucceeded(result);
-            }
-        }
-        catch (OperationCanceledException) when (context.IsCancelRequested)
-        {
-            if (context.Status == ActionStatus.STATUS_CANCELING)
+                if (context.Status == ActionStatus.STATUS_CANCELING)
+                {
+                    context.SetCanceled();
+                }
+                else
+                {
+                    context.End("the goal was stopped");
+                }
+            },
+            e =>
             {
-                context.SetCanceled();
-            }
-            else
-            {
-                context.End("the goal was stopped");
-            }
-        }
-#pragma warning disable CA1031 // Whatever the handler throws aborts its goal; the server goes on.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            socket.LogSink.Error($"Goal {context.GoalId} of {ActionName} failed.", e);
-            context.SetAborted(null, e.Message);
-        }
-    }
+                socket.LogSink.Error($"Goal {context.GoalId} of {ActionName} failed.", e);
+                context.SetAborted(null, e.Message);
+            });
 
     private void OnCancel(string goalId)
     {
