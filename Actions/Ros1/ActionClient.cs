@@ -181,7 +181,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     public void Dispose()
     {
         Tracked[] live;
-        string[] subscribed;
+        string?[] subscribed;
         lock (gate)
         {
             if (disposed)
@@ -191,7 +191,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
             disposed = true;
             live = TakeAllLive();
-            subscribed = subscriptions.ToArray();
+            subscribed = subscriptions.ToArray<string?>();
             subscriptions.Clear();
         }
 
@@ -200,32 +200,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             Deliver(goal, null, new GoalResult<TResult>(ActionStatus.LOST, null, "the action client was disposed"));
         }
 
-        if (socket.State == RosSocketState.Closed)
-        {
-            return;
-        }
-
-        try
-        {
-            foreach (string id in subscribed)
-            {
-                socket.Unsubscribe(id);
-            }
-
-            if (goalPublication is not null)
-            {
-                socket.Unadvertise(goalPublication);
-            }
-
-            if (cancelPublication is not null)
-            {
-                socket.Unadvertise(cancelPublication);
-            }
-        }
-        catch (RosConnectionException)
-        {
-            // Closed meanwhile: the bridge forgets this client's topics anyway.
-        }
+        ActionlibTopics.Withdraw(socket, subscribed, new[] { goalPublication, cancelPublication });
     }
 
     /// <inheritdoc />

@@ -223,11 +223,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
 
         timer?.Dispose();
-        if (socket.State != RosSocketState.Closed)
-        {
-            TryUnsubscribe(goalSubscription);
-            TryUnsubscribe(cancelSubscription);
-        }
+        ActionlibTopics.Withdraw(socket, new[] { goalSubscription, cancelSubscription }, Array.Empty<string?>());
 
         foreach (GoalContext<TGoal, TFeedback, TResult> goal in live)
         {
@@ -242,12 +238,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             statusPublication = null;
         }
 
-        if (socket.State != RosSocketState.Closed)
-        {
-            TryUnadvertise(status);
-            TryUnadvertise(feedbackPublication);
-            TryUnadvertise(resultPublication);
-        }
+        ActionlibTopics.Withdraw(socket, Array.Empty<string?>(), new[] { status, feedbackPublication, resultPublication });
     }
 
     internal void PublishResult(GoalStatus status, TResult result) =>
@@ -441,30 +432,19 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
     }
 
-    private async Task RunAsync(GoalContext<TGoal, TFeedback, TResult> goal)
-    {
-        if (!goal.Start())
-        {
-            return;
-        }
-
-        try
-        {
-            TResult result = await execute!(goal).ConfigureAwait(false);
-            goal.Finish(result ?? new TResult());
-        }
-        catch (OperationCanceledException) when (goal.IsCancelRequested)
-        {
-            goal.Fire(GoalEvent.Canceled, "canceled", null, quiet: true);
-        }
-#pragma warning disable CA1031 // Whatever the handler throws aborts its goal; the server goes on.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            Log.Error($"Goal {goal.Id} of {ActionName} failed.", e);
-            goal.Fire(GoalEvent.Abort, e.Message, null, quiet: true);
-        }
-    }
+    private Task RunAsync(GoalContext<TGoal, TFeedback, TResult> goal) =>
+        !goal.Start()
+            ? Task.CompletedTask
+            : GoalExecution.RunAsync(
+                () => execute!(goal),
+                () => goal.IsCancelRequested,
+                result => goal.Finish(result ?? new TResult()),
+                () => goal.Fire(GoalEvent.Canceled, "canceled", null, quiet: true),
+                e =>
+                {
+                    Log.Error($"Goal {goal.Id} of {ActionName} failed.", e);
+                    goal.Fire(GoalEvent.Abort, e.Message, null, quiet: true);
+                });
 
     private void OnCancel(GoalID request)
     {
@@ -606,36 +586,6 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
     }
 
-    private void TryUnsubscribe(string? id)
-    {
-        try
-        {
-            if (id is not null)
-            {
-                socket.Unsubscribe(id);
-            }
-        }
-        catch (RosConnectionException)
-        {
-            // Closed meanwhile: the bridge forgets this client's topics anyway.
-        }
-    }
-
-    private void TryUnadvertise(string? id)
-    {
-        try
-        {
-            if (id is not null)
-            {
-                socket.Unadvertise(id);
-            }
-        }
-        catch (RosConnectionException)
-        {
-            // As above.
-        }
-    }
-
     /// <summary>A goal in the status list; <see cref="EndedAt"/> (Stopwatch ticks, guarded by the server's gate) starts its retention.</summary>
     private sealed class Tracked
     {
@@ -649,16 +599,6 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         public long EndedAt { get; set; }
     }
 
-    private sealed class RememberedCancel
-    {
-        public RememberedCancel(GoalID cancel, long at)
-        {
-            Cancel = cancel;
-            At = at;
-        }
-
-        public GoalID Cancel { get; }
-
-        public long At { get; }
-    }
+    /// <summary>A cancel for a goal not seen yet, and when (Stopwatch ticks) it came.</summary>
+    private sealed record RememberedCancel(GoalID Cancel, long At);
 }

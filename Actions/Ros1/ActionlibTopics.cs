@@ -48,6 +48,41 @@ internal sealed class ActionlibTopics
 
     public static string StatusType => GoalStatusArray.RosMessageName;
 
+    /// <summary>
+    /// Ends subscriptions and advertisements when a client or server stops. On a closed socket
+    /// there is nothing to tell: the bridge forgets a connection's topics with it.
+    /// </summary>
+    public static void Withdraw(RosSocket socket, string?[] subscriptions, string?[] advertisements)
+    {
+        if (socket.State == RosSocketState.Closed)
+        {
+            return;
+        }
+
+        try
+        {
+            foreach (string? id in subscriptions)
+            {
+                if (id is not null)
+                {
+                    socket.Unsubscribe(id);
+                }
+            }
+
+            foreach (string? id in advertisements)
+            {
+                if (id is not null)
+                {
+                    socket.Unadvertise(id);
+                }
+            }
+        }
+        catch (RosConnectionException)
+        {
+            // Closed meanwhile: as above.
+        }
+    }
+
     /// <param name="actionName">The action, for example <c>/fibonacci</c>.</param>
     /// <param name="actionType">
     /// <c>pkg/FooAction</c>; by default derived from the goal's name (<c>pkg/FooGoal</c>), the

@@ -141,42 +141,13 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     internal bool RequestCancel(out ActionStatus to) => Fire(GoalEvent.CancelRequest, null, null, quiet: true, out to);
 
     /// <summary>Takes on a goal whose handler is about to run, unless it was canceled while it waited: then it ends recalled.</summary>
-    internal bool Start()
-    {
-        GoalEvent trigger;
-        ActionStatus to;
-        bool applied;
-        lock (gate)
-        {
-            trigger = machine.State == ActionStatus.RECALLING ? GoalEvent.Canceled : GoalEvent.Accept;
-            applied = Apply(trigger, trigger == GoalEvent.Accept ? "" : "canceled before it started", null, quiet: true, out to);
-        }
-
-        if (applied)
-        {
-            AfterTransition(trigger, to);
-        }
-
-        return applied && trigger == GoalEvent.Accept;
-    }
+    internal bool Start() =>
+        FireDecided(state => state == ActionStatus.RECALLING ? (GoalEvent.Canceled, "canceled before it started") : (GoalEvent.Accept, ""), null, out GoalEvent trigger)
+        && trigger == GoalEvent.Accept;
 
     /// <summary>Ends the handler's goal by its return: canceled with the partial result if a cancel came meanwhile, else succeeded.</summary>
-    internal void Finish(TResult result)
-    {
-        GoalEvent trigger;
-        ActionStatus to;
-        bool applied;
-        lock (gate)
-        {
-            trigger = machine.State == ActionStatus.PREEMPTING ? GoalEvent.Canceled : GoalEvent.Succeed;
-            applied = Apply(trigger, trigger == GoalEvent.Canceled ? "canceled" : "", result, quiet: true, out to);
-        }
-
-        if (applied)
-        {
-            AfterTransition(trigger, to);
-        }
-    }
+    internal void Finish(TResult result) =>
+        FireDecided(state => state == ActionStatus.PREEMPTING ? (GoalEvent.Canceled, "canceled") : (GoalEvent.Succeed, ""), result, out _);
 
     /// <summary>Ends a goal that can no longer go on (the server stopping) in the nearest legal way.</summary>
     internal void End(string reason)
@@ -199,6 +170,28 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         {
             return StatusOf(machine.State);
         }
+    }
+
+    /// <summary>
+    /// Chooses the event from the current state and applies it under one hold of the gate, so a
+    /// cancel arriving meanwhile cannot slip between the look and the leap.
+    /// </summary>
+    private bool FireDecided(Func<ActionStatus, (GoalEvent Trigger, string Text)> decide, TResult? result, out GoalEvent trigger)
+    {
+        ActionStatus to;
+        bool applied;
+        lock (gate)
+        {
+            (trigger, string text) = decide(machine.State);
+            applied = Apply(trigger, text, result, quiet: true, out to);
+        }
+
+        if (applied)
+        {
+            AfterTransition(trigger, to);
+        }
+
+        return applied;
     }
 
     /// <summary>The transition itself, with the result it publishes; the caller holds the gate.</summary>
