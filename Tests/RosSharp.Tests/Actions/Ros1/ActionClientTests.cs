@@ -11,30 +11,15 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
-using Client = RosSharp.RosBridgeClient.Actions.Ros1.ActionClient<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
-using Server = RosSharp.RosBridgeClient.Actions.Ros1.ActionServer<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
+using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
-public class ActionClientTests : IClassFixture<RelayFixture>
+public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly RelayFixture fixture;
-
-    public ActionClientTests(RelayFixture fixture)
-    {
-        this.fixture = fixture;
-    }
-
     [Fact]
     public async Task A_goal_with_no_server_ends_lost_within_about_a_second_and_says_why()
     {
         string name = RelayFixture.UniqueActionName("nobody");
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = Client(await fixture.ConnectAsync(), name);
         var clock = Stopwatch.StartNew();
 
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 1 }).Result.Within("the goal to end", TimeSpan.FromSeconds(3));
@@ -48,7 +33,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task The_server_timeout_is_settable()
     {
-        var client = new Client(await fixture.ConnectAsync(), RelayFixture.UniqueActionName("nobody")) { ServerTimeout = TimeSpan.FromMilliseconds(200) };
+        var client = Client(await fixture.ConnectAsync(), RelayFixture.UniqueActionName("nobody"), TimeSpan.FromMilliseconds(200));
         var clock = Stopwatch.StartNew();
 
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal()).Result.Within("the goal to end");
@@ -62,10 +47,9 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     public async Task Live_goals_end_lost_with_the_reason_when_the_socket_closes()
     {
         string name = RelayFixture.UniqueActionName("closing");
-        var server = new Server(await fixture.ConnectAsync(), name, ActionServerTests.WaitForCancelAsync);
-        server.Start();
+        var server = Server(await fixture.ConnectAsync(), name, WaitForCancelAsync);
         var socket = await fixture.ConnectAsync();
-        var client = new Client(socket, name);
+        var client = Client(socket, name);
         Assert.True(await client.WaitForServerAsync(Bound));
         var handle = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
@@ -81,14 +65,11 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task Statuses_feedback_and_results_reach_only_the_goal_whose_id_they_carry()
     {
-        string name = RelayFixture.UniqueActionName("by_id");
-        ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
+        var (server, client) = await AgainstPeerAsync("by_id");
         var feedback = new ConcurrentQueue<int[]>();
 
         var handle = client.SendGoal(new FibonacciGoal { order = 4 }, onFeedback: f => feedback.Enqueue(f.sequence));
-        await AnnounceUntilAsync(server, () => !server.Goals.IsEmpty);
-        GoalID mine = server.Goals.Single().goal_id;
+        GoalID mine = await ReceivedAsync(server, handle);
         var other = new GoalID { id = "someone_else", stamp = mine.stamp };
         // The other goal is the array's last entry: a client reading "the last entry" would take its status.
         server.PublishStatus(Status(mine, GoalStatus.ACTIVE), Status(other, GoalStatus.PREEMPTING));
@@ -111,15 +92,12 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_late_older_status_does_not_move_a_goal_backwards()
     {
-        string name = RelayFixture.UniqueActionName("late_status");
-        ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
+        var (server, client) = await AgainstPeerAsync("late_status");
 
         var first = client.SendGoal(new FibonacciGoal { order = 1 });
         var second = client.SendGoal(new FibonacciGoal { order = 2 });
-        await AnnounceUntilAsync(server, () => server.Goals.Count == 2);
-        GoalID a = server.Goals.Single(g => g.goal.order == 1).goal_id;
-        GoalID b = server.Goals.Single(g => g.goal.order == 2).goal_id;
+        GoalID a = await ReceivedAsync(server, first);
+        GoalID b = await ReceivedAsync(server, second);
         server.PublishStatus(Status(a, GoalStatus.PREEMPTING), Status(b, GoalStatus.PENDING));
         server.PublishStatus(Status(a, GoalStatus.ACTIVE), Status(b, GoalStatus.ACTIVE));
         // The second array has been taken in once the second goal shows its part of it.
@@ -131,13 +109,10 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_goal_the_server_stops_listing_ends_lost()
     {
-        string name = RelayFixture.UniqueActionName("forgotten");
-        ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
+        var (server, client) = await AgainstPeerAsync("forgotten");
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
-        await AnnounceUntilAsync(server, () => !server.Goals.IsEmpty);
-        GoalID mine = server.Goals.Single().goal_id;
+        GoalID mine = await ReceivedAsync(server, handle);
         server.PublishStatus(Status(mine, GoalStatus.ACTIVE));
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
         // Short only now, so a slow start cannot lose the goal before it was listed.
@@ -153,12 +128,10 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task Canceling_a_goal_sends_its_id_with_a_zero_stamp()
     {
-        string name = RelayFixture.UniqueActionName("cancel_wire");
-        ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
+        var (server, client) = await AgainstPeerAsync("cancel_wire");
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
-        await AnnounceUntilAsync(server, () => !server.Goals.IsEmpty);
+        await ReceivedAsync(server, handle);
         await handle.CancelAsync();
         client.CancelAllGoals();
         await Eventually.TrueAsync(() => server.Cancels.Count == 2, "both cancels arrive");
@@ -174,9 +147,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_goal_canceled_before_any_server_was_heard_ends_recalled_without_being_sent()
     {
-        string name = RelayFixture.UniqueActionName("unsent");
-        ActionlibPeer listener = await ActionlibPeer.ConnectAsync(fixture, name);
-        var client = new Client(await fixture.ConnectAsync(), name) { ServerTimeout = Bound };
+        var (listener, client) = await AgainstPeerAsync("unsent");
 
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
         await handle.CancelAsync();
@@ -184,7 +155,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
         // Announcing a server now must not send the canceled goal after all.
         listener.PublishStatus();
         var marker = client.SendGoal(new FibonacciGoal { order = 2 });
-        await AnnounceUntilAsync(listener, () => !listener.Goals.IsEmpty);
+        await ReceivedAsync(listener, marker);
 
         Assert.Equal(ActionStatus.RECALLED, result.Status);
         Assert.Equal(marker.GoalId, listener.Goals.Single().goal_id.id);
@@ -194,7 +165,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     public async Task Disposing_the_client_ends_its_goals_lost()
     {
         string name = RelayFixture.UniqueActionName("disposed");
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var client = Client(await fixture.ConnectAsync(), name);
         var handle = client.SendGoal(new FibonacciGoal { order = 1 });
 
         client.Dispose();
@@ -208,7 +179,7 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task Waiting_for_a_server_that_never_speaks_times_out_false()
     {
-        var client = new Client(await fixture.ConnectAsync(), RelayFixture.UniqueActionName("silent"));
+        var client = Client(await fixture.ConnectAsync(), RelayFixture.UniqueActionName("silent"));
 
         Assert.False(await client.WaitForServerAsync(TimeSpan.FromMilliseconds(200)));
         Assert.False(client.IsServerConnected);
@@ -218,9 +189,8 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     public async Task GetResultAsync_throws_RosTimeoutException_when_the_goal_outlasts_the_wait()
     {
         string name = RelayFixture.UniqueActionName("slow");
-        var server = new Server(await fixture.ConnectAsync(), name, ActionServerTests.WaitForCancelAsync);
-        server.Start();
-        var client = new Client(await fixture.ConnectAsync(), name);
+        var server = Server(await fixture.ConnectAsync(), name, WaitForCancelAsync);
+        var client = Client(await fixture.ConnectAsync(), name);
         Assert.True(await client.WaitForServerAsync(Bound));
         var handle = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
         await Eventually.TrueAsync(() => handle.Status == ActionStatus.ACTIVE, "the goal is active");
@@ -231,6 +201,21 @@ public class ActionClientTests : IClassFixture<RelayFixture>
     }
 
     private static GoalStatus Status(GoalID id, byte status) => new() { goal_id = id, status = status };
+
+    /// <summary>A client whose server is a bare peer the test drives; the client waits long for it, as timing is not the point.</summary>
+    private async Task<(ActionlibPeer Server, ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> Client)> AgainstPeerAsync(string what)
+    {
+        string name = RelayFixture.UniqueActionName(what);
+        ActionlibPeer server = await ActionlibPeer.ConnectAsync(fixture, name);
+        return (server, Client(await fixture.ConnectAsync(), name, Bound));
+    }
+
+    /// <summary>Announces the peer until <paramref name="goal"/> has reached it; its goal id as the peer received it.</summary>
+    private static async Task<GoalID> ReceivedAsync(ActionlibPeer server, GoalHandle<FibonacciFeedback, FibonacciResult> goal)
+    {
+        await AnnounceUntilAsync(server, () => server.Goals.Any(g => g.goal_id.id == goal.GoalId));
+        return server.Goals.Single(g => g.goal_id.id == goal.GoalId).goal_id;
+    }
 
     /// <summary>Plays a server that is there: publishes an (empty) status array until <paramref name="done"/>.</summary>
     private static async Task AnnounceUntilAsync(ActionlibPeer server, Func<bool> done)

@@ -11,34 +11,15 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
-using Client = RosSharp.RosBridgeClient.Actions.Ros1.ActionClient<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
-using Context = RosSharp.RosBridgeClient.Actions.Ros1.GoalContext<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
-using Server = RosSharp.RosBridgeClient.Actions.Ros1.ActionServer<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
+using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
-public class ActionServerTests : IClassFixture<RelayFixture>
+public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly RelayFixture fixture;
-
-    public ActionServerTests(RelayFixture fixture)
-    {
-        this.fixture = fixture;
-    }
-
     [Fact]
     public async Task A_goal_succeeds_and_its_feedback_reaches_its_handle()
     {
         var feedbackSeen = new TaskCompletionSource();
-        (_, Client client) = await StartAsync(async goal =>
+        var (_, client) = await StartAsync(async goal =>
         {
             goal.PublishFeedback(Feedback(0, 1));
             goal.PublishFeedback(Feedback(0, 1, 1));
@@ -73,7 +54,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task Canceling_midway_ends_the_goal_preempted_with_the_partial_result()
     {
-        (_, Client client) = await StartAsync(async goal =>
+        var (_, client) = await StartAsync(async goal =>
         {
             goal.PublishFeedback(Feedback(0, 1));
             try
@@ -103,7 +84,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     public async Task Throwing_OperationCanceledException_after_a_cancel_ends_the_goal_preempted()
     {
         var started = new TaskCompletionSource();
-        (_, Client client) = await StartAsync(async goal =>
+        var (_, client) = await StartAsync(async goal =>
         {
             started.TrySetResult();
             await Task.Delay(Bound * 3, goal.CancellationToken);
@@ -122,7 +103,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_handler_that_throws_aborts_its_goal_with_the_message()
     {
-        (_, Client client) = await StartAsync(_ => throw new InvalidOperationException("the arm is stuck"));
+        var (_, client) = await StartAsync(_ => throw new InvalidOperationException("the arm is stuck"));
 
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 2 }).GetResultAsync(Bound);
 
@@ -134,7 +115,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     public async Task A_goal_the_validator_refuses_ends_rejected_with_its_text_and_never_runs()
     {
         int runs = 0;
-        (_, Client client) = await StartAsync(
+        var (_, client) = await StartAsync(
             _ =>
             {
                 Interlocked.Increment(ref runs);
@@ -156,7 +137,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
         TaskCompletionSource SeenFor(int order) => feedbackSeen.GetOrAdd(order, _ => new TaskCompletionSource());
         int running = 0;
         var bothRunning = new TaskCompletionSource();
-        (_, Client client) = await StartAsync(async goal =>
+        var (_, client) = await StartAsync(async goal =>
         {
             if (Interlocked.Increment(ref running) == 2)
             {
@@ -257,7 +238,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_cancel_with_an_empty_id_and_a_zero_stamp_cancels_every_goal_of_every_client()
     {
-        (string name, Client client) = await StartAsync(WaitForCancelAsync);
+        var (name, client) = await StartAsync(WaitForCancelAsync);
         ActionlibPeer peer = await ActionlibPeer.ConnectAsync(fixture, name);
         await peer.WaitForServerAsync();
 
@@ -375,7 +356,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     public async Task A_refused_transition_changes_nothing_and_is_logged()
     {
         var refusals = new TaskCompletionSource<(bool Accepted, bool Rejected, ActionStatus After)>();
-        (string name, Client client) = await StartAsync(goal =>
+        var (name, client) = await StartAsync(goal =>
         {
             bool accepted = goal.SetAccepted("again");
             bool rejected = goal.SetRejected("too late");
@@ -398,7 +379,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     public async Task Stopping_the_server_aborts_its_goals_and_tells_their_clients_why()
     {
         var started = new TaskCompletionSource();
-        (Server server, Client client, _) = await StartServerAndClientAsync(goal =>
+        var (server, client, _) = await fixture.StartAsync("stopping", goal =>
         {
             started.TrySetResult();
             return WaitForCancelAsync(goal);
@@ -417,7 +398,7 @@ public class ActionServerTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task Canceling_goals_at_and_before_a_time_from_the_client_spares_later_ones()
     {
-        (_, Client client) = await StartAsync(WaitForCancelAsync);
+        var (_, client) = await StartAsync(WaitForCancelAsync);
 
         var earlier = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
         await Eventually.TrueAsync(() => DateTime.UtcNow > earlier.Stamp, "the clock moves past the first stamp");
@@ -432,43 +413,12 @@ public class ActionServerTests : IClassFixture<RelayFixture>
         Assert.Equal(ActionStatus.PREEMPTED, (await later.GetResultAsync(Bound)).Status);
     }
 
-    internal static FibonacciFeedback Feedback(params int[] sequence) => new() { sequence = sequence };
-
-    internal static FibonacciResult Result(params int[] sequence) => new() { sequence = sequence };
-
-    internal static async Task<FibonacciResult> WaitForCancelAsync(Context goal)
-    {
-        try
-        {
-            await Task.Delay(Bound * 3, goal.CancellationToken);
-        }
-        catch (OperationCanceledException)
-        {
-            // Canceled, as the test meant.
-        }
-
-        return Result(goal.Goal.order);
-    }
-
-    private async Task<(string Name, Client Client)> StartAsync(
-        Func<Context, Task<FibonacciResult>> execute,
+    private async Task<(string Name, ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> Client)> StartAsync(
+        Func<GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult>, Task<FibonacciResult>> execute,
         ActionServerOptions? options = null,
         Func<FibonacciGoal, string?>? validate = null)
     {
-        (_, Client client, string name) = await StartServerAndClientAsync(execute, options, validate);
+        var (_, client, name) = await fixture.StartAsync("server", execute, options, validate);
         return (name, client);
-    }
-
-    private async Task<(Server Server, Client Client, string Name)> StartServerAndClientAsync(
-        Func<Context, Task<FibonacciResult>> execute,
-        ActionServerOptions? options = null,
-        Func<FibonacciGoal, string?>? validate = null)
-    {
-        string name = RelayFixture.UniqueActionName("server");
-        var server = new Server(await fixture.ConnectAsync(), name, execute, options, validate);
-        server.Start();
-        var client = new Client(await fixture.ConnectAsync(), name);
-        Assert.True(await client.WaitForServerAsync(Bound), "the client hears the server");
-        return (server, client, name);
     }
 }

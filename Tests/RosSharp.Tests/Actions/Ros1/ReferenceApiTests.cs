@@ -10,15 +10,8 @@ using Xunit;
 using SeedClient = RosSharp.Tests.Actions.Ros1.Seed.FibonacciActionClient;
 using SeedServer = RosSharp.Tests.Actions.Ros1.Seed.FibonacciActionServer;
 
-public class ReferenceApiTests : IClassFixture<RelayFixture>
+public class ReferenceApiTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
-    private readonly RelayFixture fixture;
-
-    public ReferenceApiTests(RelayFixture fixture)
-    {
-        this.fixture = fixture;
-    }
-
     [Fact]
     public async Task A_reference_client_and_server_complete_a_goal_with_feedback_and_the_result_in_place_before_the_status()
     {

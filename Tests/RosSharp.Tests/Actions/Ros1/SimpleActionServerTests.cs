@@ -10,37 +10,18 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
-using Client = RosSharp.RosBridgeClient.Actions.Ros1.ActionClient<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
-using Context = RosSharp.RosBridgeClient.Actions.Ros1.GoalContext<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
-using Server = RosSharp.RosBridgeClient.Actions.Ros1.ActionServer<
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials.FibonacciResult>;
+using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
-public class SimpleActionServerTests : IClassFixture<RelayFixture>
+public class SimpleActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly RelayFixture fixture;
-
-    public SimpleActionServerTests(RelayFixture fixture)
-    {
-        this.fixture = fixture;
-    }
-
     [Fact]
     public async Task A_newer_goal_preempts_the_active_one_which_ends_preempted()
     {
         var runs = new ConcurrentQueue<int>();
-        (Client client, _) = await StartAsync(goal =>
+        var (client, _) = await StartAsync(goal =>
         {
             runs.Enqueue(goal.Goal.order);
-            return goal.Goal.order == 1 ? ActionServerTests.WaitForCancelAsync(goal) : Task.FromResult(ActionServerTests.Result(2));
+            return goal.Goal.order == 1 ? WaitForCancelAsync(goal) : Task.FromResult(Result(2));
         });
 
         var first = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
@@ -58,67 +39,38 @@ public class SimpleActionServerTests : IClassFixture<RelayFixture>
     [Fact]
     public async Task A_newer_goal_replaces_a_waiting_one_which_ends_recalled_without_running()
     {
-        var runs = new ConcurrentQueue<int>();
-        var releaseFirst = new TaskCompletionSource();
-        (Client client, string name) = await StartAsync(async goal =>
-        {
-            runs.Enqueue(goal.Goal.order);
-            if (goal.Goal.order == 1)
-            {
-                // Slow to notice the preemption, so the next goal has to wait.
-                await releaseFirst.Task.WaitAsync(Bound);
-            }
+        WaitingGoal setup = await WithAWaitingGoalAsync();
 
-            return ActionServerTests.Result(goal.Goal.order);
-        });
-        ActionlibPeer observer = await ActionlibPeer.ConnectAsync(fixture, name);
-
-        var first = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
-        await Eventually.TrueAsync(() => runs.Contains(1), "the first goal runs");
-        var waiting = client.SendGoal(new FibonacciGoal { order = 2 });
-        await observer.WaitForStatusAsync(waiting.GoalId, GoalStatus.PENDING);
-        var newest = client.SendGoal(new FibonacciGoal { order = 3 });
-        GoalResult<FibonacciResult> recalled = await waiting.GetResultAsync(Bound);
-        releaseFirst.SetResult();
+        var newest = setup.Client.SendGoal(new FibonacciGoal { order = 3 });
+        GoalResult<FibonacciResult> recalled = await setup.Waiting.GetResultAsync(Bound);
+        setup.ReleaseFirst.SetResult();
 
         Assert.Equal(ActionStatus.RECALLED, recalled.Status);
         Assert.Contains("replaced by a newer goal", recalled.Text, StringComparison.Ordinal);
-        Assert.Equal(ActionStatus.PREEMPTED, (await first.GetResultAsync(Bound)).Status);
+        Assert.Equal(ActionStatus.PREEMPTED, (await setup.First.GetResultAsync(Bound)).Status);
         Assert.Equal(ActionStatus.SUCCEEDED, (await newest.GetResultAsync(Bound)).Status);
-        Assert.Equal(new[] { 1, 3 }, runs);
+        Assert.Equal(new[] { 1, 3 }, setup.Runs);
     }
 
     [Fact]
     public async Task A_waiting_goal_canceled_before_its_handler_starts_ends_recalled()
     {
-        var runs = new ConcurrentQueue<int>();
-        var releaseFirst = new TaskCompletionSource();
-        (Client client, string name) = await StartAsync(async goal =>
-        {
-            runs.Enqueue(goal.Goal.order);
-            await releaseFirst.Task.WaitAsync(Bound);
-            return ActionServerTests.Result(goal.Goal.order);
-        });
-        ActionlibPeer observer = await ActionlibPeer.ConnectAsync(fixture, name);
+        WaitingGoal setup = await WithAWaitingGoalAsync();
 
-        var first = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
-        await Eventually.TrueAsync(() => runs.Contains(1), "the first goal runs");
-        var waiting = client.SendGoal(new FibonacciGoal { order = 2 });
-        await observer.WaitForStatusAsync(waiting.GoalId, GoalStatus.PENDING);
-        await waiting.CancelAsync();
-        GoalResult<FibonacciResult> recalled = await waiting.GetResultAsync(Bound);
-        releaseFirst.SetResult();
-        await first.GetResultAsync(Bound);
+        await setup.Waiting.CancelAsync();
+        GoalResult<FibonacciResult> recalled = await setup.Waiting.GetResultAsync(Bound);
+        setup.ReleaseFirst.SetResult();
+        await setup.First.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.RECALLED, recalled.Status);
         Assert.Equal("canceled before it started", recalled.Text);
-        Assert.Equal(new[] { 1 }, runs);
+        Assert.Equal(new[] { 1 }, setup.Runs);
     }
 
     [Fact]
     public async Task A_goal_stamped_before_the_current_one_is_recalled_at_once()
     {
-        (_, string name) = await StartAsync(ActionServerTests.WaitForCancelAsync);
+        (_, string name) = await StartAsync(WaitForCancelAsync);
         ActionlibPeer peer = await ActionlibPeer.ConnectAsync(fixture, name);
         await peer.WaitForServerAsync();
         DateTime t = DateTime.UtcNow;
@@ -134,13 +86,43 @@ public class SimpleActionServerTests : IClassFixture<RelayFixture>
         Assert.Equal(GoalStatus.PREEMPTED, (await peer.WaitForResultAsync("current")).status.status);
     }
 
-    private async Task<(Client Client, string Name)> StartAsync(Func<Context, Task<FibonacciResult>> execute)
+    /// <summary>
+    /// A first goal (order 1) that is slow to notice its preemption — it ends only when released —
+    /// and a second (order 2) that therefore waits its turn, listed pending.
+    /// </summary>
+    private async Task<WaitingGoal> WithAWaitingGoalAsync()
     {
-        string name = RelayFixture.UniqueActionName("simple");
-        var server = new Server(await fixture.ConnectAsync(), name, execute, ActionServerOptions.Default with { Policy = GoalPolicy.Simple });
-        server.Start();
-        var client = new Client(await fixture.ConnectAsync(), name);
-        Assert.True(await client.WaitForServerAsync(Bound), "the client hears the server");
+        var runs = new ConcurrentQueue<int>();
+        var releaseFirst = new TaskCompletionSource();
+        var (client, name) = await StartAsync(async goal =>
+        {
+            runs.Enqueue(goal.Goal.order);
+            if (goal.Goal.order == 1)
+            {
+                await releaseFirst.Task.WaitAsync(Bound);
+            }
+
+            return Result(goal.Goal.order);
+        });
+        ActionlibPeer observer = await ActionlibPeer.ConnectAsync(fixture, name);
+        var first = await client.SendGoalAsync(new FibonacciGoal { order = 1 });
+        await Eventually.TrueAsync(() => runs.Contains(1), "the first goal runs");
+        var waiting = client.SendGoal(new FibonacciGoal { order = 2 });
+        await observer.WaitForStatusAsync(waiting.GoalId, GoalStatus.PENDING);
+        return new WaitingGoal(client, first, waiting, runs, releaseFirst);
+    }
+
+    private async Task<(ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> Client, string Name)> StartAsync(
+        Func<GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult>, Task<FibonacciResult>> execute)
+    {
+        var (_, client, name) = await fixture.StartAsync("simple", execute, ActionServerOptions.Default with { Policy = GoalPolicy.Simple });
         return (client, name);
     }
+
+    private sealed record WaitingGoal(
+        ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> Client,
+        GoalHandle<FibonacciFeedback, FibonacciResult> First,
+        GoalHandle<FibonacciFeedback, FibonacciResult> Waiting,
+        ConcurrentQueue<int> Runs,
+        TaskCompletionSource ReleaseFirst);
 }
