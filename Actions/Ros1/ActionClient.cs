@@ -331,6 +331,11 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         {
             EndLocally(goal, ActionStatus.LOST, e.Message);
         }
+        catch (ArgumentException)
+        {
+            // Disposed meanwhile, and the goal publisher withdrawn.
+            EndLocally(goal, ActionStatus.LOST, "the action client was disposed");
+        }
     }
 
     private Task CancelAsync(GoalHandle<TFeedback, TResult> handle) =>

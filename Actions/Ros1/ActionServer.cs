@@ -155,9 +155,19 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             return;
         }
 
-        statusPublication = socket.Advertise(topics.Status, ActionlibTopics.StatusType, queueSize: PublisherQueueSize);
-        feedbackPublication = socket.Advertise(topics.Feedback, topics.FeedbackType, queueSize: PublisherQueueSize);
-        resultPublication = socket.Advertise(topics.Result, topics.ResultType, queueSize: PublisherQueueSize);
+        try
+        {
+            statusPublication = socket.Advertise(topics.Status, ActionlibTopics.StatusType, queueSize: PublisherQueueSize);
+            feedbackPublication = socket.Advertise(topics.Feedback, topics.FeedbackType, queueSize: PublisherQueueSize);
+            resultPublication = socket.Advertise(topics.Result, topics.ResultType, queueSize: PublisherQueueSize);
+        }
+        catch (RosConnectionException)
+        {
+            // Nothing went out on a closed socket: a later Start may try again.
+            Interlocked.Exchange(ref started, 0);
+            throw;
+        }
+
         lock (gate)
         {
             accepting = true;
@@ -285,6 +295,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         Time stamp = RosTime.IsZero(requested.stamp) ? RosTime.Now() : RosTime.Copy(requested.stamp);
         var goal = new GoalContext<TGoal, TFeedback, TResult>(this, id, stamp, message.goal ?? new TGoal());
         string? cancelText = null;
+        bool duplicate;
         lock (gate)
         {
             if (!accepting)
@@ -292,23 +303,27 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
                 return;
             }
 
-            if (goalsById.ContainsKey(id))
+            duplicate = goalsById.ContainsKey(id);
+            if (!duplicate)
             {
-                Log.Debug($"Ignored goal {id} of {ActionName}: a goal with that id is already tracked.");
-                return;
+                var entry = new Tracked(goal);
+                goals.Add(entry);
+                goalsById.Add(id, entry);
+                if (remembered.Remove(id))
+                {
+                    cancelText = "canceled before it arrived";
+                }
+                else if (!RosTime.IsZero(requested.stamp) && !RosTime.IsZero(lastCancel) && RosTime.Compare(requested.stamp, lastCancel) <= 0)
+                {
+                    cancelText = "canceled on arrival: it is stamped at or before the last cancel request";
+                }
             }
+        }
 
-            var entry = new Tracked(goal);
-            goals.Add(entry);
-            goalsById.Add(id, entry);
-            if (remembered.Remove(id))
-            {
-                cancelText = "canceled before it arrived";
-            }
-            else if (!RosTime.IsZero(requested.stamp) && !RosTime.IsZero(lastCancel) && RosTime.Compare(requested.stamp, lastCancel) <= 0)
-            {
-                cancelText = "canceled on arrival: it is stamped at or before the last cancel request";
-            }
+        if (duplicate)
+        {
+            Log.Debug($"Ignored goal {id} of {ActionName}: a goal with that id is already tracked.");
+            return;
         }
 
         if (cancelText is not null)

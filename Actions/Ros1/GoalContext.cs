@@ -86,18 +86,20 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             throw new ArgumentNullException(nameof(feedback));
         }
 
+        ActionStatus status;
         lock (gate)
         {
-            ActionStatus status = machine.State;
-            if (status is not (ActionStatus.ACTIVE or ActionStatus.PREEMPTING))
+            status = machine.State;
+            if (status is ActionStatus.ACTIVE or ActionStatus.PREEMPTING)
             {
-                server.Log.Warn($"Feedback for goal {Id} of {ActionName} refused: the goal is {status}.");
-                return false;
+                server.PublishFeedback(StatusOf(status), feedback);
+                return true;
             }
-
-            server.PublishFeedback(StatusOf(status), feedback);
-            return true;
         }
+
+        // Logged outside the gate: the log may be the user's delegate.
+        server.Log.Warn($"Feedback for goal {Id} of {ActionName} refused: the goal is {status}.");
+        return false;
     }
 
     /// <summary>Takes the goal on: pending → active, or recalling → preempting (the cancel stands).</summary>
@@ -125,12 +127,21 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     /// <summary>Applies <paramref name="trigger"/> and says which state it reached; a refusal is logged unless <paramref name="quiet"/>.</summary>
     internal bool Fire(GoalEvent trigger, string? newText, TResult? result, bool quiet, out ActionStatus to)
     {
+        bool applied;
+        ActionStatus from;
         lock (gate)
         {
-            if (!Apply(trigger, newText, result, quiet, out to))
+            applied = Apply(trigger, newText, result, out from, out to);
+        }
+
+        if (!applied)
+        {
+            if (!quiet)
             {
-                return false;
+                server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {from}.");
             }
+
+            return false;
         }
 
         AfterTransition(trigger, to);
@@ -183,7 +194,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         lock (gate)
         {
             (trigger, string text) = decide(machine.State);
-            applied = Apply(trigger, text, result, quiet: true, out to);
+            applied = Apply(trigger, text, result, out _, out to);
         }
 
         if (applied)
@@ -195,15 +206,10 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     }
 
     /// <summary>The transition itself, with the result it publishes; the caller holds the gate.</summary>
-    private bool Apply(GoalEvent trigger, string? newText, TResult? result, bool quiet, out ActionStatus to)
+    private bool Apply(GoalEvent trigger, string? newText, TResult? result, out ActionStatus from, out ActionStatus to)
     {
-        if (!machine.TryFire(trigger, out ActionStatus from, out to))
+        if (!machine.TryFire(trigger, out from, out to))
         {
-            if (!quiet)
-            {
-                server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {from}.");
-            }
-
             return false;
         }
 
