@@ -163,6 +163,8 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     /// <summary>Ends a goal that can no longer go on (the server stopping) in the nearest legal way.</summary>
     internal void End(string reason)
     {
+        // Counted as a cancel request, so a handler that stops by throwing on its token is not taken for a failure.
+        Volatile.Write(ref cancelRequested, 1);
         ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
 
         // A goal never taken on is rejected, one taken on is aborted; retried because a handler
