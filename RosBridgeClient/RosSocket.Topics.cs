@@ -81,8 +81,20 @@ public sealed partial class RosSocket
     /// Subscribes to <paramref name="topic"/>, naming the ROS type explicitly (for generic message
     /// classes that declare no <c>RosMessageName</c>). Delivery is as for <see cref="Subscribe{T}(string, SubscriptionHandler{T}, int, int, int, string)"/>.
     /// </summary>
+    /// <param name="topic">The topic.</param>
+    /// <param name="type">The ROS message type name.</param>
+    /// <param name="handler">Receives each message, in order, off the receive loop.</param>
+    /// <param name="throttle_rate">The least time between two messages, in milliseconds (0: no limit).</param>
+    /// <param name="queue_length">How many messages the bridge buffers for a throttled subscription.</param>
+    /// <param name="fragment_size">The largest message the bridge should send whole.</param>
+    /// <param name="compression">Only <c>none</c> is supported.</param>
+    /// <param name="queue">
+    /// The queue the handler runs on; by default one of its own. Subscriptions that share a queue
+    /// see their messages in the order they arrived on the connection, across topics — actionlib's
+    /// status, feedback and result, or goal and cancel, must not overtake one another.
+    /// </param>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
-    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
+    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none", SerialQueue? queue = null)
         where T : Message
     {
         RequireName(topic, nameof(topic));
@@ -98,7 +110,7 @@ public sealed partial class RosSocket
         }
 
         string id = NextId("subscribe", topic);
-        var queue = new SerialQueue(log, $"subscription {id}");
+        queue ??= new SerialQueue(log, $"subscription {id}");
         var subscriber = new TopicSubscriber(id, topic, payload => queue.Post(() =>
         {
             // Checked when the handler would run, so nothing arrives after Unsubscribe returns.

@@ -274,9 +274,12 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
             // Subscriptions go out before the goal publisher, and the bridge handles one client's
             // operations in order: nothing the server answers can come before we listen.
-            subscriptions.Add(socket.Subscribe<GoalStatusArray>(topics.Status, ActionlibTopics.StatusType, OnStatus, queue_length: 0));
-            subscriptions.Add(socket.Subscribe<WireFeedback<TFeedback>>(topics.Feedback, topics.FeedbackType, OnFeedback, queue_length: 0));
-            subscriptions.Add(socket.Subscribe<WireResult<TResult>>(topics.Result, topics.ResultType, OnResult, queue_length: 0));
+            // One queue for the three topics: a goal's feedback, published before its result, is
+            // also handled before it, as the server sent them.
+            var incoming = new SerialQueue(socket.LogSink, $"actionlib client {topics.ActionName}");
+            subscriptions.Add(socket.Subscribe<GoalStatusArray>(topics.Status, ActionlibTopics.StatusType, OnStatus, queue_length: 0, queue: incoming));
+            subscriptions.Add(socket.Subscribe<WireFeedback<TFeedback>>(topics.Feedback, topics.FeedbackType, OnFeedback, queue_length: 0, queue: incoming));
+            subscriptions.Add(socket.Subscribe<WireResult<TResult>>(topics.Result, topics.ResultType, OnResult, queue_length: 0, queue: incoming));
             goalPublication = socket.Advertise(topics.Goal, topics.GoalType, queueSize: PublisherQueueSize);
             cancelPublication = socket.Advertise(topics.Cancel, ActionlibTopics.CancelType, queueSize: PublisherQueueSize);
             started = true;

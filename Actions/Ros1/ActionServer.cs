@@ -173,10 +173,10 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             accepting = true;
         }
 
-        // Both handlers hand over to the one server queue: goals and cancels are decided one at a
-        // time, in the order they were handed over, and never on the socket's receive loop.
-        goalSubscription = socket.Subscribe<WireGoal<TGoal>>(topics.Goal, topics.GoalType, goal => events.Post(() => OnGoal(goal)), queue_length: 0);
-        cancelSubscription = socket.Subscribe<GoalID>(topics.Cancel, ActionlibTopics.CancelType, cancel => events.Post(() => OnCancel(cancel)), queue_length: 0);
+        // Both handlers run on the one server queue: goals and cancels are decided one at a time,
+        // in the order they arrived on the connection, and never on the socket's receive loop.
+        goalSubscription = socket.Subscribe<WireGoal<TGoal>>(topics.Goal, topics.GoalType, OnGoal, queue_length: 0, queue: events);
+        cancelSubscription = socket.Subscribe<GoalID>(topics.Cancel, ActionlibTopics.CancelType, OnCancel, queue_length: 0, queue: events);
         timer = new Timer(static s => ((ActionServer<TGoal, TFeedback, TResult>)s!).OnTick(), this, TimeSpan.Zero, Options.StatusPeriod);
         _ = socket.Completion.ContinueWith(
             _ => timer.Dispose(),
