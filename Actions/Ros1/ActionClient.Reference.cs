@@ -74,6 +74,30 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         }
     }
 
+    /// <summary>The id of the latest goal, known as soon as it is sent.</summary>
+    public string? GoalId
+    {
+        get
+        {
+            lock (gate)
+            {
+                return current?.GoalId;
+            }
+        }
+    }
+
+    /// <summary>Completes when the latest goal ends (also LOST); <c>null</c> before the first <see cref="SendGoal"/>.</summary>
+    public System.Threading.Tasks.Task<GoalResult<TResult>>? Result
+    {
+        get
+        {
+            lock (gate)
+            {
+                return current?.Result;
+            }
+        }
+    }
+
     /// <summary>Starts listening on the action's topics. <see cref="SendGoal"/> does it too, if need be.</summary>
     /// <exception cref="InvalidOperationException">The constructor left <see cref="rosSocket"/>, <see cref="actionName"/> or <see cref="action"/> unset.</exception>
     public void Initialize()
