@@ -47,6 +47,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     private TaskCompletionSource<bool> nextStatus = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private long serverTimeoutTicks = TimeSpan.FromSeconds(1).Ticks;
     private long lastStatusAt;
+    private Timer? watchdog;
     private bool started;
     private bool disposed;
     private string? goalPublication;
@@ -190,6 +191,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             }
 
             disposed = true;
+            watchdog?.Dispose();
             live = TakeAllLive();
             subscribed = subscriptions.ToArray<string?>();
             subscriptions.Clear();
@@ -283,6 +285,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             goalPublication = socket.Advertise(topics.Goal, topics.GoalType, queueSize: PublisherQueueSize);
             cancelPublication = socket.Advertise(topics.Cancel, ActionlibTopics.CancelType, queueSize: PublisherQueueSize);
             started = true;
+            // ROS 1 has no goodbye: a server that vanishes just stops publishing its status.
+            TimeSpan period = TimeSpan.FromTicks(Math.Max(ServerTimeout.Ticks / 4, TimeSpan.FromMilliseconds(50).Ticks));
+            watchdog = new Timer(static s => ((ActionClient<TGoal, TFeedback, TResult>)s!).LoseGoalsOfASilentServer(), this, period, period);
         }
 
         _ = socket.Completion.ContinueWith(
@@ -290,6 +295,30 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             CancellationToken.None,
             TaskContinuationOptions.ExecuteSynchronously,
             TaskScheduler.Default);
+    }
+
+    /// <summary>Ends as LOST every sent goal of a server that has published no status for <see cref="ServerTimeout"/>.</summary>
+    private void LoseGoalsOfASilentServer()
+    {
+        Tracked[] silent;
+        lock (gate)
+        {
+            if (lastStatusAt == 0 || ServerHeardRecently())
+            {
+                return;
+            }
+
+            silent = goals.Values.Where(goal => goal.Sent).ToArray();
+            foreach (Tracked goal in silent)
+            {
+                goals.Remove(goal.Handle.GoalId);
+            }
+        }
+
+        foreach (Tracked goal in silent)
+        {
+            Deliver(goal, null, new GoalResult<TResult>(ActionStatus.LOST, null, $"the action server on {topics.ActionName} stopped publishing its status for {ServerTimeout.TotalSeconds:0.###} s"));
+        }
     }
 
     private bool ServerHeardRecently()
@@ -497,6 +526,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         Tracked[] live;
         lock (gate)
         {
+            watchdog?.Dispose();
             live = TakeAllLive();
         }
 
