@@ -78,4 +78,17 @@ public class ReferenceSnippetTests
         // still ends, because the engine sends the result at the transition.
         Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
     }
+
+    [Fact]
+    public async Task The_reference_ROS_1_console_example_polls_its_goal_to_success()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        var server = new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(name, await session.ConnectAsync(), new Log(_ => { })) { StepDelay = TimeSpan.Zero };
+        server.Initialize();
+
+        // The reference's console flow, verbatim: construct, SendGoal, poll goalStatus until
+        // SUCCEEDED, print the result, close. It blocks, so it runs on its own thread.
+        await Task.Run(() => RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciClientConsole.Main(session.Bridge.Uri.ToString(), name)).WaitAsync(Limit);
+    }
 }

@@ -7,8 +7,8 @@ using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
-using SeedClient = RosSharp.Tests.Actions.Ros1.Seed.FibonacciActionClient;
-using SeedServer = RosSharp.Tests.Actions.Ros1.Seed.FibonacciActionServer;
+using SeedClient = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionClient;
+using SeedServer = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionServer;
 
 public class ReferenceApiTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {

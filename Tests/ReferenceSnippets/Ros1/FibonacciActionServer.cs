@@ -1,51 +1,14 @@
-// The ROS 1 FibonacciActionClient and FibonacciActionServer of the reference description
-// (shared/seed), verbatim: only using lines and the enclosing namespace are added, plus the
-// directive below, because the snippets predate nullable references (an unassigned Thread field).
-#nullable disable
-
-namespace RosSharp.Tests.Actions.Ros1.Seed;
-
+// Verbatim from the reference (ROS1 Noetic, FibonacciActionServer); only usings and the namespace added.
+// The flattened text of the reference lost the line break after each // comment; it is restored, nothing else.
 using System;
 using System.Collections.Generic;
 using System.Threading;
-using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
-using MessageTypes = RosSharp.RosBridgeClient.MessageTypes;
 
-public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
+namespace RosSharp.RosBridgeClient.ReferenceSnippets.Ros1
 {
-public int fibonacciOrder;
-public string status = "";
-public string feedback = "";
-public string result = "";
-public FibonacciActionClient(string actionName, RosSocket rosSocket)
-{
-this.actionName = actionName;
-this.rosSocket = rosSocket;
-action = new FibonacciAction();
-goalStatus = new MessageTypes.Actionlib.GoalStatus();
-}
-
-protected override FibonacciActionGoal GetActionGoal() { action.action_goal.goal.order = fibonacciOrder; return action.action_goal; }
-
-protected override void OnStatusUpdated() { // Not implemented for this particular application
-}
-
-protected override void OnFeedbackReceived() { // Not implemented for this particular application since get string directly returns stored feedback
-}
-
-protected override void OnResultReceived() { // Not implemented for this particular application since get string directly returns stored result
-}
-
-public string GetStatusString() { if (goalStatus != null) { return ((ActionStatus)(goalStatus.status)).ToString(); } return ""; }
-
-public string GetFeedbackString() { if (action != null) return String.Join(",", action.action_feedback.feedback.sequence); return ""; }
-
-public string GetResultString() { if (action != null) return String.Join(",", action.action_result.result.sequence); return ""; }
-}
-
 public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
 {
 private ManualResetEvent isProcessingGoal = new ManualResetEvent(false);
@@ -81,4 +44,5 @@ protected bool IsGoalValid() { return action.action_goal.goal.order >= 1; }
 private void ExecuteFibonacciGoal() { isProcessingGoal.Set(); List<int> sequence = new List<int> { 0, 1 }; action.action_feedback.feedback.sequence = sequence.ToArray(); PublishFeedback(); for (int i = 1; i < action.action_goal.goal.order; i++) { if (!isProcessingGoal.WaitOne(0)) { action.action_result.result.sequence = sequence.ToArray(); SetCanceled(); return; } sequence.Add(sequence[i] + sequence[i - 1]); action.action_feedback.feedback.sequence = sequence.ToArray(); PublishFeedback(); Thread.Sleep(1000); } action.action_result.result.sequence = sequence.ToArray(); SetSucceeded(); }
 
 public string GetFeedbackSequenceString() { if (action != null) return String.Join(",", action.action_feedback.feedback.sequence); return ""; }
+}
 }
