@@ -14,6 +14,10 @@ public sealed class MicrosoftSerializer : ISerializer
 
     internal static readonly JsonSerializerOptions Options = CreateOptions();
 
+#if !NET8_0_OR_GREATER
+    private static readonly System.Text.UTF8Encoding StrictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
+#endif
+
     /// <inheritdoc />
     public string Name => "microsoft";
 
@@ -29,6 +33,13 @@ public sealed class MicrosoftSerializer : ISerializer
     /// <inheritdoc />
     public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json)
     {
+        // JsonDocument checks the UTF-8 of strings only when they are read; a bad byte would then
+        // surface as an InvalidOperationException on the receive loop, far from here.
+        if (!IsUtf8(utf8Json.Span))
+        {
+            throw new RosSerializationException("The message is not valid UTF-8.");
+        }
+
         JsonDocument document;
         try
         {
@@ -54,7 +65,7 @@ public sealed class MicrosoftSerializer : ISerializer
         {
             return JsonSerializer.Deserialize<T>(utf8Json.Span, Options)!;
         }
-        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException)
+        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException or OverflowException)
         {
             throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
         }
@@ -66,10 +77,27 @@ public sealed class MicrosoftSerializer : ISerializer
         {
             return element.Deserialize<T>(Options)!;
         }
-        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException)
+        catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException or OverflowException)
         {
             throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
         }
+    }
+
+    private static bool IsUtf8(ReadOnlySpan<byte> text)
+    {
+#if NET8_0_OR_GREATER
+        return System.Text.Unicode.Utf8.IsValid(text);
+#else
+        try
+        {
+            _ = StrictUtf8.GetCharCount(text);
+            return true;
+        }
+        catch (System.Text.DecoderFallbackException)
+        {
+            return false;
+        }
+#endif
     }
 
     private static JsonSerializerOptions CreateOptions()
@@ -78,11 +106,12 @@ public sealed class MicrosoftSerializer : ISerializer
         {
             IncludeFields = true,
             DefaultIgnoreCondition = JsonIgnoreCondition.WhenWritingNull,
-            // rosbridge text is UTF-8: write non-ASCII characters as they are, as Newtonsoft does.
+            // Strings go through StringConverter; this encoder is left for property names.
             Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping,
             NumberHandling = JsonNumberHandling.Strict,
         };
         options.Converters.Add(new RawJsonConverter());
+        options.Converters.Add(new StringConverter());
         options.Converters.Add(new ByteArrayConverter());
         options.Converters.Add(new DoubleConverter());
         options.Converters.Add(new SingleConverter());

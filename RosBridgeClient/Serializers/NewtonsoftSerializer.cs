@@ -11,17 +11,22 @@ using RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 /// <summary>The serializer on Newtonsoft.Json, for code bases that already use it.</summary>
 public sealed class NewtonsoftSerializer : ISerializer
 {
-    private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false);
+    // Strict, as System.Text.Json is: text that is not UTF-8 is an error, not a silent U+FFFD.
+    private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
 
-    internal static readonly JsonSerializer Json = JsonSerializer.Create(new JsonSerializerSettings
+    private static readonly JsonConverter[] Converters =
     {
-        NullValueHandling = NullValueHandling.Ignore,
-        Formatting = Formatting.None,
-        DateParseHandling = DateParseHandling.None,
-        FloatParseHandling = FloatParseHandling.Double,
-        MaxDepth = 256,
-        Converters = { new RawJsonConverter(), new DoubleConverter(), new SingleConverter() },
-    });
+        new RawJsonConverter(), new StringConverter(), new FloatingPointConverter(), new IntegerConverter(), new BooleanConverter(), new ByteArrayConverter(),
+    };
+
+    /// <summary>Writes: unset (null) fields are left out, as rosbridge expects of optional fields.</summary>
+    internal static readonly JsonSerializer Writer = Create(NullValueHandling.Ignore);
+
+    /// <summary>
+    /// Reads: a null is read, not skipped, so that it becomes NaN in a float and is refused in an
+    /// int, as System.Text.Json does (Newtonsoft's Ignore also skips nulls when reading).
+    /// </summary>
+    internal static readonly JsonSerializer Reader = Create(NullValueHandling.Include);
 
     /// <summary>One shared instance; the serializer holds no per-call state.</summary>
     public static NewtonsoftSerializer Instance { get; } = new();
@@ -36,7 +41,7 @@ public sealed class NewtonsoftSerializer : ISerializer
         using (var writer = new StreamWriter(stream, Utf8, 4096, leaveOpen: true))
         using (var json = new JsonTextWriter(writer))
         {
-            Json.Serialize(json, value);
+            Writer.Serialize(json, value);
         }
 
         return stream.ToArray();
@@ -55,7 +60,7 @@ public sealed class NewtonsoftSerializer : ISerializer
                 throw new JsonReaderException("Text follows the end of the JSON value.");
             }
         }
-        catch (JsonException e)
+        catch (Exception e) when (e is JsonException or DecoderFallbackException)
         {
             throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
         }
@@ -74,9 +79,9 @@ public sealed class NewtonsoftSerializer : ISerializer
         try
         {
             using JsonTextReader reader = CreateReader(utf8Json);
-            return Json.Deserialize<T>(reader)!;
+            return Reader.Deserialize<T>(reader)!;
         }
-        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException)
+        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException or OverflowException)
         {
             throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
         }
@@ -86,12 +91,30 @@ public sealed class NewtonsoftSerializer : ISerializer
     {
         try
         {
-            return token.ToObject<T>(Json)!;
+            return token.ToObject<T>(Reader)!;
         }
-        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException)
+        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException or OverflowException)
         {
             throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
         }
+    }
+
+    private static JsonSerializer Create(NullValueHandling nulls)
+    {
+        var settings = new JsonSerializerSettings
+        {
+            NullValueHandling = nulls,
+            Formatting = Formatting.None,
+            DateParseHandling = DateParseHandling.None,
+            FloatParseHandling = FloatParseHandling.Double,
+            MaxDepth = 256,
+        };
+        foreach (JsonConverter converter in Converters)
+        {
+            settings.Converters.Add(converter);
+        }
+
+        return JsonSerializer.Create(settings);
     }
 
     private static JsonTextReader CreateReader(ReadOnlyMemory<byte> utf8Json)

@@ -1,0 +1,160 @@
+namespace RosSharp.Tests.RosBridgeClient;
+
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Reflection;
+using System.Text;
+using RosSharp.RosBridgeClient;
+using M = RosSharp.RosBridgeClient.MessageTypes;
+using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.Tests.Support;
+using Xunit;
+
+/// <summary>
+/// Every message class in MessageTypes, found by reflection so a new one cannot be forgotten:
+/// its golden JSON (field names and order as ROS defines them, ROS 1 and ROS 2 time and header
+/// shapes), the same bytes from both serializers, and each serializer reading the other's JSON.
+/// </summary>
+public class MessageJsonTests
+{
+    /// <summary>The JSON literal of <see cref="SampleMessages.Text"/>: non-ASCII characters travel as UTF-8, unescaped.</summary>
+    private const string S = "\"héllo wörld ✓ 日本語 🤖\"";
+
+    /// <summary>What <see cref="SampleMessages.Create"/> of each type must become; § stands for <see cref="S"/>.</summary>
+    private static readonly Dictionary<Type, string> Golden = new Dictionary<Type, string>
+    {
+        [typeof(M.Action.CancelGoalRequest)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}}""",
+        [typeof(M.Action.CancelGoalResponse)] = """{"return_code":-128,"goals_canceling":[{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}}]}""",
+        [typeof(M.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
+        [typeof(M.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
+        [typeof(M.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
+        [typeof(M.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M.Actionlib.GoalID)] = """{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§}""",
+        [typeof(M.Actionlib.GoalStatus)] = """{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§}""",
+        [typeof(M.Actionlib.GoalStatusArray)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status_list":[{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},{"goal_id":{"stamp":{"secs":0,"nsecs":0},"id":""},"status":0,"text":""}]}""",
+        [typeof(M.ActionlibTutorials.FibonacciAction)] = """{"action_goal":{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"goal":{"order":-2147483648}},"action_result":{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status":{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},"result":{"sequence":[-2147483648,-1,0,2147483647]}},"action_feedback":{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status":{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},"feedback":{"sequence":[-2147483648,-1,0,2147483647]}}}""",
+        [typeof(M.ActionlibTutorials.FibonacciActionFeedback)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status":{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},"feedback":{"sequence":[-2147483648,-1,0,2147483647]}}""",
+        [typeof(M.ActionlibTutorials.FibonacciActionGoal)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"goal":{"order":-2147483648}}""",
+        [typeof(M.ActionlibTutorials.FibonacciActionResult)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status":{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},"result":{"sequence":[-2147483648,-1,0,2147483647]}}""",
+        [typeof(M.ActionlibTutorials.FibonacciFeedback)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M.ActionlibTutorials.FibonacciGoal)] = """{"order":-2147483648}""",
+        [typeof(M.ActionlibTutorials.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M.BuiltinInterfaces.Duration)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M.BuiltinInterfaces.Time)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M.Ros2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
+        [typeof(M.Ros2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
+        [typeof(M.Ros2.Std.String)] = """{"data":§}""",
+        [typeof(M.Sensor.Image)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
+        [typeof(M.Std.Duration)] = """{"secs":-2147483648,"nsecs":-2147483648}""",
+        [typeof(M.Std.Header)] = """{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§}""",
+        [typeof(M.Std.Int32)] = """{"data":-2147483648}""",
+        [typeof(M.Std.String)] = """{"data":§}""",
+        [typeof(M.Std.Time)] = """{"secs":4294967295,"nsecs":4294967295}""",
+        [typeof(M.UniqueIdentifier.UUID)] = """{"uuid":"AAF/gP7/"}""",
+    }.ToDictionary(entry => entry.Key, entry => entry.Value.Replace("§", S, StringComparison.Ordinal));
+
+    public static TheoryData<string> MessageTypeNames()
+    {
+        var data = new TheoryData<string>();
+        foreach (Type type in AllMessageTypes())
+        {
+            data.Add(ShortName(type));
+        }
+
+        return data;
+    }
+
+    public static TheoryData<string, string> SerializerAndMessageTypeNames()
+    {
+        var data = new TheoryData<string, string>();
+        foreach (string serializer in SerializerCases.Names)
+        {
+            foreach (Type type in AllMessageTypes())
+            {
+                data.Add(serializer, ShortName(type));
+            }
+        }
+
+        return data;
+    }
+
+    [Fact]
+    public void Every_message_type_has_a_golden_json()
+    {
+        string[] missing = AllMessageTypes().Where(t => !Golden.ContainsKey(t)).Select(t => t.FullName!).ToArray();
+
+        Assert.True(missing.Length == 0, "Message types without a golden JSON: " + string.Join(", ", missing));
+        Assert.True(AllMessageTypes().Count() >= 30, "Reflection found too few message types; is the assembly the right one?");
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerAndMessageTypeNames))]
+    public void Each_message_type_is_written_exactly_as_its_golden_json(string serializer, string typeName)
+    {
+        Type type = TypeNamed(typeName);
+
+        string written = Write(SerializerCases.ByName(serializer), SampleMessages.Create(type));
+
+        Assert.Equal(Golden[type], written);
+    }
+
+    [Theory]
+    [MemberData(nameof(MessageTypeNames))]
+    public void Both_serializers_write_byte_identical_json_for_each_message_type(string typeName)
+    {
+        object message = SampleMessages.Create(TypeNamed(typeName));
+
+        Assert.Equal(MicrosoftSerializer.Instance.Serialize(message), NewtonsoftSerializer.Instance.Serialize(message));
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerAndMessageTypeNames))]
+    public void Each_serializer_reads_what_the_other_writes_for_each_message_type(string writerName, string typeName)
+    {
+        Type type = TypeNamed(typeName);
+        ISerializer writer = SerializerCases.ByName(writerName);
+        ISerializer reader = SerializerCases.Other(writerName);
+        string json = Write(writer, SampleMessages.Create(type));
+        string envelope = "{\"op\":\"publish\",\"topic\":\"/t\",\"msg\":" + json + "}";
+
+        object direct = Deserialize(reader, type, json);
+        object fromPayload = typeof(MessagePayload).GetMethod(nameof(MessagePayload.Deserialize))!
+            .MakeGenericMethod(type)
+            .Invoke(reader.Parse(Encoding.UTF8.GetBytes(envelope)).GetPayload("msg"), null)!;
+
+        Assert.IsType(type, direct);
+        Assert.Equal(json, Write(writer, direct));
+        Assert.Equal(json, Write(writer, fromPayload));
+        Assert.NotEqual(Write(writer, Activator.CreateInstance(type)!), Write(writer, direct));
+    }
+
+    internal static object Deserialize(ISerializer serializer, Type type, string json)
+    {
+        try
+        {
+            return typeof(ISerializer).GetMethod(nameof(ISerializer.Deserialize))!
+                .MakeGenericMethod(type)
+                .Invoke(serializer, new object[] { (ReadOnlyMemory<byte>)Encoding.UTF8.GetBytes(json) })!;
+        }
+        catch (TargetInvocationException e) when (e.InnerException is not null)
+        {
+            throw e.InnerException;
+        }
+    }
+
+    private static string Write(ISerializer serializer, object value) => Encoding.UTF8.GetString(serializer.Serialize(value));
+
+    private static IEnumerable<Type> AllMessageTypes() => SampleMessages.ConcreteMessageTypes(typeof(M.UniqueIdentifier.UUID).Assembly);
+
+    private static Type TypeNamed(string name) => AllMessageTypes().Single(t => ShortName(t) == name);
+
+    /// <summary>The name below the MessageTypes namespace (<c>Std.String</c>), short enough for a test's display name.</summary>
+    private static string ShortName(Type type) => type.FullName!.Substring(typeof(M.Std.String).Namespace!.Length - "Std".Length);
+}
