@@ -22,7 +22,7 @@ public abstract class IncomingMessage
     /// <summary>The field's value if it is a boolean, else <c>null</c>.</summary>
     public abstract bool? GetBoolean(string field);
 
-    /// <summary>The field's value if it is an integer that fits <see cref="long"/>, else <c>null</c>.</summary>
+    /// <summary>The field's value if it is an integer literal (no fraction, no exponent) that fits <see cref="long"/>, else <c>null</c>.</summary>
     public abstract long? GetInt64(string field);
 
     /// <summary>The field's value if it is a number, else <c>null</c>.</summary>

@@ -21,29 +21,10 @@ internal sealed class NewtonsoftIncomingMessage : IncomingMessage
     public override bool? GetBoolean(string field) =>
         root.TryGetValue(field, out JToken? value) && value.Type == JTokenType.Boolean ? (bool)value : null;
 
-    public override long? GetInt64(string field)
-    {
-        if (!root.TryGetValue(field, out JToken? value))
-        {
-            return null;
-        }
-
-        if (value.Type == JTokenType.Integer && value is JValue { Value: long number })
-        {
-            return number;
-        }
-
-        if (value.Type == JTokenType.Float)
-        {
-            double d = (double)value;
-            if (d == System.Math.Floor(d) && d >= long.MinValue && d <= long.MaxValue)
-            {
-                return (long)d;
-            }
-        }
-
-        return null;
-    }
+    // An integer literal only (no fraction, no exponent), as System.Text.Json's TryGetInt64 reads
+    // it; beyond long, Newtonsoft holds a BigInteger, which does not fit either.
+    public override long? GetInt64(string field) =>
+        root.TryGetValue(field, out JToken? value) && value is JValue { Type: JTokenType.Integer, Value: long number } ? number : null;
 
     public override double? GetDouble(string field) =>
         root.TryGetValue(field, out JToken? value) && value.Type is JTokenType.Integer or JTokenType.Float ? (double)value : null;
