@@ -17,7 +17,9 @@ public sealed class WebSocketSharpProtocol : IProtocol
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private readonly WebSocket socket;
     private readonly Channel<byte[]?> received = Channel.CreateUnbounded<byte[]?>(new UnboundedChannelOptions { SingleReader = true });
-    private string? lastError;
+    private volatile string? lastError;
+    private volatile Exception? lastException;
+    private Task? connecting;
 
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketSharpProtocol(string uri)
@@ -35,7 +37,15 @@ public sealed class WebSocketSharpProtocol : IProtocol
         }
 
         socket = new WebSocket(uri.ToString());
-        socket.Log.Output = (_, _) => { };
+        // A failed connect raises no OnError in this websocket-sharp build: its only trace is a
+        // Fatal log line whose first line is the exception ("...SocketException (111): Connection refused ...").
+        socket.Log.Output = (data, _) =>
+        {
+            if (data.Level >= LogLevel.Error)
+            {
+                lastError = FirstLine(data.Message);
+            }
+        };
         socket.OnMessage += (_, e) =>
         {
             if (e.IsText || e.IsBinary)
@@ -43,7 +53,12 @@ public sealed class WebSocketSharpProtocol : IProtocol
                 received.Writer.TryWrite(e.RawData);
             }
         };
-        socket.OnError += (_, e) => lastError = e.Message;
+        socket.OnError += (_, e) =>
+        {
+            // The message is generic ("An exception has occurred while connecting."); the cause is in the exception.
+            lastException = e.Exception;
+            lastError = e.Message;
+        };
         socket.OnClose += (_, _) => received.Writer.TryComplete();
     }
 
@@ -69,10 +84,13 @@ public sealed class WebSocketSharpProtocol : IProtocol
 
         // websocket-sharp connects synchronously; keep that off the caller's thread.
         Task connect = Task.Run(socket.Connect, CancellationToken.None);
+        connecting = connect;
         Task finished = await Task.WhenAny(connect, Task.Delay(Timeout.Infinite, cancellationToken)).ConfigureAwait(false);
         if (finished != connect)
         {
-            _ = connect.ContinueWith(_ => socket.Close(), TaskScheduler.Default);
+            // Connect cannot be interrupted and holds websocket-sharp's state lock, so Close or
+            // Dispose now would block until it ends (up to 90 s against a silent server).
+            _ = connect.ContinueWith(_ => ((IDisposable)socket).Dispose(), CancellationToken.None, TaskContinuationOptions.None, TaskScheduler.Default);
             cancellationToken.ThrowIfCancellationRequested();
         }
 
@@ -87,7 +105,11 @@ public sealed class WebSocketSharpProtocol : IProtocol
 
         if (socket.ReadyState != WebSocketState.Open)
         {
-            throw new RosConnectionException(Uri, RosConnectionException.Describe(lastError ?? "the connection was not opened"));
+            Exception? cause = lastException;
+            throw new RosConnectionException(
+                Uri,
+                cause is not null ? RosConnectionException.Describe(cause) : RosConnectionException.Describe(lastError ?? "the connection was not opened"),
+                cause);
         }
     }
 
@@ -106,19 +128,27 @@ public sealed class WebSocketSharpProtocol : IProtocol
 #else
         string text = Utf8.GetString(utf8Text.ToArray());
 #endif
-        var sent = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        socket.SendAsync(text, ok =>
-        {
-            if (ok)
+        // websocket-sharp's SendAsync and CloseAsync use Delegate.BeginInvoke, which .NET Core and
+        // later do not support (PlatformNotSupportedException), so the blocking calls run on the pool.
+        return Task.Run(
+            () =>
             {
-                sent.TrySetResult(true);
-            }
-            else
-            {
-                sent.TrySetException(new RosConnectionException(Uri, "the connection broke while sending"));
-            }
-        });
-        return sent.Task;
+                try
+                {
+                    socket.Send(text);
+                }
+                catch (InvalidOperationException e)
+                {
+                    throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
+                }
+
+                // A failed send does not throw; websocket-sharp reports it through OnError and closes.
+                if (socket.ReadyState != WebSocketState.Open)
+                {
+                    throw new RosConnectionException(Uri, "the connection broke while sending" + (lastError is { } error ? ": " + error.TrimEnd('.') : ""), lastException);
+                }
+            },
+            cancellationToken);
     }
 
     /// <inheritdoc />
@@ -135,24 +165,40 @@ public sealed class WebSocketSharpProtocol : IProtocol
     }
 
     /// <inheritdoc />
-    public Task CloseAsync(CancellationToken cancellationToken)
+    public async Task CloseAsync(CancellationToken cancellationToken)
     {
         if (socket.ReadyState == WebSocketState.Open)
         {
-            var closed = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-            socket.OnClose += (_, _) => closed.TrySetResult(true);
-            socket.CloseAsync(CloseStatusCode.Normal);
-            return Task.WhenAny(closed.Task, Task.Delay(Timeout.Infinite, cancellationToken));
+            // Close waits for the server's close frame, at most the socket's WaitTime.
+            Task close = Task.Run(() => socket.Close(CloseStatusCode.Normal), CancellationToken.None);
+            if (await Task.WhenAny(close, Task.Delay(Timeout.Infinite, cancellationToken)).ConfigureAwait(false) == close)
+            {
+                await close.ConfigureAwait(false);
+            }
+            else
+            {
+                _ = close.ContinueWith(t => _ = t.Exception, CancellationToken.None, TaskContinuationOptions.OnlyOnFaulted, TaskScheduler.Default);
+                cancellationToken.ThrowIfCancellationRequested();
+            }
         }
-
-        return Task.CompletedTask;
     }
 
     /// <inheritdoc />
     public ValueTask DisposeAsync()
     {
-        ((IDisposable)socket).Dispose();
+        // An abandoned connect disposes the socket itself when it ends; see ConnectAsync.
+        if (connecting is null || connecting.IsCompleted)
+        {
+            ((IDisposable)socket).Dispose();
+        }
+
         received.Writer.TryComplete();
         return default;
+    }
+
+    private static string FirstLine(string text)
+    {
+        int end = text.IndexOfAny(new[] { '\r', '\n' });
+        return end < 0 ? text : text.Substring(0, end);
     }
 }
