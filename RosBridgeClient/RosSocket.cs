@@ -124,9 +124,11 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         Task attempt;
         lock (stateLock)
         {
-            if (state == RosSocketState.Closed && connecting is null)
+            // A closed socket never opens again: only an attempt that is failing, or has failed,
+            // is worth awaiting, for its own reason; a connection that was made and closed is not.
+            if (state == RosSocketState.Closed && connecting is not { Status: not TaskStatus.RanToCompletion })
             {
-                return Task.FromException(new RosConnectionException(Uri, "the socket is closed"));
+                return Task.FromException(new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed"));
             }
 
             connecting ??= ConnectCoreAsync();
@@ -194,7 +196,14 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw failure;
         }
 
-        SetState(RosSocketState.Connected);
+        if (!SetState(RosSocketState.Connected))
+        {
+            // Closed while the transport was connecting: the connection must not come to life.
+            var late = new RosConnectionException(Uri, "the socket was closed while connecting");
+            await protocol.DisposeAsync().ConfigureAwait(false);
+            throw late;
+        }
+
         log.Info($"Connected to {Uri}.");
         reader = Task.Run(ReadLoopAsync);
         writer = Task.Run(WriteLoopAsync);
@@ -281,19 +290,27 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    private void SetState(RosSocketState next)
+    /// <summary>Moves to <paramref name="next"/>; nothing leaves <see cref="RosSocketState.Closed"/>.</summary>
+    /// <returns>Whether the state is now <paramref name="next"/>.</returns>
+    private bool SetState(RosSocketState next)
     {
         lock (stateLock)
         {
             if (state == next)
             {
-                return;
+                return true;
+            }
+
+            if (state == RosSocketState.Closed)
+            {
+                return false;
             }
 
             state = next;
         }
 
         events.Post(() => StateChanged?.Invoke(this, next));
+        return true;
     }
 
     private string NextId(string op, string name) => $"{op}:{name}:{Interlocked.Increment(ref nextId)}";

@@ -1,0 +1,189 @@
+namespace RosSharp.Tests.RosBridgeClient;
+
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions;
+using RosSharp.Tests.Support;
+using Xunit;
+using Xunit.Abstractions;
+using M = RosSharp.RosBridgeClient.MessageTypes;
+
+/// <summary>Opening and losing the connection, on both transports, against real sockets.</summary>
+public class RosSocketConnectionTests
+{
+    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
+    private readonly ITestOutputHelper output;
+
+    public RosSocketConnectionTests(ITestOutputHelper output)
+    {
+        this.output = output;
+    }
+
+    public static TheoryData<string, string> TransportsAndEndings()
+    {
+        var data = new TheoryData<string, string>();
+        foreach (string transport in TestTransports.Names)
+        {
+            data.Add(transport, "abort");
+            data.Add(transport, "close");
+            data.Add(transport, "stop");
+        }
+
+        return data;
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Connecting_to_a_closed_port_fails_naming_the_address_and_connection_refused(string transport)
+    {
+        Uri uri = SilentTcpServer.ClosedPortUri();
+        await using var socket = new RosSocket(TestTransports.Create(transport, uri), TestTransports.Options("microsoft", output));
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
+
+        Assert.Contains(uri.ToString(), error.Message, StringComparison.Ordinal);
+        Assert.Contains("connection refused", error.Message, StringComparison.Ordinal);
+        Assert.Equal(RosSocketState.Closed, socket.State);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task ConnectAsync_gives_up_when_the_connect_timeout_has_passed(string transport)
+    {
+        using var server = new SilentTcpServer();
+        TimeSpan timeout = TimeSpan.FromMilliseconds(300);
+        await using var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", output) with { ConnectTimeout = timeout });
+        var clock = Stopwatch.StartNew();
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
+
+        Assert.Contains("timed out", error.Message, StringComparison.Ordinal);
+        Assert.Contains(server.Uri.ToString(), error.Message, StringComparison.Ordinal);
+        Assert.InRange(clock.Elapsed, timeout - TimeSpan.FromMilliseconds(50), TimeSpan.FromSeconds(5));
+        Assert.Equal(RosSocketState.Closed, socket.State);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Closing_the_socket_while_it_connects_ends_the_attempt_and_it_never_opens(string transport)
+    {
+        using var server = new SilentTcpServer();
+        var states = new List<RosSocketState>();
+        var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", output));
+        socket.StateChanged += (_, state) =>
+        {
+            lock (states)
+            {
+                states.Add(state);
+            }
+        };
+        Task connect = socket.ConnectAsync();
+        await Poll.UntilAsync(() => socket.State == RosSocketState.Connecting, "the socket to start connecting");
+
+        await socket.CloseAsync().WaitAsync(Bound);
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => connect.WaitAsync(Bound));
+        Assert.Contains("closed while connecting", error.Message, StringComparison.Ordinal);
+        await Poll.UntilAsync(() => Count(states) == 2, "two state changes");
+        lock (states)
+        {
+            Assert.Equal(new[] { RosSocketState.Connecting, RosSocketState.Closed }, states);
+        }
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task StateChanged_reports_connecting_connected_and_closed_in_that_order(string transport)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        var states = new List<RosSocketState>();
+        var socket = new RosSocket(TestTransports.Create(transport, bridge.Uri), TestTransports.Options("microsoft", output));
+        socket.StateChanged += (_, state) =>
+        {
+            lock (states)
+            {
+                states.Add(state);
+            }
+        };
+
+        await socket.ConnectAsync().WaitAsync(Bound);
+        await socket.CloseAsync().WaitAsync(Bound);
+        await Poll.UntilAsync(() => Count(states) == 3, "three state changes");
+
+        lock (states)
+        {
+            Assert.Equal(new[] { RosSocketState.Connecting, RosSocketState.Connected, RosSocketState.Closed }, states);
+        }
+
+        Assert.Equal(RosSocketState.Closed, socket.State);
+    }
+
+    [Theory]
+    [MemberData(nameof(TransportsAndEndings))]
+    public async Task Losing_the_server_fails_pending_calls_and_ends_sent_goals_as_aborted(string transport, string ending)
+    {
+        LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        var result = new TaskCompletionSource<ActionResultReceived<M.ActionTutorialsInterfaces.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
+        Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String(), TimeSpan.FromSeconds(30));
+        socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
+            "/fibonacci", "action_tutorials_interfaces/action/Fibonacci", new M.ActionTutorialsInterfaces.FibonacciGoal { order = 5 }, null, r => result.TrySetResult(r));
+        await bridge.WaitForOpAsync("call_service");
+        await bridge.WaitForOpAsync("send_action_goal");
+
+        switch (ending)
+        {
+            case "abort":
+                bridge.AbortConnections();
+                break;
+            case "close":
+                await bridge.CloseConnectionsAsync().WaitAsync(Bound);
+                break;
+            default:
+                await bridge.DisposeAsync();
+                break;
+        }
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => call.WaitAsync(Bound));
+        ActionResultReceived<M.ActionTutorialsInterfaces.FibonacciResult> ended = await result.Task.WaitAsync(Bound);
+        Assert.Equal(bridge.Uri, error.Uri);
+        Assert.Equal(6, ended.Status);
+        Assert.False(ended.Result);
+        Assert.Null(ended.Values);
+        Assert.False(string.IsNullOrEmpty(ended.Error));
+        Assert.Equal(RosSocketState.Closed, socket.State);
+        Assert.Equal(0, socket.PendingServiceCalls);
+        Assert.Equal(0, socket.PendingActionGoals);
+        await bridge.DisposeAsync();
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Closing_the_socket_fails_pending_calls_and_later_sends(string transport)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        string advertisement = socket.Advertise<M.Std.String>("/closing_" + transport);
+        Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String());
+        await bridge.WaitForOpAsync("call_service");
+
+        await socket.CloseAsync().WaitAsync(Bound);
+
+        await Assert.ThrowsAsync<RosConnectionException>(() => call.WaitAsync(Bound));
+        Assert.Throws<RosConnectionException>(() => socket.Publish(advertisement, new M.Std.String()));
+        await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
+        await socket.Completion.WaitAsync(Bound);
+        Assert.Null(socket.CloseReason);
+    }
+
+    private static int Count(List<RosSocketState> states)
+    {
+        lock (states)
+        {
+            return states.Count;
+        }
+    }
+}
