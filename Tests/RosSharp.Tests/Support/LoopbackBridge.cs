@@ -24,9 +24,12 @@ using Microsoft.Extensions.Logging;
 /// </summary>
 public sealed class LoopbackBridge : IAsyncDisposable
 {
+    private static readonly JsonSerializerOptions Relaxed = new() { Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping };
     private readonly WebApplication app;
     private readonly object gate = new();
     private readonly List<string> received = new();
+    private readonly List<JsonElement> parsed = new();
+    private readonly Dictionary<string, int> opCounts = new(StringComparer.Ordinal);
     private readonly List<LoopbackConnection> connections = new();
     private readonly List<string> errors = new();
     private int binaryMessages;
@@ -96,6 +99,9 @@ public sealed class LoopbackBridge : IAsyncDisposable
         }
     }
 
+    /// <summary>JSON text of <paramref name="value"/> (an anonymous object will do), non-ASCII characters unescaped, as a bridge would send it.</summary>
+    public static string ToJson(object value) => JsonSerializer.Serialize(value, Relaxed);
+
     /// <summary>Starts a bridge on 127.0.0.1 at a port the OS picks.</summary>
     public static async Task<LoopbackBridge> StartAsync()
     {
@@ -113,9 +119,32 @@ public sealed class LoopbackBridge : IAsyncDisposable
         return bridge;
     }
 
-    /// <summary>The received messages whose <c>op</c> is <paramref name="op"/>, parsed.</summary>
-    public IReadOnlyList<JsonElement> ReceivedOps(string op) =>
-        Received.Select(Parse).Where(m => m.TryGetProperty("op", out JsonElement o) && o.GetString() == op).ToArray();
+    /// <summary>The received messages whose <c>op</c> is <paramref name="op"/>, parsed, in arrival order.</summary>
+    public IReadOnlyList<JsonElement> ReceivedOps(string op)
+    {
+        lock (gate)
+        {
+            return parsed.Where(m => OpOf(m) == op).ToArray();
+        }
+    }
+
+    /// <summary>Every received message, parsed, in arrival order.</summary>
+    public IReadOnlyList<JsonElement> ReceivedMessages()
+    {
+        lock (gate)
+        {
+            return parsed.ToArray();
+        }
+    }
+
+    /// <summary>How many messages with <paramref name="op"/> have arrived; cheap enough to poll.</summary>
+    public int CountOf(string op)
+    {
+        lock (gate)
+        {
+            return opCounts.TryGetValue(op, out int count) ? count : 0;
+        }
+    }
 
     /// <summary>Waits for a received message with <paramref name="op"/> that <paramref name="match"/> accepts, and returns it parsed.</summary>
     public async Task<JsonElement> WaitForOpAsync(string op, Func<JsonElement, bool>? match = null, TimeSpan? timeout = null)
@@ -174,9 +203,24 @@ public sealed class LoopbackBridge : IAsyncDisposable
 
     internal void Record(string text)
     {
+        JsonElement message;
+        try
+        {
+            using var document = JsonDocument.Parse(text);
+            message = document.RootElement.Clone();
+        }
+        catch (JsonException e)
+        {
+            RecordError($"A message that is not JSON arrived ({e.Message}): {text}");
+            return;
+        }
+
+        string op = OpOf(message) ?? "";
         lock (gate)
         {
             received.Add(text);
+            parsed.Add(message);
+            opCounts[op] = (opCounts.TryGetValue(op, out int count) ? count : 0) + 1;
         }
     }
 
@@ -190,11 +234,8 @@ public sealed class LoopbackBridge : IAsyncDisposable
         }
     }
 
-    private static JsonElement Parse(string text)
-    {
-        using var document = JsonDocument.Parse(text);
-        return document.RootElement.Clone();
-    }
+    private static string? OpOf(JsonElement message) =>
+        message.ValueKind == JsonValueKind.Object && message.TryGetProperty("op", out JsonElement op) && op.ValueKind == JsonValueKind.String ? op.GetString() : null;
 
     private async Task AcceptAsync(HttpContext context)
     {
