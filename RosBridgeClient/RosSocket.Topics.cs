@@ -50,7 +50,9 @@ public sealed partial class RosSocket
         }
 
         cancellationToken.ThrowIfCancellationRequested();
-        return Send(new Publication { id = id, topic = publisher.Topic, msg = message }, track: true);
+        // The advertisement id is this socket's handle; on the wire each message gets its own
+        // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
+        return Send(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message }, track: true);
     }
 
     /// <summary>Withdraws an advertisement.</summary>
@@ -58,7 +60,7 @@ public sealed partial class RosSocket
     {
         if (id is not null && publishers.TryRemove(id, out Publisher? publisher))
         {
-            _ = Send(new Unadvertisement { id = id, topic = publisher.Topic }, track: false);
+            _ = Send(new Unadvertisement { id = NextId("unadvertise", publisher.Topic), topic = publisher.Topic }, track: false);
         }
     }
 

@@ -1,0 +1,227 @@
+namespace RosSharp.Tests.RosBridgeClient;
+
+using System;
+using System.Collections.Concurrent;
+using System.Collections.Generic;
+using System.Linq;
+using System.Text;
+using System.Text.Json;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.Tests.Support;
+using Xunit;
+using Xunit.Abstractions;
+using M = RosSharp.RosBridgeClient.MessageTypes;
+
+/// <summary>Messages over real WebSockets, on both transports and with both serializers.</summary>
+public class RosSocketMessagingTests
+{
+    private const string NonAscii = "héllo wörld ✓ 日本語 🤖";
+    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
+    private readonly ITestOutputHelper output;
+
+    public RosSocketMessagingTests(ITestOutputHelper output)
+    {
+        this.output = output;
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task A_5_MB_message_arrives_whole_in_both_directions(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string topic = UniqueName.For("/big");
+        string big = LargeText(5 * 1024 * 1024);
+        var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
+        string advertisement = socket.Advertise<M.Std.String>(topic);
+        socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
+
+        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).WaitAsync(Bound);
+        JsonElement publish = await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic);
+        await bridge.WaitForOpAsync("subscribe");
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = big } })).WaitAsync(Bound);
+
+        Assert.Equal(big, publish.GetProperty("msg").GetProperty("data").GetString());
+        Assert.Equal(big, await received.Task.WaitAsync(Bound));
+        Assert.Equal(0, bridge.BinaryMessages);
+        Assert.Empty(bridge.Errors);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task Non_ascii_text_survives_both_directions_as_utf8(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string topic = UniqueName.For("/ünïcode");
+        var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
+        string advertisement = socket.Advertise<M.Std.String>(topic);
+        socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
+
+        await socket.PublishAsync(advertisement, new M.Std.String { data = NonAscii }).WaitAsync(Bound);
+        JsonElement publish = await bridge.WaitForOpAsync("publish");
+        await bridge.WaitForOpAsync("subscribe");
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = NonAscii } })).WaitAsync(Bound);
+
+        Assert.Equal(NonAscii, publish.GetProperty("msg").GetProperty("data").GetString());
+        Assert.Contains(bridge.Received, text => text.Contains($"\"{NonAscii}\"", StringComparison.Ordinal) && text.Contains(topic, StringComparison.Ordinal));
+        Assert.Equal(NonAscii, await received.Task.WaitAsync(Bound));
+        Assert.Empty(bridge.Errors);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task A_status_message_from_the_bridge_reaches_StatusReceived(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        var statuses = new ConcurrentQueue<RosStatusMessage>();
+        socket.StatusReceived += (_, status) => statuses.Enqueue(status);
+
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "status", id = "publish:/x:1", level = "error", msg = "Topic /x does not exist ✓" }));
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "status", level = "warning", msg = "careful" }));
+        await Poll.UntilAsync(() => statuses.Count == 2, "two statuses");
+
+        Assert.Equal(new[] { new RosStatusMessage("error", "Topic /x does not exist ✓", "publish:/x:1"), new RosStatusMessage("warning", "careful", null) }, statuses.ToArray());
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task A_fragmented_message_sent_out_of_order_reaches_the_subscription_once_and_whole(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string topic = UniqueName.For("/fragmented");
+        string text = string.Concat(Enumerable.Repeat("héllo wörld ✓ 日本語 \"quoted\" ", 20));
+        var received = new ConcurrentQueue<string>();
+        socket.Subscribe<M.Std.String>(topic, message => received.Enqueue(message.data));
+        await bridge.WaitForOpAsync("subscribe");
+        string whole = LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = text } });
+        string[] slices = Enumerable.Range(0, 5).Select(i => whole.Substring(i * whole.Length / 5, ((i + 1) * whole.Length / 5) - (i * whole.Length / 5))).ToArray();
+
+        foreach (int num in new[] { 3, 0, 4, 1, 1, 2 })
+        {
+            await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "fragment", id = "fragmented message 1", data = slices[num], num, total = slices.Length }));
+        }
+
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = "after" } }));
+        await Poll.UntilAsync(() => received.Contains("after"), "the message after the fragments");
+
+        Assert.Equal(new[] { text, "after" }, received.ToArray());
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task Eight_threads_publishing_ten_thousand_messages_each_all_arrive_in_each_threads_order(string transport, string serializer)
+    {
+        const int Threads = 8;
+        const int PerThread = 10_000;
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/flood"));
+        using var start = new Barrier(Threads);
+
+        Task[] publishers = Enumerable.Range(0, Threads).Select(thread => Task.Factory.StartNew(
+            () =>
+            {
+                start.SignalAndWait(Bound);
+                for (int i = 0; i < PerThread; i++)
+                {
+                    socket.Publish(advertisement, new M.Std.String { data = $"{thread}:{i}" });
+                }
+            },
+            CancellationToken.None,
+            TaskCreationOptions.LongRunning,
+            TaskScheduler.Default)).ToArray();
+        await Task.WhenAll(publishers).WaitAsync(Bound);
+        await Poll.UntilAsync(() => bridge.CountOf("publish") == Threads * PerThread, $"{Threads * PerThread} publishes to arrive", TimeSpan.FromSeconds(30));
+
+        var seen = Enumerable.Range(0, Threads).Select(_ => new List<int>()).ToArray();
+        foreach (JsonElement publish in bridge.ReceivedOps("publish"))
+        {
+            string[] parts = publish.GetProperty("msg").GetProperty("data").GetString()!.Split(':');
+            seen[int.Parse(parts[0])].Add(int.Parse(parts[1]));
+        }
+
+        Assert.All(seen, numbers => Assert.Equal(Enumerable.Range(0, PerThread), numbers));
+        Assert.Empty(bridge.Errors);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task Every_outgoing_operation_that_takes_an_id_carries_a_unique_one(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        bridge.OnText = async (connection, text) =>
+        {
+            using var document = JsonDocument.Parse(text);
+            JsonElement message = document.RootElement;
+            string? id = message.TryGetProperty("id", out JsonElement i) ? i.GetString() : null;
+            switch (message.GetProperty("op").GetString())
+            {
+                case "call_service":
+                    await connection.SendAsync(LoopbackBridge.ToJson(new { op = "service_response", id, service = message.GetProperty("service").GetString(), values = new { data = "ok" }, result = true }));
+                    break;
+                case "send_action_goal":
+                    await connection.SendAsync(LoopbackBridge.ToJson(new { op = "action_result", id, action = message.GetProperty("action").GetString(), values = new { sequence = new[] { 0, 1 } }, status = 4, result = true }));
+                    break;
+            }
+        };
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string topic = UniqueName.For("/ids");
+        string action = UniqueName.For("/fibonacci");
+        var results = new ConcurrentQueue<int>();
+
+        string first = socket.Advertise<M.Std.String>(topic);
+        string second = socket.Advertise<M.Std.String>(topic + "_2");
+        for (int i = 0; i < 5; i++)
+        {
+            socket.Publish(first, new M.Std.String { data = "a" });
+            socket.Publish(second, new M.Std.String { data = "b" });
+        }
+
+        socket.Unadvertise(first);
+        string kept = socket.Subscribe<M.Std.String>(topic, _ => { });
+        string dropped = socket.Subscribe<M.Std.String>(topic, _ => { });
+        socket.Unsubscribe(dropped);
+        for (int i = 0; i < 3; i++)
+        {
+            await socket.CallServiceAsync<M.Std.String, M.Std.String>(UniqueName.For("/service"), new M.Std.String()).WaitAsync(Bound);
+        }
+
+        string[] goals = Enumerable.Range(0, 2).Select(order => socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
+            action, "action_tutorials_interfaces/action/Fibonacci", new M.ActionTutorialsInterfaces.FibonacciGoal { order = order }, null, r => results.Enqueue(r.Status))).ToArray();
+        socket.CancelActionGoal(action, goals[0]);
+        socket.SetLevel("warning");
+        socket.SetLevel("warning");
+        await Poll.UntilAsync(() => results.Count == 2 && bridge.CountOf("set_level") == 2 && bridge.CountOf("cancel_action_goal") == 1, "both results and the last messages");
+
+        string[] originating = { "advertise", "unadvertise", "publish", "subscribe", "call_service", "send_action_goal", "set_level" };
+        JsonElement[] sent = bridge.ReceivedMessages().Where(m => originating.Contains(m.GetProperty("op").GetString())).ToArray();
+        string?[] ids = sent.Select(m => m.TryGetProperty("id", out JsonElement id) ? id.GetString() : null).ToArray();
+        Assert.Equal(2 + 1 + 10 + 2 + 3 + 2 + 2, sent.Length);
+        Assert.All(ids, id => Assert.False(string.IsNullOrEmpty(id)));
+        Assert.Equal(ids.Length, ids.Distinct(StringComparer.Ordinal).Count());
+        // Correlated operations reuse the id they refer to, as rosbridge requires.
+        Assert.Equal(dropped, bridge.ReceivedOps("unsubscribe").Single().GetProperty("id").GetString());
+        Assert.Equal(goals[0], bridge.ReceivedOps("cancel_action_goal").Single().GetProperty("id").GetString());
+        Assert.Equal(new[] { first, second, kept, dropped }, bridge.ReceivedOps("advertise").Concat(bridge.ReceivedOps("subscribe")).Select(m => m.GetProperty("id").GetString()));
+        Assert.Equal(goals, bridge.ReceivedOps("send_action_goal").Select(m => m.GetProperty("id").GetString()));
+        Assert.Equal(new[] { 4, 4 }, results.ToArray());
+        Assert.Empty(bridge.Errors);
+    }
+
+    /// <summary>Text of about <paramref name="chars"/> characters that is not one repeated block, with non-ASCII characters and escapes.</summary>
+    private static string LargeText(int chars)
+    {
+        var text = new StringBuilder(chars + 64);
+        for (int i = 0; text.Length < chars; i++)
+        {
+            text.Append(i).Append(" héllo ✓ 日本語 \"q\" \\ ").Append('\n');
+        }
+
+        return text.ToString();
+    }
+}
