@@ -24,12 +24,59 @@ public sealed partial class RosSocket
     /// (<see cref="RosSocketOptions.ServiceCallTimeout"/> unless given), and a
     /// <see cref="RosConnectionException"/> if the connection ends first.
     /// </summary>
-    public async Task<TResponse> CallServiceAsync<TRequest, TResponse>(string service, TRequest request, TimeSpan? timeout = null, CancellationToken cancellationToken = default)
+    public Task<TResponse> CallServiceAsync<TRequest, TResponse>(string service, TRequest request, TimeSpan? timeout = null, CancellationToken cancellationToken = default)
+        where TRequest : Message
+        where TResponse : Message =>
+        CallAsync<TRequest, TResponse>(NextId("call_service", service), service, request, timeout, cancellationToken);
+
+    /// <summary>
+    /// Calls <paramref name="service"/>, as ROS# does, and hands the response to
+    /// <paramref name="handler"/> off the receive loop. A failure or timeout is logged.
+    /// </summary>
+    /// <returns>The call's id, as sent in <c>call_service</c>.</returns>
+    public string CallService<TRequest, TResponse>(string service, ServiceResponseHandler<TResponse> handler, TRequest request)
+        where TRequest : Message
+        where TResponse : Message
+    {
+        if (handler is null)
+        {
+            throw new ArgumentNullException(nameof(handler));
+        }
+
+        string id = NextId("call_service", service);
+        Task<TResponse> call = CallAsync<TRequest, TResponse>(id, service, request, null, CancellationToken.None);
+        _ = call.ContinueWith(
+            t =>
+            {
+                if (t.Status == TaskStatus.RanToCompletion)
+                {
+                    try
+                    {
+                        handler(t.Result);
+                    }
+#pragma warning disable CA1031 // A user handler may throw anything; log it.
+                    catch (Exception e)
+#pragma warning restore CA1031
+                    {
+                        log.Error($"The response handler of service {service} threw.", e);
+                    }
+                }
+                else
+                {
+                    log.Error($"Call {id} to service {service} failed: {t.Exception?.GetBaseException().Message}");
+                }
+            },
+            CancellationToken.None,
+            TaskContinuationOptions.None,
+            TaskScheduler.Default);
+        return id;
+    }
+
+    private async Task<TResponse> CallAsync<TRequest, TResponse>(string id, string service, TRequest request, TimeSpan? timeout, CancellationToken cancellationToken)
         where TRequest : Message
         where TResponse : Message
     {
         RequireName(service, nameof(service));
-        string id = NextId("call_service", service);
         TimeSpan limit = timeout ?? options.ServiceCallTimeout;
         var call = new PendingCall(service);
         // Registered before sending, so a response can never arrive before its call is known.
@@ -67,48 +114,6 @@ public sealed partial class RosSocket
         {
             pendingCalls.TryRemove(id, out _);
         }
-    }
-
-    /// <summary>
-    /// Calls <paramref name="service"/>, as ROS# does, and hands the response to
-    /// <paramref name="handler"/> off the receive loop. A failure or timeout is logged.
-    /// </summary>
-    /// <returns>The call's id.</returns>
-    public string CallService<TRequest, TResponse>(string service, ServiceResponseHandler<TResponse> handler, TRequest request)
-        where TRequest : Message
-        where TResponse : Message
-    {
-        if (handler is null)
-        {
-            throw new ArgumentNullException(nameof(handler));
-        }
-
-        Task<TResponse> call = CallServiceAsync<TRequest, TResponse>(service, request);
-        _ = call.ContinueWith(
-            t =>
-            {
-                if (t.Status == TaskStatus.RanToCompletion)
-                {
-                    try
-                    {
-                        handler(t.Result);
-                    }
-#pragma warning disable CA1031 // A user handler may throw anything; log it.
-                    catch (Exception e)
-#pragma warning restore CA1031
-                    {
-                        log.Error($"The response handler of service {service} threw.", e);
-                    }
-                }
-                else
-                {
-                    log.Error($"Call to service {service} failed: {t.Exception?.GetBaseException().Message}");
-                }
-            },
-            CancellationToken.None,
-            TaskContinuationOptions.None,
-            TaskScheduler.Default);
-        return $"call_service:{service}";
     }
 
     /// <summary>Offers <paramref name="service"/> through the bridge; <paramref name="handler"/> answers each call, one at a time, off the receive loop.</summary>
