@@ -43,6 +43,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Task? reader;
     private Task? writer;
     private Exception? closeReason;
+    private volatile bool closeRequested;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -224,6 +225,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             }
         }
 
+        // From here on, the end of the stream is the close we asked for, not a lost connection.
+        closeRequested = true;
         if (running is not null)
         {
             // Let the writer send what was queued before the close, then stop it.
@@ -376,7 +379,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 byte[]? message = await protocol.ReceiveAsync(lifetime.Token).ConfigureAwait(false);
                 if (message is null)
                 {
-                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested)
+                    // The server's answer to our own close handshake also ends the stream.
+                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested && !closeRequested)
                     {
                         log.Warn($"The connection to {Uri} was closed by the server.");
                         Shutdown(new RosConnectionException(Uri, "the connection was lost"));
@@ -396,6 +400,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         catch (Exception e)
 #pragma warning restore CA1031
         {
+            if (closeRequested)
+            {
+                log.Debug($"Receiving ended while closing: {e.Message}");
+                return;
+            }
+
             log.Error($"Receiving from {Uri} failed; closing the connection.", e);
             Shutdown(new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
         }

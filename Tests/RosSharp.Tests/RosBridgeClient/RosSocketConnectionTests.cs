@@ -179,11 +179,75 @@ public class RosSocketConnectionTests
         Assert.Null(socket.CloseReason);
     }
 
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task A_close_we_asked_for_is_not_reported_as_a_lost_connection(string transport)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        var lines = new System.Collections.Concurrent.ConcurrentQueue<string>();
+        // The transport holds its close handshake until the server's answer has ended the
+        // stream, so the receive loop always sees the end before the socket has marked itself closed.
+        var protocol = new HandshakeAwaitingProtocol(TestTransports.Create(transport, bridge.Uri));
+        var socket = new RosSocket(protocol, TestTransports.Options("microsoft", output) with { Log = lines.Enqueue });
+        await socket.ConnectAsync().WaitAsync(Bound);
+        Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String());
+        await bridge.WaitForOpAsync("call_service");
+
+        await socket.CloseAsync().WaitAsync(Bound);
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => call.WaitAsync(Bound));
+        Assert.True(protocol.StreamEndedBeforeCloseReturned);
+        Assert.Null(socket.CloseReason);
+        Assert.Contains("the socket was closed", error.Message, StringComparison.Ordinal);
+        Assert.DoesNotContain(lines, line => line.Contains("closed by the server", StringComparison.Ordinal));
+    }
+
     private static int Count(List<RosSocketState> states)
     {
         lock (states)
         {
             return states.Count;
         }
+    }
+
+    /// <summary>A transport whose close returns only after its receive has seen the end of the stream.</summary>
+    private sealed class HandshakeAwaitingProtocol : RosSharp.RosBridgeClient.Protocols.IProtocol
+    {
+        private readonly RosSharp.RosBridgeClient.Protocols.IProtocol inner;
+        private readonly TaskCompletionSource<bool> streamEnded = new(TaskCreationOptions.RunContinuationsAsynchronously);
+
+        public HandshakeAwaitingProtocol(RosSharp.RosBridgeClient.Protocols.IProtocol inner)
+        {
+            this.inner = inner;
+        }
+
+        public bool StreamEndedBeforeCloseReturned { get; private set; }
+
+        public Uri Uri => inner.Uri;
+
+        public bool IsAlive => inner.IsAlive;
+
+        public Task ConnectAsync(System.Threading.CancellationToken cancellationToken) => inner.ConnectAsync(cancellationToken);
+
+        public Task SendAsync(ReadOnlyMemory<byte> utf8Text, System.Threading.CancellationToken cancellationToken) => inner.SendAsync(utf8Text, cancellationToken);
+
+        public async Task<byte[]?> ReceiveAsync(System.Threading.CancellationToken cancellationToken)
+        {
+            byte[]? message = await inner.ReceiveAsync(cancellationToken);
+            if (message is null)
+            {
+                streamEnded.TrySetResult(true);
+            }
+
+            return message;
+        }
+
+        public async Task CloseAsync(System.Threading.CancellationToken cancellationToken)
+        {
+            await inner.CloseAsync(cancellationToken);
+            StreamEndedBeforeCloseReturned = await Task.WhenAny(streamEnded.Task, Task.Delay(Bound, cancellationToken)) == streamEnded.Task;
+        }
+
+        public ValueTask DisposeAsync() => inner.DisposeAsync();
     }
 }
