@@ -19,61 +19,69 @@ internal static class JsonStringLiteral
     /// <summary>The JSON literal of <paramref name="value"/>, quotes included.</summary>
     public static string Quote(string value)
     {
-        int first = FirstToRewrite(value);
-        if (first < 0)
+        int next = FirstToRewrite(value, 0);
+        if (next < 0)
         {
             return "\"" + value + "\"";
         }
 
         var literal = new StringBuilder(value.Length + 16);
-        literal.Append('"').Append(value, 0, first);
-        for (int i = first; i < value.Length; i++)
+        literal.Append('"');
+        int copied = 0;
+        while (next >= 0)
         {
-            char c = value[i];
-            switch (c)
-            {
-                case '"':
-                    literal.Append("\\\"");
-                    break;
-                case '\\':
-                    literal.Append("\\\\");
-                    break;
-                case '\b':
-                    literal.Append("\\b");
-                    break;
-                case '\f':
-                    literal.Append("\\f");
-                    break;
-                case '\n':
-                    literal.Append("\\n");
-                    break;
-                case '\r':
-                    literal.Append("\\r");
-                    break;
-                case '\t':
-                    literal.Append("\\t");
-                    break;
-                case < ' ':
-                    literal.Append("\\u00").Append(Hex[c >> 4]).Append(Hex[c & 0xF]);
-                    break;
-                case >= '\uD800' and <= '\uDBFF' when i + 1 < value.Length && char.IsLowSurrogate(value[i + 1]):
-                    literal.Append(c).Append(value[++i]);
-                    break;
-                case >= '\uD800' and <= '\uDFFF':
-                    literal.Append('\uFFFD');
-                    break;
-                default:
-                    literal.Append(c);
-                    break;
-            }
+            // Characters that need nothing are copied in runs: large messages are mostly such runs.
+            literal.Append(value, copied, next - copied);
+            copied = next + Rewrite(value, next, literal);
+            next = FirstToRewrite(value, copied);
         }
 
-        return literal.Append('"').ToString();
+        return literal.Append(value, copied, value.Length - copied).Append('"').ToString();
     }
 
-    private static int FirstToRewrite(string value)
+    /// <summary>Appends the JSON form of the character at <paramref name="index"/>; returns how many characters it took.</summary>
+    private static int Rewrite(string value, int index, StringBuilder literal)
     {
-        for (int i = 0; i < value.Length; i++)
+        char c = value[index];
+        switch (c)
+        {
+            case '"':
+                literal.Append("\\\"");
+                return 1;
+            case '\\':
+                literal.Append("\\\\");
+                return 1;
+            case '\b':
+                literal.Append("\\b");
+                return 1;
+            case '\f':
+                literal.Append("\\f");
+                return 1;
+            case '\n':
+                literal.Append("\\n");
+                return 1;
+            case '\r':
+                literal.Append("\\r");
+                return 1;
+            case '\t':
+                literal.Append("\\t");
+                return 1;
+            case < ' ':
+                literal.Append("\\u00").Append(Hex[c >> 4]).Append(Hex[c & 0xF]);
+                return 1;
+            case >= '\uD800' and <= '\uDBFF' when index + 1 < value.Length && char.IsLowSurrogate(value[index + 1]):
+                literal.Append(c).Append(value[index + 1]);
+                return 2;
+            default:
+                // A lone surrogate, which UTF-8 cannot carry.
+                literal.Append('\uFFFD');
+                return 1;
+        }
+    }
+
+    private static int FirstToRewrite(string value, int start)
+    {
+        for (int i = start; i < value.Length; i++)
         {
             char c = value[i];
             if (c < ' ' || c == '"' || c == '\\' || char.IsSurrogate(c))
