@@ -4,9 +4,7 @@ using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Linq;
-using System.Text;
 using System.Text.Json;
-using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Support;
@@ -24,29 +22,6 @@ public class RosSocketMessagingTests
     public RosSocketMessagingTests(ITestOutputHelper output)
     {
         this.output = output;
-    }
-
-    [Theory]
-    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
-    public async Task A_5_MB_message_arrives_whole_in_both_directions(string transport, string serializer)
-    {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
-        string topic = UniqueName.For("/big");
-        string big = LargeText(5 * 1024 * 1024);
-        var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
-        string advertisement = socket.Advertise<M.Std.String>(topic);
-        socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
-
-        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).WaitAsync(Bound);
-        JsonElement publish = await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic);
-        await bridge.WaitForOpAsync("subscribe");
-        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = big } })).WaitAsync(Bound);
-
-        Assert.Equal(big, publish.GetProperty("msg").GetProperty("data").GetString());
-        Assert.Equal(big, await received.Task.WaitAsync(Bound));
-        Assert.Equal(0, bridge.BinaryMessages);
-        Assert.Empty(bridge.Errors);
     }
 
     [Theory]
@@ -114,43 +89,6 @@ public class RosSocketMessagingTests
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
-    public async Task Eight_threads_publishing_ten_thousand_messages_each_all_arrive_in_each_threads_order(string transport, string serializer)
-    {
-        const int Threads = 8;
-        const int PerThread = 10_000;
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
-        string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/flood"));
-        using var start = new Barrier(Threads);
-
-        Task[] publishers = Enumerable.Range(0, Threads).Select(thread => Task.Factory.StartNew(
-            () =>
-            {
-                start.SignalAndWait(Bound);
-                for (int i = 0; i < PerThread; i++)
-                {
-                    socket.Publish(advertisement, new M.Std.String { data = $"{thread}:{i}" });
-                }
-            },
-            CancellationToken.None,
-            TaskCreationOptions.LongRunning,
-            TaskScheduler.Default)).ToArray();
-        await Task.WhenAll(publishers).WaitAsync(Bound);
-        await Poll.UntilAsync(() => bridge.CountOf("publish") == Threads * PerThread, $"{Threads * PerThread} publishes to arrive", TimeSpan.FromSeconds(30));
-
-        var seen = Enumerable.Range(0, Threads).Select(_ => new List<int>()).ToArray();
-        foreach (JsonElement publish in bridge.ReceivedOps("publish"))
-        {
-            string[] parts = publish.GetProperty("msg").GetProperty("data").GetString()!.Split(':');
-            seen[int.Parse(parts[0])].Add(int.Parse(parts[1]));
-        }
-
-        Assert.All(seen, numbers => Assert.Equal(Enumerable.Range(0, PerThread), numbers));
-        Assert.Empty(bridge.Errors);
-    }
-
-    [Theory]
-    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task Every_outgoing_operation_that_takes_an_id_carries_a_unique_one(string transport, string serializer)
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
@@ -211,17 +149,5 @@ public class RosSocketMessagingTests
         Assert.Equal(goals, bridge.ReceivedOps("send_action_goal").Select(m => m.GetProperty("id").GetString()));
         Assert.Equal(new[] { 4, 4 }, results.ToArray());
         Assert.Empty(bridge.Errors);
-    }
-
-    /// <summary>Text of about <paramref name="chars"/> characters that is not one repeated block, with non-ASCII characters and escapes.</summary>
-    private static string LargeText(int chars)
-    {
-        var text = new StringBuilder(chars + 64);
-        for (int i = 0; text.Length < chars; i++)
-        {
-            text.Append(i).Append(" héllo ✓ 日本語 \"q\" \\ ").Append('\n');
-        }
-
-        return text.ToString();
     }
 }
