@@ -13,6 +13,9 @@ public sealed class WebSocketNetProtocol : IProtocol
     private const int ReceiveChunk = 64 * 1024;
     private readonly ClientWebSocket socket = new();
 
+    // One reader at a time (IProtocol's contract), so one buffer serves every receive.
+    private readonly byte[] buffer = new byte[ReceiveChunk];
+
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketNetProtocol(string uri)
         : this(new Uri(uri ?? throw new ArgumentNullException(nameof(uri))))
@@ -82,7 +85,6 @@ public sealed class WebSocketNetProtocol : IProtocol
     /// <inheritdoc />
     public async Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken)
     {
-        var buffer = new byte[ReceiveChunk];
         MemoryStream? message = null;
         try
         {
