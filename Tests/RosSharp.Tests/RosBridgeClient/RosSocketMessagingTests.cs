@@ -89,6 +89,51 @@ public class RosSocketMessagingTests
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task Malformed_and_unexpected_messages_are_skipped_and_delivery_goes_on(string transport, string serializer)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        string topic = UniqueName.For("/robust");
+        var received = new ConcurrentQueue<string>();
+        socket.Subscribe<M.Std.String>(topic, message => received.Enqueue(message.data));
+        await bridge.WaitForOpAsync("subscribe");
+        string[] junk =
+        {
+            "not json at all",
+            "[1,2,3]",
+            "{\"op\":",
+            "{}",
+            "{\"op\":42}",
+            "{\"op\":\"no_such_op\"}",
+            "{\"op\":\"publish\",\"msg\":{\"data\":\"no topic\"}}",
+            "{\"op\":\"publish\",\"topic\":\"/nobody_listens\",\"msg\":{\"data\":\"x\"}}",
+            "{\"op\":\"publish\",\"topic\":\"" + topic + "\"}",
+            "{\"op\":\"publish\",\"topic\":\"" + topic + "\",\"msg\":{\"data\":5}}",
+            "{\"op\":\"publish\",\"topic\":\"" + topic + "\",\"msg\":[1]}",
+            "{\"op\":\"action_result\",\"id\":\"no such goal\",\"status\":4,\"result\":true}",
+            "{\"op\":\"action_feedback\",\"id\":\"no such goal\",\"values\":{}}",
+            "{\"op\":\"call_service\",\"id\":\"x\",\"service\":\"/not_offered\"}",
+            "{\"op\":\"fragment\",\"id\":\"f\",\"data\":\"x\",\"num\":5,\"total\":2}",
+            "{\"op\":\"fragment\",\"id\":\"f\",\"data\":7,\"num\":0,\"total\":2}",
+            "{\"op\":\"fragment\",\"id\":\"g\",\"data\":\"not json either\",\"num\":0,\"total\":1}",
+            "{\"op\":\"status\"}",
+        };
+
+        foreach (string text in junk)
+        {
+            await bridge.SendAsync(text);
+        }
+
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = "still here" } }));
+        await Poll.UntilAsync(() => received.Contains("still here"), "the good message after the junk");
+
+        Assert.Equal(new[] { "still here" }, received.ToArray());
+        Assert.Equal(RosSocketState.Connected, socket.State);
+        await RosSocketServiceTests.AssertStillWorksAsync(bridge, socket);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task Every_outgoing_operation_that_takes_an_id_carries_a_unique_one(string transport, string serializer)
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
