@@ -13,22 +13,20 @@ using Xunit.Abstractions;
 using Fib = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>rosbridge's ROS 2 action operations as RosSocket speaks them (ROSBRIDGE-NOTES.md §3), over real WebSockets.</summary>
-public class RosSocketActionTests
+public class RosSocketActionTests : LoopbackSocketTest
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly ITestOutputHelper output;
-
     public RosSocketActionTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_goal_gets_its_feedback_in_order_and_then_its_result(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         bridge.OnText = async (connection, text) =>
         {
             using var document = JsonDocument.Parse(text);
@@ -47,7 +45,6 @@ public class RosSocketActionTests
 
             await connection.SendAsync(LoopbackBridge.ToJson(new { op = "action_result", id, action, values = new { sequence = new[] { 0, 1, 1 } }, status = 4, result = true }));
         };
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
         string action = UniqueName.For("/fibonacci");
         var events = new ConcurrentQueue<string>();
         var result = new TaskCompletionSource<ActionResultReceived<Fib.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -82,8 +79,8 @@ public class RosSocketActionTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_refused_goal_surfaces_the_bridges_error_text(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string action = UniqueName.For("/nobody");
         var result = new TaskCompletionSource<ActionResultReceived<Fib.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
 
@@ -103,8 +100,8 @@ public class RosSocketActionTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task A_canceled_goal_sends_its_own_id_and_ends_with_the_status_the_bridge_reports(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string action = UniqueName.For("/fibonacci");
         var result = new TaskCompletionSource<ActionResultReceived<Fib.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
 
@@ -125,8 +122,8 @@ public class RosSocketActionTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task An_advertised_action_receives_goals_and_cancels_and_answers_with_the_bridges_ids(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string action = UniqueName.For("/served");
         var goals = new ConcurrentQueue<ActionGoalReceived<Fib.FibonacciGoal>>();
         var cancels = new ConcurrentQueue<string>();
@@ -156,8 +153,8 @@ public class RosSocketActionTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_goal_whose_args_do_not_fit_is_aborted_at_once_with_an_error_text(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string action = UniqueName.For("/picky");
         var goals = new ConcurrentQueue<ActionGoalReceived<Fib.FibonacciGoal>>();
         socket.AdvertiseAction<Fib.FibonacciGoal>(action, FibonacciType, goals.Enqueue, _ => { });

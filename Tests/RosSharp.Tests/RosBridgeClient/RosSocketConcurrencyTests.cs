@@ -14,15 +14,13 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Many threads publishing at once through one socket.</summary>
 /// <remarks>A class of its own so that xUnit runs it beside the other socket tests.</remarks>
-public class RosSocketConcurrencyTests
+public class RosSocketConcurrencyTests : LoopbackSocketTest
 {
     // Generous: these tests move megabytes, and a shared two-core machine can be slow; a pass takes a few seconds.
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(30);
-    private readonly ITestOutputHelper output;
-
+    private static readonly TimeSpan Generous = TimeSpan.FromSeconds(30);
     public RosSocketConcurrencyTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
@@ -31,15 +29,15 @@ public class RosSocketConcurrencyTests
     {
         const int Threads = 8;
         const int PerThread = 10_000;
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/flood"));
         using var start = new Barrier(Threads);
 
         Task[] publishers = Enumerable.Range(0, Threads).Select(thread => Task.Factory.StartNew(
             () =>
             {
-                start.SignalAndWait(Bound);
+                start.SignalAndWait(Generous);
                 for (int i = 0; i < PerThread; i++)
                 {
                     socket.Publish(advertisement, new M.Std.String { data = $"{thread}:{i}" });
@@ -48,8 +46,8 @@ public class RosSocketConcurrencyTests
             CancellationToken.None,
             TaskCreationOptions.LongRunning,
             TaskScheduler.Default)).ToArray();
-        await Task.WhenAll(publishers).WaitAsync(Bound);
-        await Poll.UntilAsync(() => bridge.CountOf("publish") == Threads * PerThread, $"{Threads * PerThread} publishes to arrive", Bound);
+        await Task.WhenAll(publishers).WaitAsync(Generous);
+        await Poll.UntilAsync(() => bridge.CountOf("publish") == Threads * PerThread, $"{Threads * PerThread} publishes to arrive", Generous);
 
         var seen = Enumerable.Range(0, Threads).Select(_ => new List<int>()).ToArray();
         foreach (JsonElement publish in bridge.ReceivedOps("publish"))

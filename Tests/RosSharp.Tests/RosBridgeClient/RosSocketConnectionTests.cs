@@ -12,14 +12,11 @@ using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Opening and losing the connection, on both transports, against real sockets.</summary>
-public class RosSocketConnectionTests
+public class RosSocketConnectionTests : LoopbackSocketTest
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly ITestOutputHelper output;
-
     public RosSocketConnectionTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     public static TheoryData<string, string> TransportsAndEndings()
@@ -40,7 +37,7 @@ public class RosSocketConnectionTests
     public async Task Connecting_to_a_closed_port_fails_naming_the_address_and_connection_refused(string transport)
     {
         Uri uri = SilentTcpServer.ClosedPortUri();
-        await using var socket = new RosSocket(TestTransports.Create(transport, uri), TestTransports.Options("microsoft", output));
+        await using var socket = new RosSocket(TestTransports.Create(transport, uri), TestTransports.Options("microsoft", Output));
 
         var error = await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
 
@@ -55,7 +52,7 @@ public class RosSocketConnectionTests
     {
         using var server = new SilentTcpServer();
         TimeSpan timeout = TimeSpan.FromMilliseconds(300);
-        await using var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", output) with { ConnectTimeout = timeout });
+        await using var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", Output) with { ConnectTimeout = timeout });
         var clock = Stopwatch.StartNew();
 
         var error = await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
@@ -72,7 +69,7 @@ public class RosSocketConnectionTests
     {
         using var server = new SilentTcpServer();
         var states = new List<RosSocketState>();
-        var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", output));
+        var socket = new RosSocket(TestTransports.Create(transport, server.Uri), TestTransports.Options("microsoft", Output));
         socket.StateChanged += (_, state) =>
         {
             lock (states)
@@ -100,7 +97,7 @@ public class RosSocketConnectionTests
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
         var states = new List<RosSocketState>();
-        var socket = new RosSocket(TestTransports.Create(transport, bridge.Uri), TestTransports.Options("microsoft", output));
+        var socket = new RosSocket(TestTransports.Create(transport, bridge.Uri), TestTransports.Options("microsoft", Output));
         socket.StateChanged += (_, state) =>
         {
             lock (states)
@@ -126,7 +123,7 @@ public class RosSocketConnectionTests
     public async Task Losing_the_server_fails_pending_calls_and_ends_sent_goals_as_aborted(string transport, string ending)
     {
         LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output);
         var result = new TaskCompletionSource<ActionResultReceived<M.ActionTutorialsInterfaces.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
         Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String(), TimeSpan.FromSeconds(30));
         socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
@@ -165,7 +162,7 @@ public class RosSocketConnectionTests
     public async Task Closing_the_socket_fails_pending_calls_and_later_sends(string transport)
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output);
         string advertisement = socket.Advertise<M.Std.String>("/closing_" + transport);
         Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String());
         await bridge.WaitForOpAsync("call_service");
@@ -188,7 +185,7 @@ public class RosSocketConnectionTests
         // The transport holds its close handshake until the server's answer has ended the
         // stream, so the receive loop always sees the end before the socket has marked itself closed.
         var protocol = new HandshakeAwaitingProtocol(TestTransports.Create(transport, bridge.Uri));
-        var socket = new RosSocket(protocol, TestTransports.Options("microsoft", output) with { Log = lines.Enqueue });
+        var socket = new RosSocket(protocol, TestTransports.Options("microsoft", Output) with { Log = lines.Enqueue });
         await socket.ConnectAsync().WaitAsync(Bound);
         Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String());
         await bridge.WaitForOpAsync("call_service");

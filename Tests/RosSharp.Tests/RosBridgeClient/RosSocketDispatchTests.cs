@@ -15,14 +15,11 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// Where user code runs: never on the receive loop, and each consumer on its own queue, so a
 /// handler that throws or blocks holds up nobody else.
 /// </summary>
-public class RosSocketDispatchTests
+public class RosSocketDispatchTests : LoopbackSocketTest
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly ITestOutputHelper output;
-
     public RosSocketDispatchTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
@@ -30,8 +27,8 @@ public class RosSocketDispatchTests
     public async Task A_handler_that_throws_or_blocks_does_not_stop_delivery_to_another_subscription(string transport)
     {
         const int Count = 20;
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/shared");
         using var release = new ManualResetEventSlim();
         int thrown = 0;
@@ -69,8 +66,8 @@ public class RosSocketDispatchTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task A_handler_never_runs_on_the_receive_loop(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string first = UniqueName.For("/first");
         string second = UniqueName.For("/second");
         using var secondArrived = new ManualResetEventSlim();
@@ -90,8 +87,8 @@ public class RosSocketDispatchTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task A_blocking_StatusReceived_handler_does_not_stop_messages(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/after_status");
         using var messageArrived = new ManualResetEventSlim();
         var sawMessage = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -109,8 +106,8 @@ public class RosSocketDispatchTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task Nothing_arrives_after_Unsubscribe_returns(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/unsubscribed");
         int delivered = 0;
         var gone = new ConcurrentQueue<string>();

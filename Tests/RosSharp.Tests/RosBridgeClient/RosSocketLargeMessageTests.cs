@@ -12,36 +12,34 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>A message far larger than one WebSocket frame, on both transports and with both serializers.</summary>
 /// <remarks>A class of its own so that xUnit runs it beside the other socket tests.</remarks>
-public class RosSocketLargeMessageTests
+public class RosSocketLargeMessageTests : LoopbackSocketTest
 {
     // Generous: these tests move megabytes, and a shared two-core machine can be slow; a pass takes a few seconds.
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(30);
-    private readonly ITestOutputHelper output;
-
+    private static readonly TimeSpan Generous = TimeSpan.FromSeconds(30);
     public RosSocketLargeMessageTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_5_MB_message_arrives_whole_in_both_directions(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/big");
         string big = LargeText(5 * 1024 * 1024);
         var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
         string advertisement = socket.Advertise<M.Std.String>(topic);
         socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
 
-        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).WaitAsync(Bound);
-        JsonElement publish = await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic, Bound);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).WaitAsync(Generous);
+        JsonElement publish = await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic, Generous);
         await bridge.WaitForOpAsync("subscribe");
-        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = big } })).WaitAsync(Bound);
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = big } })).WaitAsync(Generous);
 
         Assert.Equal(big, publish.GetProperty("msg").GetProperty("data").GetString());
-        Assert.Equal(big, await received.Task.WaitAsync(Bound));
+        Assert.Equal(big, await received.Task.WaitAsync(Generous));
         Assert.Equal(0, bridge.BinaryMessages);
         Assert.Empty(bridge.Errors);
     }

@@ -13,23 +13,20 @@ using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Messages over real WebSockets, on both transports and with both serializers.</summary>
-public class RosSocketMessagingTests
+public class RosSocketMessagingTests : LoopbackSocketTest
 {
     private const string NonAscii = "héllo wörld ✓ 日本語 🤖";
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly ITestOutputHelper output;
-
     public RosSocketMessagingTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task Non_ascii_text_survives_both_directions_as_utf8(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/ünïcode");
         var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
         string advertisement = socket.Advertise<M.Std.String>(topic);
@@ -50,8 +47,8 @@ public class RosSocketMessagingTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_status_message_from_the_bridge_reaches_StatusReceived(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         var statuses = new ConcurrentQueue<RosStatusMessage>();
         socket.StatusReceived += (_, status) => statuses.Enqueue(status);
 
@@ -66,8 +63,8 @@ public class RosSocketMessagingTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_fragmented_message_sent_out_of_order_reaches_the_subscription_once_and_whole(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/fragmented");
         string text = string.Concat(Enumerable.Repeat("héllo wörld ✓ 日本語 \"quoted\" ", 20));
         var received = new ConcurrentQueue<string>();
@@ -91,8 +88,8 @@ public class RosSocketMessagingTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task Malformed_and_unexpected_messages_are_skipped_and_delivery_goes_on(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/robust");
         var received = new ConcurrentQueue<string>();
         socket.Subscribe<M.Std.String>(topic, message => received.Enqueue(message.data));
@@ -136,7 +133,8 @@ public class RosSocketMessagingTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task Every_outgoing_operation_that_takes_an_id_carries_a_unique_one(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         bridge.OnText = async (connection, text) =>
         {
             using var document = JsonDocument.Parse(text);
@@ -152,7 +150,6 @@ public class RosSocketMessagingTests
                     break;
             }
         };
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
         string topic = UniqueName.For("/ids");
         string action = UniqueName.For("/fibonacci");
         var results = new ConcurrentQueue<int>();

@@ -12,22 +12,19 @@ using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Service calls made from a socket and services offered by one, over real WebSockets.</summary>
-public class RosSocketServiceTests
+public class RosSocketServiceTests : LoopbackSocketTest
 {
-    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
-    private readonly ITestOutputHelper output;
-
     public RosSocketServiceTests(ITestOutputHelper output)
+        : base(output)
     {
-        this.output = output;
     }
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_call_without_a_response_fails_with_a_timeout_within_its_limit_and_is_forgotten(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string service = UniqueName.For("/silent");
         TimeSpan limit = TimeSpan.FromMilliseconds(300);
         var clock = Stopwatch.StartNew();
@@ -49,8 +46,8 @@ public class RosSocketServiceTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_response_for_an_unknown_id_is_ignored_and_the_connection_keeps_working(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string service = UniqueName.For("/add");
         Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>(service, new M.Std.String { data = "question" });
         string id = (await bridge.WaitForOpAsync("call_service")).GetProperty("id").GetString()!;
@@ -69,7 +66,8 @@ public class RosSocketServiceTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task A_refused_call_fails_with_the_bridges_error_text(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using LoopbackSession session = await StartAsync(transport);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         bridge.OnText = (connection, text) =>
         {
             JsonElement call = JsonDocument.Parse(text).RootElement;
@@ -77,7 +75,6 @@ public class RosSocketServiceTests
                 ? connection.SendAsync(LoopbackBridge.ToJson(new { op = "service_response", id = call.GetProperty("id").GetString(), service = call.GetProperty("service").GetString(), values = "Service /missing does not exist", result = false }))
                 : Task.CompletedTask;
         };
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, output);
 
         var error = await Assert.ThrowsAsync<RosServiceException>(() => socket.CallServiceAsync<M.Std.String, M.Std.String>("/missing", new M.Std.String()).WaitAsync(Bound));
 
@@ -90,8 +87,8 @@ public class RosSocketServiceTests
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task CallService_returns_the_id_it_sends_and_hands_the_response_to_the_handler(string transport)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, "newtonsoft", bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, "newtonsoft");
+        (LoopbackBridge bridge, RosSocket socket) = session;
         var response = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
 
         string id = socket.CallService<M.Std.String, M.Std.String>("/echo", r => response.TrySetResult(r.data), new M.Std.String { data = "ping" });
@@ -107,8 +104,8 @@ public class RosSocketServiceTests
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task An_advertised_service_answers_the_bridges_calls_with_their_ids(string transport, string serializer)
     {
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        await using RosSocket socket = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using LoopbackSession session = await StartAsync(transport, serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
         string service = UniqueName.For("/shout");
         socket.AdvertiseService<M.Std.String, M.Std.String>(service, (M.Std.String request, out M.Std.String response) =>
         {
