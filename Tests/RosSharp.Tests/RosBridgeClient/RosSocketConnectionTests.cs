@@ -3,6 +3,7 @@ namespace RosSharp.Tests.RosBridgeClient;
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
+using System.Linq;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions;
@@ -197,6 +198,59 @@ public class RosSocketConnectionTests : LoopbackSocketTest
         Assert.Null(socket.CloseReason);
         Assert.Contains("the socket was closed", error.Message, StringComparison.Ordinal);
         Assert.DoesNotContain(lines, line => line.Contains("closed by the server", StringComparison.Ordinal));
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Messages_sent_before_the_connection_opens_wait_for_it_and_go_out_in_order(string transport)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        string topic = UniqueName.For("/early");
+
+        // ROS#'s way: the constructor starts connecting, and the program publishes at once.
+        await using var socket = new RosSocket(TestTransports.Create(transport, bridge.Uri), SerializerEnum.Newtonsoft_JSON);
+        string advertisement = socket.Advertise<M.Std.String>(topic);
+        Task[] sent = Enumerable.Range(0, 50).Select(i => socket.PublishAsync(advertisement, new M.Std.String { data = i.ToString() })).ToArray();
+        await Task.WhenAll(sent).WaitAsync(Bound);
+        await Poll.UntilAsync(() => bridge.CountOf("publish") == 50, "the early publishes");
+
+        Assert.Equal("advertise", bridge.ReceivedMessages()[0].GetProperty("op").GetString());
+        Assert.Equal(Enumerable.Range(0, 50).Select(i => i.ToString()), bridge.ReceivedOps("publish").Select(m => m.GetProperty("msg").GetProperty("data").GetString()));
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Messages_queued_for_a_connection_that_fails_fail_too(string transport)
+    {
+        Uri uri = SilentTcpServer.ClosedPortUri();
+        await using var socket = new RosSocket(TestTransports.Create(transport, uri), TestTransports.Options("microsoft", Output));
+        string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/doomed"));
+        Task publish = socket.PublishAsync(advertisement, new M.Std.String { data = "never sent" });
+
+        await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
+
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => publish.WaitAsync(Bound));
+        Assert.Contains("connection refused", error.Message, StringComparison.Ordinal);
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task Close_sends_everything_queued_before_it_closes(string transport)
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output);
+        string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/last_words"));
+        for (int i = 0; i < 1000; i++)
+        {
+            socket.Publish(advertisement, new M.Std.String { data = i.ToString() });
+        }
+
+        await Task.Run(() => socket.Close()).WaitAsync(Bound);
+        await bridge.Connections[0].Ended.WaitAsync(Bound);
+
+        Assert.Equal(RosSocketState.Closed, socket.State);
+        Assert.Equal(1000, bridge.CountOf("publish"));
+        Assert.Equal("999", bridge.ReceivedOps("publish")[^1].GetProperty("msg").GetProperty("data").GetString());
     }
 
     private static int Count(List<RosSocketState> states)
