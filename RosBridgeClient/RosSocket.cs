@@ -213,16 +213,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
     {
         Task? running;
+        Task? receiving;
         lock (stateLock)
         {
-            if (state == RosSocketState.Closed)
-            {
-                running = null;
-            }
-            else
-            {
-                running = writer;
-            }
+            bool open = state != RosSocketState.Closed;
+            running = open ? writer : null;
+            receiving = open ? reader : null;
         }
 
         // From here on, the end of the stream is the close we asked for, not a lost connection.
@@ -251,6 +247,21 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 #pragma warning restore CA1031
             {
                 log.Debug("Close handshake failed: " + e.Message);
+            }
+
+            // The server answers our close frame with its own once it has read everything before
+            // it, and the stream then ends. Tearing the connection down sooner can reset it and
+            // lose the last messages still in flight, so wait for that end, within the grace.
+            if (receiving is not null)
+            {
+                try
+                {
+                    await WaitAsync(receiving, wait.Token).ConfigureAwait(false);
+                }
+                catch (OperationCanceledException)
+                {
+                    log.Debug("The server did not finish the close handshake in time.");
+                }
             }
         }
 
