@@ -246,7 +246,7 @@ public sealed class LoopbackBridge : IAsyncDisposable
         }
 
         using System.Net.WebSockets.WebSocket socket = await context.WebSockets.AcceptWebSocketAsync().ConfigureAwait(false);
-        var connection = new LoopbackConnection(this, socket, context);
+        var connection = new LoopbackConnection(this, socket);
         lock (gate)
         {
             connections.Add(connection);

@@ -8,7 +8,6 @@ using System.Threading;
 using System.Threading.Channels;
 using System.Threading.Tasks;
 using Microsoft.AspNetCore.Connections;
-using Microsoft.AspNetCore.Http;
 
 /// <summary>
 /// One client's connection to a <see cref="LoopbackBridge"/>: a read loop that records, and a
@@ -19,15 +18,13 @@ public sealed class LoopbackConnection
     private static readonly UTF8Encoding StrictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private readonly LoopbackBridge bridge;
     private readonly WebSocket socket;
-    private readonly HttpContext context;
     private readonly Channel<(byte[] Bytes, TaskCompletionSource<bool> Sent)> outbox = Channel.CreateUnbounded<(byte[], TaskCompletionSource<bool>)>();
     private readonly TaskCompletionSource<bool> ended = new(TaskCreationOptions.RunContinuationsAsynchronously);
 
-    internal LoopbackConnection(LoopbackBridge bridge, WebSocket socket, HttpContext context)
+    internal LoopbackConnection(LoopbackBridge bridge, WebSocket socket)
     {
         this.bridge = bridge;
         this.socket = socket;
-        this.context = context;
     }
 
     /// <summary>Completes when the connection has ended, for whatever reason.</summary>
@@ -56,7 +53,9 @@ public sealed class LoopbackConnection
 
         try
         {
-            context.Abort();
+            // The WebSocket, not the HttpContext: Kestrel may be recycling the context of a
+            // request that has just ended, and aborting that races with it.
+            socket.Abort();
         }
         catch (ObjectDisposedException)
         {
