@@ -43,7 +43,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Task? reader;
     private Task? writer;
     private Exception? closeReason;
-    private volatile bool closing;
+    private volatile bool closeRequested;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -128,9 +128,11 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         Task attempt;
         lock (stateLock)
         {
-            if (state == RosSocketState.Closed && connecting is null)
+            // A closed socket never opens again: only an attempt that is failing, or has failed,
+            // is worth awaiting, for its own reason; a connection that was made and closed is not.
+            if (state == RosSocketState.Closed && connecting is not { Status: not TaskStatus.RanToCompletion })
             {
-                return Task.FromException(new RosConnectionException(Uri, "the socket is closed"));
+                return Task.FromException(new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed"));
             }
 
             connecting ??= ConnectCoreAsync();
@@ -198,7 +200,14 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw failure;
         }
 
-        SetState(RosSocketState.Connected);
+        if (!SetState(RosSocketState.Connected))
+        {
+            // Closed while the transport was connecting: the connection must not come to life.
+            var late = new RosConnectionException(Uri, "the socket was closed while connecting");
+            await protocol.DisposeAsync().ConfigureAwait(false);
+            throw late;
+        }
+
         log.Info($"Connected to {Uri}.");
         reader = Task.Run(ReadLoopAsync);
         writer = Task.Run(WriteLoopAsync);
@@ -207,19 +216,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
     {
         Task? running;
+        Task? receiving;
         lock (stateLock)
         {
-            if (state == RosSocketState.Closed)
-            {
-                running = null;
-            }
-            else
-            {
-                running = writer;
-            }
+            bool open = state != RosSocketState.Closed;
+            running = open ? writer : null;
+            receiving = open ? reader : null;
         }
 
-        closing = true;
+        // From here on, the end of the stream is the close we asked for, not a lost connection.
+        closeRequested = true;
         if (running is not null)
         {
             // Let the writer send what was queued before the close, then stop it.
@@ -244,6 +250,21 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 #pragma warning restore CA1031
             {
                 log.Debug("Close handshake failed: " + e.Message);
+            }
+
+            // The server answers our close frame with its own once it has read everything before
+            // it, and the stream then ends. Tearing the connection down sooner can reset it and
+            // lose the last messages still in flight, so wait for that end, within the grace.
+            if (receiving is not null)
+            {
+                try
+                {
+                    await WaitAsync(receiving, wait.Token).ConfigureAwait(false);
+                }
+                catch (OperationCanceledException)
+                {
+                    log.Debug("The server did not finish the close handshake in time.");
+                }
             }
         }
 
@@ -286,19 +307,27 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    private void SetState(RosSocketState next)
+    /// <summary>Moves to <paramref name="next"/>; nothing leaves <see cref="RosSocketState.Closed"/>.</summary>
+    /// <returns>Whether the state is now <paramref name="next"/>.</returns>
+    private bool SetState(RosSocketState next)
     {
         lock (stateLock)
         {
             if (state == next)
             {
-                return;
+                return true;
+            }
+
+            if (state == RosSocketState.Closed)
+            {
+                return false;
             }
 
             state = next;
         }
 
         events.Post(() => StateChanged?.Invoke(this, next));
+        return true;
     }
 
     private string NextId(string op, string name) => $"{op}:{name}:{Interlocked.Increment(ref nextId)}";
@@ -364,8 +393,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 byte[]? message = await protocol.ReceiveAsync(lifetime.Token).ConfigureAwait(false);
                 if (message is null)
                 {
-                    // After our own close handshake the server's close is expected, not a loss.
-                    if (!closing && State != RosSocketState.Closed && !lifetime.IsCancellationRequested)
+                    // The server's answer to our own close handshake also ends the stream.
+                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested && !closeRequested)
                     {
                         log.Warn($"The connection to {Uri} was closed by the server.");
                         Shutdown(new RosConnectionException(Uri, "the connection was lost"));
@@ -386,6 +415,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         catch (Exception e)
 #pragma warning restore CA1031
         {
+            if (closeRequested)
+            {
+                log.Debug($"Receiving ended while closing: {e.Message}");
+                return;
+            }
+
             log.Error($"Receiving from {Uri} failed; closing the connection.", e);
             Shutdown(new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
         }
