@@ -1,8 +1,8 @@
 namespace RosSharp.Tests.Bridge;
 
 using System;
-using System.Diagnostics;
 using System.IO;
+using System.Linq;
 using System.Runtime.InteropServices;
 using System.Text.RegularExpressions;
 using System.Threading;
@@ -41,31 +41,20 @@ public class BridgeProgramTests
     [Fact]
     public async Task With_port_0_it_prints_the_actual_address_serves_clients_and_stops_cleanly_on_a_signal()
     {
-        using Process bridge = Start("--port", "0");
-        try
+        await using ChildProcess bridge = Start("--port", "0");
+        Uri uri = await ReadAddressAsync(bridge);
+        Assert.Equal("127.0.0.1", uri.Host);
+        Assert.NotEqual(0, uri.Port);
+        await using (RosSocket client = await BridgeClient.ConnectAsync(uri))
         {
-            Uri uri = await ReadAddressAsync(bridge);
-            Assert.Equal("127.0.0.1", uri.Host);
-            Assert.NotEqual(0, uri.Port);
-            await using (RosSocket client = await BridgeClient.ConnectAsync(uri))
-            {
-                await client.CaughtUpAsync();
-            }
-
-            if (!OperatingSystem.IsWindows())
-            {
-                // SIGTERM takes the same path as Ctrl+C; SIGINT may be ignored in a background job.
-                Assert.Equal(0, Signals.Terminate(bridge.Id));
-                await Wait.ForAsync(bridge.WaitForExitAsync(), "the bridge to stop");
-                Assert.Equal(0, bridge.ExitCode);
-            }
+            await client.CaughtUpAsync();
         }
-        finally
+
+        if (!OperatingSystem.IsWindows())
         {
-            if (!bridge.HasExited)
-            {
-                bridge.Kill(entireProcessTree: true);
-            }
+            // SIGTERM takes the same path as Ctrl+C; SIGINT may be ignored in a background job.
+            Assert.Equal(0, Signals.Terminate(bridge.Id));
+            Assert.Equal(0, await bridge.WaitForExitAsync(Wait.Default));
         }
     }
 
@@ -80,48 +69,20 @@ public class BridgeProgramTests
         Assert.False(parsed.ShowHelp);
     }
 
-    private static Process Start(params string[] args)
-    {
-        string dll = Path.Combine(AppContext.BaseDirectory, "RosSharp.Bridge.dll");
-        var start = new ProcessStartInfo(Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet")
-        {
-            RedirectStandardOutput = true,
-            RedirectStandardError = true,
-            UseShellExecute = false,
-        };
-        start.ArgumentList.Add(dll);
-        foreach (string arg in args)
-        {
-            start.ArgumentList.Add(arg);
-        }
+    private static string[] CommandLine(string[] args) =>
+        new[] { Path.Combine(AppContext.BaseDirectory, "RosSharp.Bridge.dll") }.Concat(args).ToArray();
 
-        return Process.Start(start) ?? throw new InvalidOperationException("The bridge did not start.");
-    }
+    private static string DotnetHost => Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
 
-    private static async Task<(int Exit, string Output, string Error)> RunToEndAsync(params string[] args)
-    {
-        using Process process = Start(args);
-        using var cts = new CancellationTokenSource(Wait.Default);
-        try
-        {
-            Task<string> output = process.StandardOutput.ReadToEndAsync(cts.Token);
-            Task<string> error = process.StandardError.ReadToEndAsync(cts.Token);
-            await process.WaitForExitAsync(cts.Token);
-            return (process.ExitCode, await output, await error);
-        }
-        finally
-        {
-            if (!process.HasExited)
-            {
-                process.Kill(entireProcessTree: true);
-            }
-        }
-    }
+    private static ChildProcess Start(params string[] args) => ChildProcess.Start(DotnetHost, CommandLine(args));
 
-    private static async Task<Uri> ReadAddressAsync(Process bridge)
+    private static Task<(int Exit, string Output, string Error)> RunToEndAsync(params string[] args) =>
+        ChildProcess.RunToEndAsync(DotnetHost, CommandLine(args), Wait.Default);
+
+    private static async Task<Uri> ReadAddressAsync(ChildProcess bridge)
     {
         using var cts = new CancellationTokenSource(Wait.Default);
-        while (await bridge.StandardOutput.ReadLineAsync(cts.Token) is { } line)
+        while (await bridge.ReadLineAsync(cts.Token) is { } line)
         {
             Match match = Regex.Match(line, @"^Listening on (ws://\S+)$");
             if (match.Success)
@@ -130,7 +91,7 @@ public class BridgeProgramTests
             }
         }
 
-        throw new InvalidOperationException("The bridge ended without printing its address.");
+        throw new InvalidOperationException("The bridge ended without printing its address: " + bridge.Error);
     }
 
     private static class Signals
