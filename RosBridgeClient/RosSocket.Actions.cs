@@ -143,11 +143,17 @@ public sealed partial class RosSocket
         int status = (int)(message.GetInt64("status") ?? 0);
         bool result = message.GetBoolean("result") ?? false;
         MessagePayload? values = message.GetPayload("values");
-        if (values is null || values.Kind != FieldKind.Object)
+        if (values is null || values.Kind == FieldKind.Null)
+        {
+            // An advertiser may end a goal without values (roslibjs's setFailed always does, its
+            // setSucceeded and setCanceled when given no result): that is not the bridge's refusal.
+            return new ActionResultReceived<TResult>(id, status, result, null, result ? null : $"the goal ended with status {status} and no reason was given");
+        }
+
+        if (values.Kind != FieldKind.Object)
         {
             // rosbridge sends an error text instead of a result when it refuses a goal.
-            string error = values?.AsString() ?? (values is null ? "the bridge gave no result and no reason" : values.GetRawText());
-            return new ActionResultReceived<TResult>(id, status, result, null, error);
+            return new ActionResultReceived<TResult>(id, status, result, null, values.AsString() ?? values.GetRawText());
         }
 
         try
