@@ -4,26 +4,40 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 using System.Threading.Tasks;
+using Microsoft.Extensions.Logging;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.Tests.Bridge;
 
 /// <summary>An embedded bridge on an OS-assigned port and the sockets a test opens on it, all closed together.</summary>
 public sealed class BridgeSession : IAsyncDisposable
 {
     private static int nextName;
     private readonly List<RosSocket> sockets = new();
+    private readonly RecordingLoggerProvider log;
+    private readonly ILoggerFactory loggers;
 
-    private BridgeSession(RosBridgeServer bridge)
+    private BridgeSession(RosBridgeServer bridge, RecordingLoggerProvider log, ILoggerFactory loggers)
     {
         Bridge = bridge;
+        this.log = log;
+        this.loggers = loggers;
     }
 
     public RosBridgeServer Bridge { get; }
 
-    public static async Task<BridgeSession> StartAsync() =>
-        new(await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 }, CancellationToken.None));
+    /// <summary>The errors the bridge has logged; a bridge that met nothing unexpected logs none.</summary>
+    public IReadOnlyCollection<string> BridgeErrors => log.Errors;
+
+    public static async Task<BridgeSession> StartAsync()
+    {
+        var log = new RecordingLoggerProvider();
+        ILoggerFactory loggers = LoggerFactory.Create(logging => logging.AddProvider(log));
+        var bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, LoggerFactory = loggers }, CancellationToken.None);
+        return new BridgeSession(bridge, log, loggers);
+    }
 
     /// <summary>An action or topic name no other test uses.</summary>
     public static string UniqueName(string stem) => $"/{stem}_{Interlocked.Increment(ref nextName)}_{Guid.NewGuid().ToString("N").Substring(0, 8)}";
@@ -55,5 +69,6 @@ public sealed class BridgeSession : IAsyncDisposable
         }
 
         await Bridge.DisposeAsync();
+        loggers.Dispose();
     }
 }
