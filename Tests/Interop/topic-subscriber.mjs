@@ -1,0 +1,24 @@
+// A roslibjs subscriber (Topic.subscribe): reports the messages it receives, then exits.
+//   node topic-subscriber.mjs --url ws://… --topic /chatter --type std_msgs/String [--count 1] [--image 1]
+// Events: ready (the subscription made its round trip), message {…the message; with --image 1
+// its data is described by form (base64 or array), length and SHA-256 instead of listed}.
+import { Topic } from 'roslib';
+import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { describeImage } from './payloads.mjs';
+
+run(async () => {
+  const options = readOptions({ topic: undefined, type: undefined, count: 1, image: 0 });
+  const ros = await connect(options.url);
+  const topic = new Topic({ ros, name: options.topic, messageType: options.type });
+  let received = 0;
+  topic.subscribe(async (message) => {
+    emit('message', options.image ? describeImage(message) : message);
+    if (++received === options.count) {
+      topic.unsubscribe();
+      await finish(ros);
+    }
+  });
+
+  await roundTrip(ros);
+  emit('ready');
+});
