@@ -49,7 +49,7 @@ internal sealed class ActionRouter
         }
     }
 
-    public void SendGoal(BridgeConnection client, string action, string actionType, string? id, RawJson? args, bool feedback)
+    public void SendGoal(BridgeConnection client, string action, string actionType, string? id, RawJson args, bool feedback)
     {
         lock (gate)
         {

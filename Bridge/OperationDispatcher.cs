@@ -119,7 +119,7 @@ internal sealed class OperationDispatcher
                 fields.OptionalInteger("fragment_size", 1, int.MaxValue);
                 fields.OptionalNumber("timeout");
                 RequireNoCompression(fields);
-                services.Call(client, fields.RequireString("service"), id, fields.OptionalJson("args"));
+                services.Call(client, fields.RequireString("service"), id, fields.Arguments("args"));
                 break;
             case "advertise_service":
                 services.Advertise(client, fields.RequireString("service"), fields.RequireString("type"));
@@ -144,7 +144,7 @@ internal sealed class OperationDispatcher
                     fields.RequireString("action"),
                     fields.RequireString("action_type"),
                     id,
-                    fields.OptionalJson("args"),
+                    fields.Arguments("args"),
                     fields.OptionalBoolean("feedback") ?? false);
                 break;
             case "cancel_action_goal":

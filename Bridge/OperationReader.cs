@@ -9,6 +9,8 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </summary>
 internal readonly struct OperationReader
 {
+    private static readonly RawJson EmptyObject = new("{}");
+
     private readonly IncomingMessage message;
 
     public OperationReader(IncomingMessage message, string op)
@@ -50,6 +52,14 @@ internal readonly struct OperationReader
 
     public RawJson RequireJson(string field) =>
         OptionalJson(field) ?? throw Refuse(field, "a JSON value");
+
+    /// <summary>
+    /// A request's arguments, forwarded verbatim; <c>{}</c> when missing or null. rosbridge always
+    /// hands an advertiser a whole request (it fills in ROS defaults), and clients such as
+    /// roslibjs rely on finding an object there.
+    /// </summary>
+    public RawJson Arguments(string field) =>
+        IsAbsent(field) ? EmptyObject : OptionalJson(field)!;
 
     // JSON null counts as absent for optional fields, as rosbridge's own .get(field, default) does.
     private bool IsAbsent(string field) => message.KindOf(field) is FieldKind.Missing or FieldKind.Null;

@@ -39,7 +39,7 @@ internal sealed class ServiceRouter
         }
     }
 
-    public void Call(BridgeConnection client, string service, string? id, RawJson? args)
+    public void Call(BridgeConnection client, string service, string? id, RawJson args)
     {
         lock (gate)
         {

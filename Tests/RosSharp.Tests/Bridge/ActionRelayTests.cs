@@ -52,6 +52,21 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
+    public async Task A_goal_without_args_reaches_the_advertiser_with_an_empty_goal_object()
+    {
+        // rosbridge hands an advertiser a whole goal; roslibjs's Action.advertise refuses one without args.
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+
+        await sender.SendAsync(new { op = "send_action_goal", id = "bare", action, action_type = FibonacciType });
+        JsonElement goal = await advertiser.ExpectAsync("send_action_goal");
+
+        Assert.Equal(JsonValueKind.Object, goal.GetProperty("args").ValueKind);
+        Assert.Empty(goal.GetProperty("args").EnumerateObject());
+    }
+
+    [Fact]
     public async Task A_cancel_reaches_the_advertiser_while_the_goal_runs_and_the_goal_ends_canceled()
     {
         string action = Names.Unique("/fibonacci");

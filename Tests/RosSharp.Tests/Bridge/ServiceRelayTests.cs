@@ -83,6 +83,25 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
         Assert.Contains("refused", refused.Message);
     }
 
+    [Theory]
+    [InlineData(false)]
+    [InlineData(true)]
+    public async Task A_call_without_args_reaches_the_provider_with_an_empty_request_object(bool nullArgs)
+    {
+        // rosbridge hands a provider a whole request; roslibjs's Service.advertise passes it on as is.
+        string service = Names.Unique("/no_args");
+        await using RawClient provider = await AdvertiseRawAsync(service, "std_srvs/srv/Empty");
+        await using RawClient caller = await RawClient.ConnectAsync(bridge.Uri);
+
+        await caller.SendTextAsync(nullArgs
+            ? $"{{\"op\":\"call_service\",\"id\":\"bare\",\"service\":\"{service}\",\"args\":null}}"
+            : $"{{\"op\":\"call_service\",\"id\":\"bare\",\"service\":\"{service}\"}}");
+        JsonElement call = await provider.ExpectAsync("call_service");
+
+        Assert.Equal(JsonValueKind.Object, call.GetProperty("args").ValueKind);
+        Assert.Empty(call.GetProperty("args").EnumerateObject());
+    }
+
     [Fact]
     public async Task A_call_to_a_service_nobody_offers_is_answered_at_once_with_result_false()
     {
