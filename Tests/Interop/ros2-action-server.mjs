@@ -1,9 +1,10 @@
 // A roslibjs ROS 2 action server (Action.advertise) computing Fibonacci.
-//   node ros2-action-server.mjs --url ws://… --action /fibonacci --mode succeed|cancel|fail [--goals 1]
+//   node ros2-action-server.mjs --url ws://… --action /fibonacci --mode succeed|cancel|fail [--goals 1] [--bare 1]
 // succeed: feedback for every term, then setSucceeded with the sequence.
 // cancel:  feedback with the first two terms, then waits for the client's cancel and answers
 //          setCanceled with the partial sequence.
 // fail:    feedback with the first two terms, then setFailed.
+// --bare 1: setSucceeded and setCanceled are called without a result, as roslibjs allows.
 // Events: ready (after the advertisement made its round trip), goal {id, args},
 // cancel_received {id}, then succeeded / canceled / failed {id}; it exits once --goals goals ended.
 import { Action } from 'roslib';
@@ -15,6 +16,7 @@ run(async () => {
     type: 'action_tutorials_interfaces/action/Fibonacci',
     mode: 'succeed',
     goals: 1,
+    bare: 0,
   });
   if (!['succeed', 'cancel', 'fail'].includes(options.mode)) {
     throw new PeerError(`--mode must be succeed, cancel or fail, not '${options.mode}'`, 2);
@@ -43,7 +45,7 @@ run(async () => {
           action.sendFeedback(id, { partial_sequence: sequence.slice(0, terms) });
         }
 
-        action.setSucceeded(id, { sequence });
+        action.setSucceeded(id, options.bare ? undefined : { sequence });
         void end('succeeded', id);
       } else if (options.mode === 'cancel') {
         action.sendFeedback(id, { partial_sequence: sequence.slice(0, 2) });
@@ -59,7 +61,7 @@ run(async () => {
       const partial = waitingForCancel.get(id);
       if (partial !== undefined) {
         waitingForCancel.delete(id);
-        action.setCanceled(id, { sequence: partial });
+        action.setCanceled(id, options.bare ? undefined : { sequence: partial });
         void end('canceled', id);
       }
     },

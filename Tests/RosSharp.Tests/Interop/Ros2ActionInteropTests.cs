@@ -141,6 +141,35 @@ public class Ros2ActionInteropTests
         Assert.Empty(session.BridgeErrors);
     }
 
+    [Theory]
+    [InlineData("succeed", ActionStatus.STATUS_SUCCEEDED)]
+    [InlineData("cancel", ActionStatus.STATUS_CANCELED)]
+    public async Task A_roslibjs_server_ending_a_goal_without_a_result_reaches_our_client_with_the_status_and_no_error(string mode, ActionStatus status)
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        await using NodePeer server = await NodePeer.StartAsync("ros2-action-server.mjs", session.Bridge.Uri, "--action", name, "--mode", mode, "--bare", "1");
+        await server.WhenReadyAsync();
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 }, _ => firstFeedback.TrySetResult(true));
+        if (mode == "cancel")
+        {
+            await firstFeedback.Task.WaitAsync(Limit);
+            await goal.CancelAsync();
+        }
+
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(status, result.Status);
+        Assert.Null(result.Result);
+        Assert.Null(result.Error);
+        await server.NextAsync(mode == "cancel" ? "canceled" : "succeeded");
+        await server.ExitsCleanlyAsync();
+        Assert.Empty(session.BridgeErrors);
+    }
+
     [Fact]
     public async Task A_roslibjs_setFailed_reaches_our_client_as_aborted_with_an_error()
     {
