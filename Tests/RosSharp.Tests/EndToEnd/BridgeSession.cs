@@ -11,11 +11,11 @@ using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Tests.Bridge;
 
-/// <summary>An embedded bridge on an OS-assigned port and the sockets a test opens on it, all closed together.</summary>
+/// <summary>An embedded bridge on an OS-assigned port and the sockets (and other resources) a test opens on it, all closed together.</summary>
 public sealed class BridgeSession : IAsyncDisposable
 {
     private static int nextName;
-    private readonly List<RosSocket> sockets = new();
+    private readonly List<IAsyncDisposable> owned = new();
     private readonly RecordingLoggerProvider log;
     private readonly ILoggerFactory loggers;
 
@@ -45,27 +45,34 @@ public sealed class BridgeSession : IAsyncDisposable
     public async Task<RosSocket> ConnectAsync(ISerializer? serializer = null, bool websocketSharp = false)
     {
         IProtocol protocol = websocketSharp ? new WebSocketSharpProtocol(Bridge.Uri) : new WebSocketNetProtocol(Bridge.Uri);
-        var socket = new RosSocket(protocol, RosSocketOptions.Default with { Serializer = serializer ?? MicrosoftSerializer.Instance, AutoConnect = false });
-        lock (sockets)
-        {
-            sockets.Add(socket);
-        }
-
+        var socket = Own(new RosSocket(protocol, RosSocketOptions.Default with { Serializer = serializer ?? MicrosoftSerializer.Instance, AutoConnect = false }));
         await socket.ConnectAsync().WaitAsync(TimeSpan.FromSeconds(10));
         return socket;
     }
 
-    public async ValueTask DisposeAsync()
+    /// <summary>Ends <paramref name="resource"/> with the session, before the bridge; the last owned is ended first.</summary>
+    public T Own<T>(T resource)
+        where T : IAsyncDisposable
     {
-        RosSocket[] open;
-        lock (sockets)
+        lock (owned)
         {
-            open = sockets.ToArray();
+            owned.Add(resource);
         }
 
-        foreach (RosSocket socket in open)
+        return resource;
+    }
+
+    public async ValueTask DisposeAsync()
+    {
+        IAsyncDisposable[] open;
+        lock (owned)
         {
-            await socket.DisposeAsync();
+            open = owned.ToArray();
+        }
+
+        for (int i = open.Length - 1; i >= 0; i--)
+        {
+            await open[i].DisposeAsync();
         }
 
         await Bridge.DisposeAsync();

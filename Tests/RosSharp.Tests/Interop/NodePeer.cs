@@ -49,24 +49,6 @@ internal sealed class NodePeer : IAsyncDisposable
         return new NodePeer(ChildProcess.Start(node, commandLine, NodeRuntime.InteropDirectory), script);
     }
 
-    /// <summary>
-    /// Waits for the peer's <c>ready</c> event (what it offers has made a round trip through the
-    /// bridge, so nothing sent from another connection can overtake it). A peer that does not get
-    /// ready is killed.
-    /// </summary>
-    public async Task WhenReadyAsync()
-    {
-        try
-        {
-            await NextAsync("ready");
-        }
-        catch
-        {
-            await DisposeAsync();
-            throw;
-        }
-    }
-
     /// <summary>Reads events up to the next <paramref name="name"/> event and returns it; the ones before it stay in <see cref="Events"/>.</summary>
     public async Task<JsonElement> NextAsync(string name) => (await ReadThroughAsync(name))[^1];
 
@@ -111,6 +93,14 @@ internal sealed class NodePeer : IAsyncDisposable
                 return read;
             }
         }
+    }
+
+    /// <summary>Reads events up to the next <paramref name="name"/> event, then expects the peer to exit cleanly after it; returns the event.</summary>
+    public async Task<JsonElement> EndsWithAsync(string name)
+    {
+        JsonElement last = await NextAsync(name);
+        await ExitsCleanlyAsync();
+        return last;
     }
 
     /// <summary>Waits for the peer to end by itself, and fails unless it exited 0 with no more events.</summary>

@@ -67,7 +67,7 @@ internal static class NodeRuntime
         string package = Path.Combine(InteropDirectory, "node_modules", "roslib", "package.json");
         if (!File.Exists(package))
         {
-            throw new InvalidOperationException($"roslibjs is not installed in {InteropDirectory}: the test project's build runs npm ci there when npm is on PATH; it was not (see the build's output). {install[0..1].ToUpperInvariant()}{install[1..]}.");
+            throw new InvalidOperationException($"roslibjs is not installed in {InteropDirectory}: the test project's build runs npm ci there, and did not (was npm missing? the build's output says). Build again with Node.js 20 or later and npm on PATH.");
         }
 
         using JsonDocument manifest = JsonDocument.Parse(await File.ReadAllTextAsync(package));

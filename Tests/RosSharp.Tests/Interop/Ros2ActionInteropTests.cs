@@ -12,7 +12,6 @@ using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Bridge;
-using RosSharp.Tests.EndToEnd;
 using Xunit;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer;
@@ -27,35 +26,29 @@ public class Ros2ActionInteropTests
     [Fact]
     public async Task A_roslibjs_goal_to_our_server_succeeds_with_feedback_and_the_whole_sequence()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(session, name, TimeSpan.FromMilliseconds(5));
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(run, TimeSpan.FromMilliseconds(5));
 
-        await using NodePeer client = await NodePeer.StartAsync("ros2-action-client.mjs", session.Bridge.Uri, "--action", name, "--order", "5");
-        List<JsonElement> events = await client.ReadThroughAsync("action_result");
-        await client.ExitsCleanlyAsync();
+        List<JsonElement> events = await RunRoslibjsClientAsync(run, "--order", "5");
 
         // The bridge answered under roslibjs's own goal id, send_action_goal:<action>:<uuid>.
-        Assert.StartsWith($"send_action_goal:{name}:", events.OfKind("goal_sent").Single().Str("id"));
+        Assert.StartsWith($"send_action_goal:{run.Name}:", events.OfKind("goal_sent").Single().Str("id"));
         Assert.Equal(new[] { 2, 3, 4, 5, 6 }, events.OfKind("feedback").Select(e => e.Ints("values", "partial_sequence").Length));
         Assert.Equal(new[] { 0, 1, 1, 2, 3, 5 }, events.OfKind("result").Single().Ints("values", "sequence"));
         Assert.Empty(events.OfKind("failed"));
         Assert.Equal((int)ActionStatus.STATUS_SUCCEEDED, events[^1].At("status").GetInt32());
         Assert.True(events[^1].At("result").GetBoolean());
         await Wait.UntilAsync(() => serverLog.Contains("Fibonacci Action Server: Succeeded."), "our server logs the success");
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task A_roslibjs_cancel_in_the_middle_ends_canceled_with_the_partial_sequence()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(session, name, TimeSpan.FromMilliseconds(50));
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(run, TimeSpan.FromMilliseconds(50));
 
-        await using NodePeer client = await NodePeer.StartAsync("ros2-action-client.mjs", session.Bridge.Uri, "--action", name, "--order", "40", "--cancel-after-feedback", "2");
-        List<JsonElement> events = await client.ReadThroughAsync("action_result");
-        await client.ExitsCleanlyAsync();
+        List<JsonElement> events = await RunRoslibjsClientAsync(run, "--order", "40", "--cancel-after-feedback", "2");
 
         Assert.Single(events.OfKind("cancel_sent"));
         // roslibjs hands a canceled goal to its failed callback, naming the status.
@@ -68,19 +61,16 @@ public class Ros2ActionInteropTests
         Assert.InRange(partial.Length, 3, 40);
         Assert.Equal(FibonacciSequence.Of(partial.Length - 1), partial);
         await Wait.UntilAsync(() => serverLog.Contains("Fibonacci Action Server: Canceled."), "our server logs the cancel");
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task Order_0_from_roslibjs_is_refused_and_roslibjs_reports_the_failure_with_the_reason()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(session, name, TimeSpan.Zero);
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(run, TimeSpan.Zero);
 
-        await using NodePeer client = await NodePeer.StartAsync("ros2-action-client.mjs", session.Bridge.Uri, "--action", name, "--order", "0");
-        List<JsonElement> events = await client.ReadThroughAsync("action_result");
-        await client.ExitsCleanlyAsync();
+        List<JsonElement> events = await RunRoslibjsClientAsync(run, "--order", "0");
 
         string? failure = events.OfKind("failed").Single().Str("message");
         Assert.Contains("Action was aborted", failure);
@@ -89,16 +79,15 @@ public class Ros2ActionInteropTests
         Assert.Equal((int)ActionStatus.STATUS_ABORTED, events[^1].At("status").GetInt32());
         Assert.False(events[^1].At("result").GetBoolean());
         Assert.Contains("Fibonacci Action Server: " + FibonacciSequence.OrderTooSmall, serverLog);
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task Our_client_goal_to_a_roslibjs_server_succeeds_with_its_feedback_and_result()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "succeed");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "succeed");
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);
 
         var feedback = new ConcurrentQueue<int[]>();
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 6 }, f => feedback.Enqueue(f.partial_sequence));
@@ -111,72 +100,34 @@ public class Ros2ActionInteropTests
         JsonElement received = await server.NextAsync("goal");
         Assert.Equal(6, received.At("args", "order").GetInt32());
         // The advertiser sees the bridge's id, not ours.
-        Assert.StartsWith($"action_goal:{name}:", received.Str("id"));
-        await server.NextAsync("succeeded");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        Assert.StartsWith($"action_goal:{run.Name}:", received.Str("id"));
+        await server.EndsWithAsync("succeeded");
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task Our_client_cancel_reaches_a_roslibjs_server_whose_setCanceled_ends_the_goal_canceled()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "cancel");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "cancel");
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);
 
-        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 10 }, _ => firstFeedback.TrySetResult(true));
-        await firstFeedback.Task.WaitAsync(Limit);
-        await goal.CancelAsync();
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+        GoalResult<FibonacciResult> result = await CancelAfterFirstFeedbackAsync(client, 10);
 
         Assert.Equal(ActionStatus.STATUS_CANCELED, result.Status);
         Assert.Equal(new[] { 0, 1 }, result.Result!.sequence);
-        Assert.Equal(ActionStatus.STATUS_CANCELED, goal.Status);
         string? bridgeId = (await server.NextAsync("goal")).Str("id");
         Assert.Equal(bridgeId, (await server.NextAsync("cancel_received")).Str("id"));
-        await server.NextAsync("canceled");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
-    }
-
-    [Theory]
-    [InlineData("succeed", ActionStatus.STATUS_SUCCEEDED)]
-    [InlineData("cancel", ActionStatus.STATUS_CANCELED)]
-    public async Task A_roslibjs_server_ending_a_goal_without_a_result_reaches_our_client_with_the_status_and_no_error(string mode, ActionStatus status)
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await NodePeer.StartAsync("ros2-action-server.mjs", session.Bridge.Uri, "--action", name, "--mode", mode, "--bare", "1");
-        await server.WhenReadyAsync();
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
-
-        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 }, _ => firstFeedback.TrySetResult(true));
-        if (mode == "cancel")
-        {
-            await firstFeedback.Task.WaitAsync(Limit);
-            await goal.CancelAsync();
-        }
-
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(status, result.Status);
-        Assert.Null(result.Result);
-        Assert.Null(result.Error);
-        await server.NextAsync(mode == "cancel" ? "canceled" : "succeeded");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("canceled");
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task A_roslibjs_setFailed_reaches_our_client_as_aborted_with_an_error()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "fail");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "fail");
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);
 
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 4 });
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
@@ -184,19 +135,37 @@ public class Ros2ActionInteropTests
         Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
         Assert.False(result.Succeeded);
         Assert.Contains("status 6", result.Error);
-        await server.NextAsync("failed");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("failed");
+        run.AssertBridgeLoggedNoErrors();
+    }
+
+    [Theory]
+    [InlineData("succeed", ActionStatus.STATUS_SUCCEEDED)]
+    [InlineData("cancel", ActionStatus.STATUS_CANCELED)]
+    public async Task A_roslibjs_server_ending_a_goal_without_a_result_reaches_our_client_with_the_status_and_no_error(string mode, ActionStatus status)
+    {
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, mode, "--bare", "1");
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);
+
+        GoalResult<FibonacciResult> result = mode == "cancel"
+            ? await CancelAfterFirstFeedbackAsync(client, 3)
+            : await (await client.SendGoalAsync(new FibonacciGoal { order = 3 })).GetResultAsync(Limit);
+
+        Assert.Equal(status, result.Status);
+        Assert.Null(result.Result);
+        Assert.Null(result.Error);
+        await server.EndsWithAsync(mode == "cancel" ? "canceled" : "succeeded");
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task The_reference_face_client_succeeds_against_a_roslibjs_server()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "succeed");
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "succeed");
         var lines = new ConcurrentQueue<string>();
-        var client = new FibonacciActionClient(name, await session.ConnectAsync(), lines.Enqueue);
+        var client = new FibonacciActionClient(run.Name, await run.ConnectAsync(), lines.Enqueue);
         client.Initialize();
 
         client.SendGoal(5);
@@ -209,19 +178,17 @@ public class Ros2ActionInteropTests
         Assert.Equal("0, 1, 1, 2, 3, 5", client.GetResultString());
         Assert.Contains("Feedback received: 0, 1, 1, 2", lines);
         Assert.Contains("Status: STATUS_SUCCEEDED", lines);
-        await server.NextAsync("succeeded");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("succeeded");
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task The_reference_face_client_reports_STATUS_CANCELED_after_a_roslibjs_setCanceled()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "cancel");
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "cancel");
         var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        var client = new FibonacciActionClient(name, await session.ConnectAsync(), line =>
+        var client = new FibonacciActionClient(run.Name, await run.ConnectAsync(), line =>
         {
             if (line.StartsWith("Feedback received", StringComparison.Ordinal))
             {
@@ -239,18 +206,16 @@ public class Ros2ActionInteropTests
         Assert.Equal("STATUS_CANCELED", client.GetStatusString());
         Assert.False(client.lastResultSuccess);
         Assert.Equal("0, 1", client.GetResultString());
-        await server.NextAsync("canceled");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("canceled");
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task The_reference_face_client_reports_STATUS_ABORTED_and_no_success_after_a_roslibjs_setFailed()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await using NodePeer server = await StartRoslibjsServerAsync(session, name, "fail");
-        var client = new FibonacciActionClient(name, await session.ConnectAsync(), _ => { });
+        await using var run = await InteropSession.StartAsync("fibonacci");
+        NodePeer server = await StartRoslibjsServerAsync(run, "fail");
+        var client = new FibonacciActionClient(run.Name, await run.ConnectAsync(), _ => { });
         client.Initialize();
 
         client.SendGoal(4);
@@ -260,27 +225,41 @@ public class Ros2ActionInteropTests
         Assert.False(client.lastResultSuccess);
         Assert.Equal("STATUS_ABORTED", client.GetStatusString());
         Assert.Contains("status 6", client.lastResultError);
-        await server.NextAsync("failed");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("failed");
+        run.AssertBridgeLoggedNoErrors();
     }
 
-    private static async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(BridgeSession session, string name, TimeSpan step)
+    private static async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step)
     {
-        RosSocket socket = await session.ConnectAsync();
+        RosSocket socket = await run.ConnectAsync();
         var log = new ConcurrentQueue<string>();
-        var server = new FibonacciActionServer(name, socket, log.Enqueue) { StepDelay = step };
+        var server = new FibonacciActionServer(run.Name, socket, log.Enqueue) { StepDelay = step };
         server.Initialize();
         // roslibjs's goal comes on another connection: it must not overtake the advertisement.
         await socket.PingAsync();
         return log;
     }
 
-    private static async Task<NodePeer> StartRoslibjsServerAsync(BridgeSession session, string name, string mode)
+    /// <summary>Runs the roslibjs client to its end and returns its events, the last one the action_result as it arrived.</summary>
+    private static async Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments)
     {
-        NodePeer server = await NodePeer.StartAsync("ros2-action-server.mjs", session.Bridge.Uri, "--action", name, "--mode", mode);
-        // Its advertisement has made its round trip: our goal cannot overtake it.
-        await server.WhenReadyAsync();
-        return server;
+        NodePeer client = await run.StartPeerAsync("ros2-action-client.mjs", new[] { "--action", run.Name }.Concat(arguments).ToArray());
+        List<JsonElement> events = await client.ReadThroughAsync("action_result");
+        await client.ExitsCleanlyAsync();
+        return events;
+    }
+
+    private static Task<NodePeer> StartRoslibjsServerAsync(InteropSession run, string mode, params string[] arguments) =>
+        run.StartReadyPeerAsync("ros2-action-server.mjs", new[] { "--action", run.Name, "--mode", mode }.Concat(arguments).ToArray());
+
+    private static async Task<GoalResult<FibonacciResult>> CancelAfterFirstFeedbackAsync(ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> client, int order)
+    {
+        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order }, _ => firstFeedback.TrySetResult(true));
+        await firstFeedback.Task.WaitAsync(Limit);
+        await goal.CancelAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+        Assert.Equal(result.Status, goal.Status);
+        return result;
     }
 }

@@ -6,7 +6,6 @@ using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Bridge;
-using RosSharp.Tests.EndToEnd;
 using Xunit;
 
 // Services both ways between roslibjs's Service and our RosSocket, through the embedded bridge,
@@ -18,9 +17,9 @@ public class ServiceInteropTests
     [Fact]
     public async Task Roslibjs_calls_our_service_with_non_ascii_text_and_gets_our_answer()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string service = BridgeSession.UniqueName("echo");
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("echo");
+        string service = run.Name;
+        RosSocket socket = await run.ConnectAsync();
         var requests = new Inbox<string>();
         socket.AdvertiseService<EchoRequest, EchoResponse>(service, (EchoRequest request, out EchoResponse response) =>
         {
@@ -30,22 +29,21 @@ public class ServiceInteropTests
         });
         await socket.PingAsync();
 
-        await using NodePeer caller = await NodePeer.StartAsync("service-caller.mjs", session.Bridge.Uri, "--service", service, "--type", EchoRequest.RosMessageName, "--text", Payloads.Text);
-        JsonElement response = await caller.NextAsync("response");
+        NodePeer caller = await run.StartPeerAsync("service-caller.mjs", "--service", service, "--type", EchoRequest.RosMessageName, "--text", Payloads.Text);
+        JsonElement response = await caller.EndsWithAsync("response");
 
         Assert.Equal(Payloads.Text, await requests.NextAsync(Limit));
         Assert.Equal(Payloads.Text, response.At("values").Str("text"));
         Assert.Equal(Encoding.UTF8.GetByteCount(Payloads.Text), response.At("values", "utf8_bytes").GetInt32());
-        await caller.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task Roslibjs_hears_our_refusal_as_a_failure_with_the_reason()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string service = BridgeSession.UniqueName("echo");
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("echo");
+        string service = run.Name;
+        RosSocket socket = await run.ConnectAsync();
         socket.AdvertiseService<EchoRequest, EchoResponse>(service, (EchoRequest _, out EchoResponse response) =>
         {
             response = new EchoResponse();
@@ -53,31 +51,28 @@ public class ServiceInteropTests
         });
         await socket.PingAsync();
 
-        await using NodePeer caller = await NodePeer.StartAsync("service-caller.mjs", session.Bridge.Uri, "--service", service, "--type", EchoRequest.RosMessageName, "--text", Payloads.Text);
-        JsonElement failed = await caller.NextAsync("failed");
+        NodePeer caller = await run.StartPeerAsync("service-caller.mjs", "--service", service, "--type", EchoRequest.RosMessageName, "--text", Payloads.Text);
+        JsonElement failed = await caller.EndsWithAsync("failed");
 
         Assert.Equal($"service {service} refused the call", failed.Str("message"));
-        await caller.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Fact]
     public async Task We_call_a_roslibjs_service_with_non_ascii_text_and_get_its_answer()
     {
-        await using var session = await BridgeSession.StartAsync();
-        string service = BridgeSession.UniqueName("echo");
-        await using NodePeer server = await NodePeer.StartAsync("service-server.mjs", session.Bridge.Uri, "--service", service, "--type", EchoRequest.RosMessageName);
-        await server.WhenReadyAsync();
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("echo");
+        string service = run.Name;
+        NodePeer server = await run.StartReadyPeerAsync("service-server.mjs", "--service", service, "--type", EchoRequest.RosMessageName);
+        RosSocket socket = await run.ConnectAsync();
 
         EchoResponse response = await socket.CallServiceAsync<EchoRequest, EchoResponse>(service, new EchoRequest { text = Payloads.Text }, Limit);
 
         Assert.Equal(Payloads.Text, response.text);
         // Node counted the bytes of the text it decoded: the same text, the same UTF-8.
         Assert.Equal(Encoding.UTF8.GetByteCount(Payloads.Text), response.utf8_bytes);
-        Assert.Equal(Payloads.Text, (await server.NextAsync("request")).At("args").Str("text"));
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        Assert.Equal(Payloads.Text, (await server.EndsWithAsync("request")).At("args").Str("text"));
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Theory]
@@ -85,18 +80,16 @@ public class ServiceInteropTests
     [InlineData("throw", "Error: the roslibjs service refuses this request")]
     public async Task A_roslibjs_service_that_refuses_fails_our_call_with_its_reason(string mode, string reason)
     {
-        await using var session = await BridgeSession.StartAsync();
-        string service = BridgeSession.UniqueName("echo");
-        await using NodePeer server = await NodePeer.StartAsync("service-server.mjs", session.Bridge.Uri, "--service", service, "--type", EchoRequest.RosMessageName, "--mode", mode);
-        await server.WhenReadyAsync();
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("echo");
+        string service = run.Name;
+        NodePeer server = await run.StartReadyPeerAsync("service-server.mjs", "--service", service, "--type", EchoRequest.RosMessageName, "--mode", mode);
+        RosSocket socket = await run.ConnectAsync();
 
         RosServiceException refused = await Assert.ThrowsAsync<RosServiceException>(
             () => socket.CallServiceAsync<EchoRequest, EchoResponse>(service, new EchoRequest { text = Payloads.Text }, Limit));
 
         Assert.Contains(reason, refused.Message);
-        await server.NextAsync("request");
-        await server.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        await server.EndsWithAsync("request");
+        run.AssertBridgeLoggedNoErrors();
     }
 }

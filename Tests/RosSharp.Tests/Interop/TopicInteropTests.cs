@@ -5,7 +5,6 @@ using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Bridge;
-using RosSharp.Tests.EndToEnd;
 using Xunit;
 using Ros1Image = RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
 using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
@@ -24,20 +23,19 @@ public class TopicInteropTests
     [InlineData("std_msgs/msg/String")]
     public async Task Non_ascii_text_published_by_roslibjs_arrives_here_unchanged(string type)
     {
-        await using var session = await BridgeSession.StartAsync();
-        string topic = BridgeSession.UniqueName("chatter");
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("chatter");
+        string topic = run.Name;
+        RosSocket socket = await run.ConnectAsync();
         var inbox = new Inbox<string>();
         socket.Subscribe<Ros2String>(topic, type, message => inbox.Add(message.data));
         await socket.PingAsync();
 
-        await using NodePeer publisher = await NodePeer.StartAsync("topic-publisher.mjs", session.Bridge.Uri, "--topic", topic, "--type", type, "--text", Payloads.Text);
-        JsonElement published = await publisher.NextAsync("published");
+        NodePeer publisher = await run.StartPeerAsync("topic-publisher.mjs", "--topic", topic, "--type", type, "--text", Payloads.Text);
+        JsonElement published = await publisher.EndsWithAsync("published");
 
         Assert.Equal(Payloads.Text, published.Str("data"));
         Assert.Equal(Payloads.Text, await inbox.NextAsync(Limit));
-        await publisher.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Theory]
@@ -45,18 +43,16 @@ public class TopicInteropTests
     [InlineData("std_msgs/msg/String")]
     public async Task Non_ascii_text_we_publish_reaches_roslibjs_unchanged(string type)
     {
-        await using var session = await BridgeSession.StartAsync();
-        string topic = BridgeSession.UniqueName("chatter");
-        await using NodePeer subscriber = await NodePeer.StartAsync("topic-subscriber.mjs", session.Bridge.Uri, "--topic", topic, "--type", type);
-        await subscriber.WhenReadyAsync();
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("chatter");
+        string topic = run.Name;
+        NodePeer subscriber = await run.StartReadyPeerAsync("topic-subscriber.mjs", "--topic", topic, "--type", type);
+        RosSocket socket = await run.ConnectAsync();
 
         string id = socket.Advertise(topic, type);
         await socket.PublishAsync(id, new Ros2String { data = Payloads.Text });
 
-        Assert.Equal(Payloads.Text, (await subscriber.NextAsync("message")).Str("data"));
-        await subscriber.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        Assert.Equal(Payloads.Text, (await subscriber.EndsWithAsync("message")).Str("data"));
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Theory]
@@ -65,9 +61,9 @@ public class TopicInteropTests
     [InlineData(Ros2ImageType, "array")]
     public async Task A_1_MiB_image_published_by_roslibjs_arrives_here_intact(string type, string dataForm)
     {
-        await using var session = await BridgeSession.StartAsync();
-        string topic = BridgeSession.UniqueName("camera");
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("camera");
+        string topic = run.Name;
+        RosSocket socket = await run.ConnectAsync();
         var inbox = new Inbox<ReceivedImage>();
         if (type == Ros1ImageType)
         {
@@ -81,9 +77,9 @@ public class TopicInteropTests
         await socket.PingAsync();
 
         string side = Payloads.ImageSide.ToString(System.Globalization.CultureInfo.InvariantCulture);
-        await using NodePeer publisher = await NodePeer.StartAsync(
-            "topic-publisher.mjs", session.Bridge.Uri, "--topic", topic, "--type", type, "--width", side, "--height", side, "--data-form", dataForm, "--frame-id", Payloads.FrameId);
-        JsonElement published = await publisher.NextAsync("published");
+        NodePeer publisher = await run.StartPeerAsync(
+            "topic-publisher.mjs", "--topic", topic, "--type", type, "--width", side, "--height", side, "--data-form", dataForm, "--frame-id", Payloads.FrameId);
+        JsonElement published = await publisher.EndsWithAsync("published");
         ReceivedImage image = await inbox.NextAsync(Limit);
 
         byte[] expected = Payloads.PatternBytes(Payloads.ImageSide * Payloads.ImageSide);
@@ -93,8 +89,7 @@ public class TopicInteropTests
         Assert.Equal(1_700_000_000u, image.StampSeconds);
         Assert.Equal(expected.Length, image.Data.Length);
         Assert.Equal(Payloads.Sha256(expected), Payloads.Sha256(image.Data));
-        await publisher.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     [Theory]
@@ -102,11 +97,10 @@ public class TopicInteropTests
     [InlineData(Ros2ImageType)]
     public async Task A_1_MiB_image_we_publish_reaches_roslibjs_as_base64_intact(string type)
     {
-        await using var session = await BridgeSession.StartAsync();
-        string topic = BridgeSession.UniqueName("camera");
-        await using NodePeer subscriber = await NodePeer.StartAsync("topic-subscriber.mjs", session.Bridge.Uri, "--topic", topic, "--type", type, "--image", "1");
-        await subscriber.WhenReadyAsync();
-        RosSocket socket = await session.ConnectAsync();
+        await using var run = await InteropSession.StartAsync("camera");
+        string topic = run.Name;
+        NodePeer subscriber = await run.StartReadyPeerAsync("topic-subscriber.mjs", "--topic", topic, "--type", type, "--image", "1");
+        RosSocket socket = await run.ConnectAsync();
         byte[] data = Payloads.PatternBytes(Payloads.ImageSide * Payloads.ImageSide);
         const uint side = Payloads.ImageSide;
         Message image = type == Ros1ImageType
@@ -115,7 +109,7 @@ public class TopicInteropTests
 
         string id = socket.Advertise(topic, type);
         await socket.PublishAsync(id, image);
-        JsonElement received = await subscriber.NextAsync("message");
+        JsonElement received = await subscriber.EndsWithAsync("message");
 
         Assert.Equal("base64", received.Str("data_form"));
         Assert.Equal(data.Length, received.At("data_bytes").GetInt32());
@@ -125,8 +119,7 @@ public class TopicInteropTests
         Assert.Equal("mono8", received.Str("encoding"));
         Assert.Equal(Payloads.FrameId, received.At("header").Str("frame_id"));
         Assert.Equal(1_700_000_000, received.At("header", "stamp", type == Ros1ImageType ? "secs" : "sec").GetInt32());
-        await subscriber.ExitsCleanlyAsync();
-        Assert.Empty(session.BridgeErrors);
+        run.AssertBridgeLoggedNoErrors();
     }
 
     private sealed record ReceivedImage(uint Width, uint Height, string Encoding, uint Step, string FrameId, uint StampSeconds, byte[] Data);
