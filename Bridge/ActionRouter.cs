@@ -20,11 +20,20 @@ using RosSharp.RosBridgeClient.Serializers;
 /// status 6 (ABORTED), <c>result: false</c> and the reason in <c>values</c>.</item>
 /// <item>Goal ids are scoped per connection: two clients using the same id never collide.</item>
 /// </list>
+/// In a ROS graph every action server also offers <c>&lt;action&gt;/_action/cancel_goal</c>
+/// (roslibjs's <c>cancelAllGoals</c> calls it); this bridge answers that service for the actions
+/// its clients advertise (see <see cref="CancelGoals"/>).
 /// </remarks>
 internal sealed class ActionRouter
 {
     private const int StatusUnknown = 0;
     private const int StatusAborted = 6;
+    private const string CancelServiceSuffix = "/_action/cancel_goal";
+
+    // action_msgs/srv/CancelGoal return codes.
+    private const int CancelNone = 0;
+    private const int CancelRejected = 1;
+    private const int CancelUnknownGoal = 2;
 
     private readonly object gate = new();
     private readonly OfferRegistry advertisers = new("action");
@@ -93,6 +102,58 @@ internal sealed class ActionRouter
 
             goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = action });
         }
+    }
+
+    /// <summary>
+    /// Answers a call to an advertised action's <c>_action/cancel_goal</c> service as a ROS 2
+    /// action server does: the goals it selects, whoever sent them, get a
+    /// <c>cancel_action_goal</c> at their advertiser, and the caller gets
+    /// <c>{return_code, goals_canceling}</c>. Goals relayed here have no ROS uuid a client could
+    /// know, so a request naming one selects goals by its stamp alone.
+    /// </summary>
+    /// <returns><c>false</c> when <paramref name="service"/> is not the cancel service of an advertised action.</returns>
+    public bool CancelGoals(BridgeConnection client, string service, string? id, RawJson args)
+    {
+        if (!service.EndsWith(CancelServiceSuffix, StringComparison.Ordinal))
+        {
+            return false;
+        }
+
+        string action = service[..^CancelServiceSuffix.Length];
+        CancelGoalRequest request;
+        try
+        {
+            request = CancelGoalRequest.Parse(args);
+        }
+        catch (FormatException e)
+        {
+            client.Send(new ServiceResponse { id = id, service = service, values = $"not a CancelGoal request: {e.Message}", result = false });
+            return true;
+        }
+
+        lock (gate)
+        {
+            if (!advertisers.TryGet(action, out _))
+            {
+                return false;
+            }
+
+            Goal[] selected = goals.Values.Where(g => g.Action == action && request.Selects(g.Accepted)).ToArray();
+            foreach (Goal goal in selected)
+            {
+                goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = action });
+            }
+
+            int code = selected.Length > 0 ? CancelNone : request.NamesGoal ? CancelUnknownGoal : CancelRejected;
+            var canceling = selected.Select(g => new
+            {
+                goal_id = new { uuid = g.Uuid },
+                stamp = new { sec = g.Accepted.ToUnixTimeSeconds(), nanosec = (g.Accepted.Ticks % TimeSpan.TicksPerSecond) * 100 },
+            }).ToArray();
+            client.Send(new ServiceResponse { id = id, service = service, values = new { return_code = code, goals_canceling = canceling }, result = true });
+        }
+
+        return true;
     }
 
     public void Feedback(BridgeConnection client, string action, string id, RawJson values)
@@ -193,5 +254,11 @@ internal sealed class ActionRouter
         public BridgeConnection Advertiser { get; }
 
         public bool FeedbackWanted { get; }
+
+        /// <summary>When the bridge relayed the goal: its acceptance stamp for <c>_action/cancel_goal</c>.</summary>
+        public DateTimeOffset Accepted { get; } = DateTimeOffset.UtcNow;
+
+        /// <summary>The goal's uuid in answers of <c>_action/cancel_goal</c>; rosbridge's own goals have no other.</summary>
+        public byte[] Uuid { get; } = Guid.NewGuid().ToByteArray();
     }
 }

@@ -119,7 +119,14 @@ internal sealed class OperationDispatcher
                 fields.OptionalInteger("fragment_size", 1, int.MaxValue);
                 fields.OptionalNumber("timeout");
                 RequireNoCompression(fields);
-                services.Call(client, fields.RequireString("service"), id, fields.Arguments("args"));
+                string service = fields.RequireString("service");
+                RawJson args = fields.Arguments("args");
+                // A ROS graph offers each action's cancel service; a client's own service of that name comes first.
+                if (services.Offers(service) || !actions.CancelGoals(client, service, id, args))
+                {
+                    services.Call(client, service, id, args);
+                }
+
                 break;
             case "advertise_service":
                 services.Advertise(client, fields.RequireString("service"), fields.RequireString("type"));

@@ -39,6 +39,15 @@ internal sealed class ServiceRouter
         }
     }
 
+    /// <summary>Whether a client offers <paramref name="service"/>.</summary>
+    public bool Offers(string service)
+    {
+        lock (gate)
+        {
+            return providers.TryGet(service, out _);
+        }
+    }
+
     public void Call(BridgeConnection client, string service, string? id, RawJson args)
     {
         lock (gate)

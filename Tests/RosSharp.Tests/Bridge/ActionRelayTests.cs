@@ -2,6 +2,7 @@ namespace RosSharp.Tests.Bridge;
 
 using System;
 using System.Diagnostics;
+using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
@@ -155,6 +156,55 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         Assert.Equal(6, result.GetProperty("status").GetInt32());
         Assert.False(result.GetProperty("result").GetBoolean());
         Assert.Contains("withdrawn", result.Str("values"));
+    }
+
+    [Fact]
+    public async Task A_call_to_the_actions_cancel_goal_service_with_no_goal_named_cancels_every_goal_whoever_sent_it()
+    {
+        // What roslibjs's Action.cancelAllGoals sends: the ROS 2 service every action server offers.
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient first = await RawClient.ConnectAsync(bridge.Uri);
+        await using RawClient second = await RawClient.ConnectAsync(bridge.Uri);
+        string firstId = await SendRawGoalAsync(first, advertiser, action, "one");
+        string secondId = await SendRawGoalAsync(second, advertiser, action, "two");
+        await using RawClient caller = await RawClient.ConnectAsync(bridge.Uri);
+
+        await caller.SendAsync(new { op = "call_service", id = "cancel-all", service = action + "/_action/cancel_goal", args = new { } });
+        JsonElement answer = await caller.ExpectAsync("service_response");
+        JsonElement[] cancels = { await advertiser.ExpectAsync("cancel_action_goal"), await advertiser.ExpectAsync("cancel_action_goal") };
+
+        Assert.Equal(new[] { firstId, secondId }.Order(StringComparer.Ordinal), cancels.Select(c => c.Str("id")!).Order(StringComparer.Ordinal));
+        Assert.Equal("cancel-all", answer.Str("id"));
+        Assert.True(answer.GetProperty("result").GetBoolean());
+        Assert.Equal(0, answer.GetProperty("values").GetProperty("return_code").GetInt32());
+        JsonElement[] canceling = answer.GetProperty("values").GetProperty("goals_canceling").EnumerateArray().ToArray();
+        Assert.Equal(2, canceling.Length);
+        Assert.All(canceling, g => Assert.Equal(16, Convert.FromBase64String(g.GetProperty("goal_id").Str("uuid")!).Length));
+    }
+
+    [Theory]
+    [InlineData("{}", 1)]
+    [InlineData("{\"goal_info\":{\"goal_id\":{\"uuid\":[1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16]},\"stamp\":{\"sec\":0,\"nanosec\":0}}}", 2)]
+    [InlineData("{\"goal_info\":{\"stamp\":{\"sec\":1,\"nanosec\":0}}}", 1)]
+    public async Task A_cancel_goal_call_that_selects_no_goal_cancels_nothing_and_says_why(string args, int returnCode)
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+        if (args != "{}")
+        {
+            // A goal under way: accepted long after the stamp 1 s past 1970, and known by no ROS uuid.
+            await SendRawGoalAsync(sender, advertiser, action, "running");
+        }
+
+        await sender.SendTextAsync($"{{\"op\":\"call_service\",\"id\":\"c\",\"service\":\"{action}/_action/cancel_goal\",\"args\":{args}}}");
+        JsonElement answer = await sender.ExpectAsync("service_response");
+
+        Assert.True(answer.GetProperty("result").GetBoolean());
+        Assert.Equal(returnCode, answer.GetProperty("values").GetProperty("return_code").GetInt32());
+        Assert.Empty(answer.GetProperty("values").GetProperty("goals_canceling").EnumerateArray());
+        Assert.Empty(await advertiser.CaughtUpAsync());
     }
 
     [Fact]

@@ -42,13 +42,16 @@ public class Ros2ActionInteropTests
         run.AssertBridgeLoggedNoErrors();
     }
 
-    [Fact]
-    public async Task A_roslibjs_cancel_in_the_middle_ends_canceled_with_the_partial_sequence()
+    [Theory]
+    [InlineData("goal")]
+    [InlineData("all")]
+    public async Task A_roslibjs_cancel_in_the_middle_ends_canceled_with_the_partial_sequence(string cancel)
     {
+        // cancelGoal(id) sends cancel_action_goal; cancelAllGoals() calls <action>/_action/cancel_goal.
         await using var run = await InteropSession.StartAsync("fibonacci");
         ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(run, TimeSpan.FromMilliseconds(50));
 
-        List<JsonElement> events = await RunRoslibjsClientAsync(run, "--order", "40", "--cancel-after-feedback", "2");
+        List<JsonElement> events = await RunRoslibjsClientAsync(run, "--order", "40", "--cancel-after-feedback", "2", "--cancel", cancel);
 
         Assert.Single(events.OfKind("cancel_sent"));
         // roslibjs hands a canceled goal to its failed callback, naming the status.
