@@ -108,9 +108,16 @@ internal sealed class NodePeer : IAsyncDisposable
     {
         using var cts = new CancellationTokenSource(Limit);
         var extra = new List<string>();
-        while (await process.ReadLineAsync(cts.Token) is { } line)
+        try
         {
-            extra.Add(line);
+            while (await process.ReadLineAsync(cts.Token) is { } line)
+            {
+                extra.Add(line);
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            throw Failure($"it was still running {Limit.TotalSeconds:0} s after its last awaited event");
         }
 
         int exit = await process.WaitForExitAsync(Limit);
