@@ -17,10 +17,10 @@ using Xunit;
 internal sealed class NodePeer : IAsyncDisposable
 {
     /// <summary>How long a test waits for one event, or for the peer to exit.</summary>
-    public static readonly TimeSpan Limit = TimeSpan.FromSeconds(20);
+    public static readonly TimeSpan Limit = TimeSpan.FromSeconds(40);
 
     // Shorter than a test's wait, so a stuck peer reports itself ("gave up after …") first.
-    private static readonly TimeSpan PeerDeadline = TimeSpan.FromSeconds(15);
+    private static readonly TimeSpan PeerDeadline = TimeSpan.FromSeconds(30);
 
     private readonly ChildProcess process;
     private readonly string script;

@@ -15,6 +15,7 @@ using Ros1Time = RosSharp.RosBridgeClient.MessageTypes.Std.Time;
 // read on the five actionlib topics by the test itself: what roslibjs sends must read into our
 // message classes, and what they write must be what roslibjs reads. (The ROS 1 action engine
 // is tested against the same peers where it lives.)
+[Collection(InteropCollection.Name)]
 public class Ros1MessageInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

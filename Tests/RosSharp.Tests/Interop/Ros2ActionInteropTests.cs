@@ -19,6 +19,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 // ROS 2 actions between roslibjs's Action and our library, through the embedded bridge: a
 // roslibjs client against our reference-face Fibonacci server, and both our client faces against
 // a roslibjs Action.advertise server.
+[Collection(InteropCollection.Name)]
 public class Ros2ActionInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

@@ -10,6 +10,7 @@ using Xunit;
 
 // Services both ways between roslibjs's Service and our RosSocket, through the embedded bridge,
 // with non-ASCII text in the request and the response, and refusals both ways.
+[Collection(InteropCollection.Name)]
 public class ServiceInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

@@ -12,6 +12,7 @@ using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
 
 // Topics both ways between roslibjs's Topic and our RosSocket, through the embedded bridge:
 // non-ASCII text, and a 1 MiB uint8[] (an image's data), which roslibjs sees as base64 text.
+[Collection(InteropCollection.Name)]
 public class TopicInteropTests
 {
     private const string Ros1ImageType = "sensor_msgs/Image";
