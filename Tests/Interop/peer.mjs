@@ -42,8 +42,8 @@ export function fail(message, code = 1) {
 
 /**
  * Reads the command line. `options` maps each option to its default: `undefined` makes it a
- * required string, `Number` a required integer, a number an optional integer. `--url` and
- * `--timeout-ms` are always there.
+ * required string, `Number` a required integer, a number an optional integer, an array of
+ * strings a choice among them (the first unless given). `--url` and `--timeout-ms` are always there.
  */
 export function readOptions(options) {
   const all = { url: undefined, 'timeout-ms': 20000, ...options };
@@ -68,6 +68,13 @@ export function readOptions(options) {
       const value = given === undefined ? fallback : Number(given);
       if (!Number.isInteger(value)) {
         throw new PeerError(`--${name} must be an integer, not '${given}'`, 2);
+      }
+
+      result[name] = value;
+    } else if (Array.isArray(fallback)) {
+      const value = given ?? fallback[0];
+      if (!fallback.includes(value)) {
+        throw new PeerError(`--${name} must be one of ${fallback.join(', ')}, not '${value}'`, 2);
       }
 
       result[name] = value;

@@ -6,7 +6,7 @@
 // Events: server_seen, goal_sent {goal_id}, status {goal_id, status, text} on every change of
 // the goal's status, feedback {values}, cancel_sent, result {values, status}.
 import { ActionClient, Goal } from 'roslib';
-import { PeerError, connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
 
 run(async () => {
   const options = readOptions({
@@ -14,11 +14,8 @@ run(async () => {
     'action-name': 'actionlib_tutorials/FibonacciAction',
     order: Number,
     'cancel-after-feedback': 0,
-    cancel: 'goal',
+    cancel: ['goal', 'all'],
   });
-  if (!['goal', 'all'].includes(options.cancel)) {
-    throw new PeerError(`--cancel must be goal or all, not '${options.cancel}'`, 2);
-  }
 
   const ros = await connect(options.url);
   const client = new ActionClient({ ros, serverName: options.server, actionName: options['action-name'] });

@@ -8,18 +8,15 @@
 // Events: ready (its topics made their round trip), goal {goal_id, goal}, cancel_received,
 // then succeeded / preempted / aborted {goal_id}; it exits once --goals goals ended.
 import { SimpleActionServer } from 'roslib';
-import { PeerError, connect, emit, fibonacci, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, fibonacci, finish, readOptions, roundTrip, run } from './peer.mjs';
 
 run(async () => {
   const options = readOptions({
     server: undefined,
     'action-name': 'actionlib_tutorials/FibonacciAction',
-    mode: 'succeed',
+    mode: ['succeed', 'preempt', 'abort'],
     goals: 1,
   });
-  if (!['succeed', 'preempt', 'abort'].includes(options.mode)) {
-    throw new PeerError(`--mode must be succeed, preempt or abort, not '${options.mode}'`, 2);
-  }
 
   const ros = await connect(options.url);
   const server = new SimpleActionServer({ ros, serverName: options.server, actionName: options['action-name'] });

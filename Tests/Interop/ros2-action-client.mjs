@@ -6,7 +6,7 @@
 // Events: goal_sent {id}, feedback {values}, cancel_sent {id}, then result {values} (succeeded)
 // or failed {message} (any other end, as roslibjs reports it), then action_result {status, result, values}.
 import { Action } from 'roslib';
-import { PeerError, connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
 
 run(async () => {
   const options = readOptions({
@@ -14,11 +14,8 @@ run(async () => {
     type: 'action_tutorials_interfaces/action/Fibonacci',
     order: Number,
     'cancel-after-feedback': 0,
-    cancel: 'goal',
+    cancel: ['goal', 'all'],
   });
-  if (!['goal', 'all'].includes(options.cancel)) {
-    throw new PeerError(`--cancel must be goal or all, not '${options.cancel}'`, 2);
-  }
 
   const ros = await connect(options.url);
   const action = new Action({ ros, name: options.action, actionType: options.type });

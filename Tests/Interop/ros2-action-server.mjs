@@ -8,19 +8,16 @@
 // Events: ready (after the advertisement made its round trip), goal {id, args},
 // cancel_received {id}, then succeeded / canceled / failed {id}; it exits once --goals goals ended.
 import { Action } from 'roslib';
-import { PeerError, connect, emit, fibonacci, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, fibonacci, finish, readOptions, roundTrip, run } from './peer.mjs';
 
 run(async () => {
   const options = readOptions({
     action: undefined,
     type: 'action_tutorials_interfaces/action/Fibonacci',
-    mode: 'succeed',
+    mode: ['succeed', 'cancel', 'fail'],
     goals: 1,
     bare: 0,
   });
-  if (!['succeed', 'cancel', 'fail'].includes(options.mode)) {
-    throw new PeerError(`--mode must be succeed, cancel or fail, not '${options.mode}'`, 2);
-  }
 
   const ros = await connect(options.url);
   const action = new Action({ ros, name: options.action, actionType: options.type });

@@ -5,15 +5,12 @@
 // throw:  Service.advertiseAsync, the callback throws (values: the error's text).
 // Events: ready (the advertisement made its round trip), request {args}; it exits after --calls calls.
 import { Service } from 'roslib';
-import { PeerError, connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
 
 const ThrownMessage = 'the roslibjs service refuses this request';
 
 run(async () => {
-  const options = readOptions({ service: undefined, type: undefined, mode: 'answer', calls: 1 });
-  if (!['answer', 'refuse', 'throw'].includes(options.mode)) {
-    throw new PeerError(`--mode must be answer, refuse or throw, not '${options.mode}'`, 2);
-  }
+  const options = readOptions({ service: undefined, type: undefined, mode: ['answer', 'refuse', 'throw'], calls: 1 });
 
   const ros = await connect(options.url);
   const service = new Service({ ros, name: options.service, serviceType: options.type });

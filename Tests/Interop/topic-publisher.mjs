@@ -4,7 +4,7 @@
 // A text goes out as {data: text}; with --width and --height an image of pattern bytes (payloads.mjs).
 // Events: published {…what was sent; an image's data described, not listed}.
 import { Topic } from 'roslib';
-import { PeerError, connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
+import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
 import { describeImage, image } from './payloads.mjs';
 
 run(async () => {
@@ -14,13 +14,10 @@ run(async () => {
     text: '',
     width: 0,
     height: 0,
-    'data-form': 'base64',
+    'data-form': ['base64', 'array'],
     'frame-id': 'camera',
   });
   const isImage = options.width > 0 && options.height > 0;
-  if (isImage && !['base64', 'array'].includes(options['data-form'])) {
-    throw new PeerError(`--data-form must be base64 or array, not '${options['data-form']}'`, 2);
-  }
 
   const ros = await connect(options.url);
   const topic = new Topic({ ros, name: options.topic, messageType: options.type });
