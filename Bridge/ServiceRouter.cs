@@ -39,7 +39,16 @@ internal sealed class ServiceRouter
         }
     }
 
-    public void Call(BridgeConnection client, string service, string? id, RawJson? args)
+    /// <summary>Whether a client offers <paramref name="service"/>.</summary>
+    public bool Offers(string service)
+    {
+        lock (gate)
+        {
+            return providers.TryGet(service, out _);
+        }
+    }
+
+    public void Call(BridgeConnection client, string service, string? id, RawJson args)
     {
         lock (gate)
         {
