@@ -52,9 +52,15 @@ root.SetAction(async (parsed, stop) =>
 
     // A progress bar at a terminal, the reference's lines when redirected.
     var progress = FeedbackProgress.ForConsole(goalOrder, verbose);
+    bool statusShown = false;
+    Action<string> output = line =>
+    {
+        statusShown |= line.StartsWith("Status: ", StringComparison.Ordinal);
+        progress.WriteLine(line);
+    };
     IFibonacciActionClient client = parsed.GetValue(connection.Ros) == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, progress.WriteLine)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, progress.WriteLine);
+        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, output)
+        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, output);
     client.SendGoal(goalOrder);
     Task<FibonacciOutcome> outcome = client.Outcome;
 
@@ -89,6 +95,13 @@ root.SetAction(async (parsed, stop) =>
     }
 
     FibonacciOutcome result = await outcome;
+    if (!statusShown)
+    {
+        // A goal that ended here without a result from the server (canceled before it left,
+        // lost) runs no result hook; its status is still worth a line.
+        Console.WriteLine("Status: " + result.Status);
+    }
+
     bool asAsked = cancelDelay is null ? result.Succeeded : result.Canceled;
     if (!asAsked)
     {

@@ -39,9 +39,9 @@ public class ConsoleProgramTests
     }
 
     [Theory]
-    [InlineData("1", "PREEMPTED")]
+    [InlineData("1", "PREEMPTED|RECALLED")]
     [InlineData("2", "STATUS_CANCELED")]
-    public async Task The_client_program_cancels_on_request_and_exits_zero(string ros, string canceledStatus)
+    public async Task The_client_program_cancels_on_request_and_exits_zero(string ros, string canceledStatuses)
     {
         await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
         string uri = await BridgeUriAsync(bridge);
@@ -53,7 +53,9 @@ public class ConsoleProgramTests
         int exit = await client.ExitCodeAsync(Limit);
 
         Assert.True(exit == 0, client.AllText);
-        Assert.Contains($"Status: {canceledStatus}", client.Output);
+        // ROS 1 ends a goal canceled before it started RECALLED, one canceled while running PREEMPTED;
+        // on a loaded machine the cancel may land in either window.
+        Assert.Contains(client.Output, line => canceledStatuses.Split('|').Any(status => line == $"Status: {status}"));
     }
 
     [Theory]
