@@ -1,0 +1,117 @@
+namespace RosSharp.Benchmarks.EndToEnd;
+
+using System;
+using System.Globalization;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>Every end-to-end row, each beside its baselines measured in the same process run.</summary>
+public static class EndToEndRun
+{
+    private const double MB = 1024 * 1024;
+
+    public static async Task<ResultTable> RunAsync(Workload work)
+    {
+        var table = new ResultTable();
+        ISerializer[] serializers = { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance };
+
+        Progress("relay limit");
+        double relaySmall = await RelayThroughput.MessagesPerSecondAsync(Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
+        double relayLarge = await RelayThroughput.MessagesPerSecondAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+
+        Progress("roslibjs");
+        string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
+        double? jsSmall = null, jsLarge = null;
+        if (roslibjsMissing is null)
+        {
+            jsSmall = await RoslibjsThroughput.PerSecondAsync("string", Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
+            jsLarge = await RoslibjsThroughput.PerSecondAsync("image", Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+        }
+
+        table.Add(new ResultRow("relay limit, 64 B text frames", PerSecond(relaySmall), 1));
+        table.Add(new ResultRow("relay limit, 1 MB frames", MBps(relayLarge), 1));
+        foreach (ISerializer serializer in serializers)
+        {
+            Progress("ours, " + serializer.Name);
+            double small = await RosSocketThroughput.StringsPerSecondAsync(serializer, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
+            double large = await RosSocketThroughput.ImagesPerSecondAsync(serializer, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small), small / relaySmall, jsSmall is null ? null : small / jsSmall));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge));
+        }
+
+        if (jsSmall is null || jsLarge is null)
+        {
+            table.Add(new ResultRow("roslibjs 2.1.0, 64 B std_msgs/String", roslibjsMissing!));
+            table.Add(new ResultRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", roslibjsMissing!));
+        }
+        else
+        {
+            table.Add(new ResultRow("roslibjs 2.1.0, 64 B std_msgs/String", PerSecond(jsSmall.Value), jsSmall / relaySmall, 1));
+            table.Add(new ResultRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", MBps(jsLarge.Value), jsLarge / relayLarge, 1));
+        }
+
+        Progress("ROS 2 actions");
+        await using (FibonacciSession ros2 = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance))
+        {
+            LatencyResult latency = await GoalRuns.SequentialAsync(ros2.Send, work.SequentialGoals, warmup: Math.Min(200, work.SequentialGoals));
+            AddLatency(table, "ROS 2", latency, withTargets: true);
+            ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros2.Send, work.ConcurrentGoals);
+            AddConcurrent(table, "ROS 2", concurrent, TimeSpan.FromSeconds(10));
+        }
+
+        Progress("ROS 1 actions");
+        await using (FibonacciSession ros1 = await FibonacciSession.Ros1Async(MicrosoftSerializer.Instance))
+        {
+            LatencyResult latency = await GoalRuns.SequentialAsync(ros1.Send, work.Ros1Goals, warmup: Math.Min(100, work.Ros1Goals));
+            AddLatency(table, "ROS 1", latency, withTargets: false);
+            ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals);
+            AddConcurrent(table, "ROS 1", concurrent, null);
+        }
+
+        return table;
+    }
+
+    private static ResultRow ThroughputRow(string name, string value, double vsRelay, double? vsJs)
+    {
+        bool met = vsRelay >= 0.5 && (vsJs is null || vsJs >= 2);
+        return new ResultRow(name, value, vsRelay, vsJs, "≥ 0.50× relay, ≥ 2× roslibjs", met);
+    }
+
+    private static void AddLatency(ResultTable table, string dialect, LatencyResult r, bool withTargets)
+    {
+        string checks = Checks(table, r.Goals, r.Lost, r.Wrong);
+        table.Add(new ResultRow(
+            $"{dialect} goal round trip, order 1, {r.Goals} sequential: p50 / p99",
+            Invariant($"{r.P50Milliseconds:0.000} ms / {r.P99Milliseconds:0.000} ms; {checks}"),
+            Target: withTargets ? "p50 ≤ 1 ms, p99 ≤ 5 ms" : "",
+            Met: withTargets ? r.P50Milliseconds <= 1 && r.P99Milliseconds <= 5 && r.Lost + r.Wrong == 0 : null));
+    }
+
+    private static void AddConcurrent(ResultTable table, string dialect, ConcurrentResult r, TimeSpan? limit)
+    {
+        string checks = Checks(table, r.Goals, r.Lost, r.Wrong);
+        table.Add(new ResultRow(
+            $"{dialect} {r.Goals} concurrent goals, orders 1–46, one server",
+            Invariant($"{r.Wall.TotalSeconds:0.00} s, {r.GoalsPerSecond:0} goals/s, peak working set {r.PeakWorkingSet / MB:0} MB; {checks}"),
+            Target: limit is null ? "zero lost or wrong" : Invariant($"zero lost or wrong, < {limit.Value.TotalSeconds:0} s"),
+            Met: r.Lost + r.Wrong == 0 && (limit is null || r.Wall < limit)));
+    }
+
+    private static string Checks(ResultTable table, int goals, int lost, int wrong)
+    {
+        if (lost + wrong != 0)
+        {
+            table.CorrectnessPassed = false;
+        }
+
+        return Invariant($"lost {lost}, wrong {wrong} of {goals}");
+    }
+
+    private static string PerSecond(double rate) => Invariant($"{rate:0} msg/s");
+
+    private static string MBps(double framesPerSecond) => Invariant($"{framesPerSecond * Workload.LargeBytes / MB:0.0} MB/s");
+
+    private static string Invariant(FormattableString text) => text.ToString(CultureInfo.InvariantCulture);
+
+    private static void Progress(string step) => Console.Error.WriteLine($"[{DateTime.Now:HH:mm:ss}] {step}");
+}

@@ -1,0 +1,59 @@
+namespace RosSharp.Benchmarks.EndToEnd;
+
+using System;
+using System.Threading.Tasks;
+using RosSharp.Bridge;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Protocols;
+using RosSharp.RosBridgeClient.Serializers;
+using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
+using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
+
+/// <summary>Publisher → our bridge → subscriber, each a <see cref="RosSocket"/> on its own connection.</summary>
+public static class RosSocketThroughput
+{
+    /// <summary>Messages per second of a <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
+    public static Task<double> StringsPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window) =>
+        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window);
+
+    /// <summary>Messages per second of a <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data.</summary>
+    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window) =>
+        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window);
+
+    /// <summary>Connects a socket to <paramref name="uri"/> with <paramref name="serializer"/>.</summary>
+    public static async Task<RosSocket> ConnectAsync(Uri uri, ISerializer serializer)
+    {
+        var socket = new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { Serializer = serializer });
+        await socket.ConnectAsync();
+        return socket;
+    }
+
+    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window)
+        where T : Message
+    {
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        await using RosSocket subscriber = await ConnectAsync(bridge.Uri, serializer);
+        await using RosSocket publisher = await ConnectAsync(bridge.Uri, serializer);
+        const string topic = "/bench";
+        FlowWindow? current = null;
+        subscriber.Subscribe<T>(topic, _ => current!.Received());
+        await subscriber.PingAsync();
+        string id = publisher.Advertise<T>(topic);
+        await publisher.PingAsync();
+        return await FlowWindow.RatePerSecondAsync(
+            warmup,
+            count,
+            window,
+            flow =>
+            {
+                current = flow;
+                return Task.CompletedTask;
+            },
+            () =>
+            {
+                publisher.Publish(id, message);
+                return Task.CompletedTask;
+            },
+            Workload.Timeout);
+    }
+}

@@ -1,0 +1,18 @@
+namespace RosSharp.Benchmarks.EndToEnd;
+
+using System;
+
+/// <summary>How many messages each throughput row sends, and how many may be in flight.</summary>
+public sealed record Workload(int SmallWarmup, int SmallCount, int LargeWarmup, int LargeCount, int SequentialGoals, int ConcurrentGoals, int Ros1Goals)
+{
+    public const int SmallBytes = 64;
+    public const int LargeBytes = 1024 * 1024;
+    public const int SmallWindow = 256;
+    public const int LargeWindow = 4;
+
+    public static Workload Full { get; } = new(5_000, 100_000, 10, 200, 2_000, 10_000, 1_000);
+
+    public static Workload Quick { get; } = new(1_000, 10_000, 3, 30, 200, 1_000, 200);
+
+    public static TimeSpan Timeout { get; } = TimeSpan.FromSeconds(60);
+}

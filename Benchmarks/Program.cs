@@ -1,0 +1,59 @@
+namespace RosSharp.Benchmarks;
+
+using System;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Threading.Tasks;
+using BenchmarkDotNet.Configs;
+using BenchmarkDotNet.Jobs;
+using BenchmarkDotNet.Running;
+using RosSharp.Benchmarks.EndToEnd;
+using RosSharp.Benchmarks.Leak;
+using RosSharp.Benchmarks.Micro;
+
+/// <summary>
+/// <c>micro</c>: BenchmarkDotNet serializer benchmarks. <c>e2e [--quick] [--output file]</c>: the
+/// end-to-end table. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// </summary>
+public static class Program
+{
+    public static async Task<int> Main(string[] args)
+    {
+        string mode = args.FirstOrDefault() ?? "";
+        bool quick = args.Contains("--quick");
+        switch (mode)
+        {
+            case "micro":
+                // A short job: enough for allocations (exact) and a stable-enough mean on a shared machine.
+                IConfig config = DefaultConfig.Instance.AddJob(Job.ShortRun.WithId("short"));
+                BenchmarkRunner.Run<SerializerBenchmarks>(config, args.Skip(1).ToArray());
+                return 0;
+            case "e2e":
+                return await EndToEndAsync(quick, OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "latest.md"));
+            case "leak":
+                return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
+            default:
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | leak [--quick]");
+                return 2;
+        }
+    }
+
+    private static async Task<int> EndToEndAsync(bool quick, string output)
+    {
+        var clock = Stopwatch.StartNew();
+        ResultTable table = await EndToEndRun.RunAsync(quick ? Workload.Quick : Workload.Full);
+        string markdown = table.ToMarkdown("dotnet run -c Release --project Benchmarks -- e2e" + (quick ? " --quick" : ""), clock.Elapsed);
+        Console.WriteLine(markdown);
+        Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(output))!);
+        await File.WriteAllTextAsync(output, markdown);
+        Console.Error.WriteLine("Wrote " + output);
+        return table.CorrectnessPassed ? 0 : 1;
+    }
+
+    private static string? OptionValue(string[] args, string name)
+    {
+        int at = Array.IndexOf(args, name);
+        return at >= 0 && at + 1 < args.Length ? args[at + 1] : null;
+    }
+}
