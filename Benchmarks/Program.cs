@@ -8,6 +8,7 @@ using System.Threading.Tasks;
 using BenchmarkDotNet.Configs;
 using BenchmarkDotNet.Jobs;
 using BenchmarkDotNet.Running;
+using BenchmarkDotNet.Toolchains.InProcess.Emit;
 using RosSharp.Benchmarks.EndToEnd;
 using RosSharp.Benchmarks.Leak;
 using RosSharp.Benchmarks.Micro;
@@ -26,7 +27,8 @@ public static class Program
         {
             case "micro":
                 // A short job: enough for allocations (exact) and a stable-enough mean on a shared machine.
-                IConfig config = DefaultConfig.Instance.AddJob(Job.ShortRun.WithId("short"));
+                // In process: no generated project to build, so it runs wherever this program runs.
+                IConfig config = DefaultConfig.Instance.AddJob(Job.ShortRun.WithToolchain(InProcessEmitToolchain.Instance).WithId("short-inprocess"));
                 BenchmarkRunner.Run<SerializerBenchmarks>(config, args.Skip(1).ToArray());
                 return 0;
             case "e2e":

@@ -39,6 +39,13 @@ public static class EndToEndRun
             table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge));
         }
 
+        // Where the time goes: the same sockets through the raw forwarder, without the bridge.
+        Progress("ours, client only");
+        double clientSmall = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow, clientOnly: true);
+        double clientLarge = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, clientOnly: true);
+        table.Add(new ResultRow("diagnostic: our sockets (microsoft) through the raw forwarder, no bridge, 64 B", PerSecond(clientSmall), clientSmall / relaySmall));
+        table.Add(new ResultRow("diagnostic: our sockets (microsoft) through the raw forwarder, no bridge, 1 MB", MBps(clientLarge), clientLarge / relayLarge));
+
         if (jsSmall is null || jsLarge is null)
         {
             table.Add(new ResultRow("roslibjs 2.1.0, 64 B std_msgs/String", roslibjsMissing!));

@@ -13,12 +13,12 @@ using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
 public static class RosSocketThroughput
 {
     /// <summary>Messages per second of a <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
-    public static Task<double> StringsPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window) =>
-        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window);
+    public static Task<double> StringsPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false) =>
+        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window, clientOnly);
 
     /// <summary>Messages per second of a <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data.</summary>
-    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window) =>
-        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window);
+    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false) =>
+        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window, clientOnly);
 
     /// <summary>Connects a socket to <paramref name="uri"/> with <paramref name="serializer"/>.</summary>
     public static async Task<RosSocket> ConnectAsync(Uri uri, ISerializer serializer)
@@ -28,18 +28,29 @@ public static class RosSocketThroughput
         return socket;
     }
 
-    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window)
+    /// <param name="clientOnly">
+    /// Through the <see cref="FrameForwarder"/> instead of the bridge: what the two sockets cost
+    /// without the bridge's parse and re-serialization, to tell the two apart.
+    /// </param>
+    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window, bool clientOnly)
         where T : Message
     {
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
-        await using RosSocket subscriber = await ConnectAsync(bridge.Uri, serializer);
-        await using RosSocket publisher = await ConnectAsync(bridge.Uri, serializer);
+        await using RosBridgeServer? bridge = clientOnly ? null : await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        await using FrameForwarder? forwarder = clientOnly ? await FrameForwarder.StartAsync() : null;
+        Uri uri = bridge?.Uri ?? forwarder!.Uri;
+        await using RosSocket subscriber = await ConnectAsync(new Uri(uri, "/sub"), serializer);
+        await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
         const string topic = "/bench";
         FlowWindow? current = null;
         subscriber.Subscribe<T>(topic, _ => current!.Received());
-        await subscriber.PingAsync();
         string id = publisher.Advertise<T>(topic);
-        await publisher.PingAsync();
+        if (bridge is not null)
+        {
+            // The forwarder answers no calls; through it the subscription is local and needs no wait.
+            await subscriber.PingAsync();
+            await publisher.PingAsync();
+        }
+
         return await FlowWindow.RatePerSecondAsync(
             warmup,
             count,
