@@ -64,6 +64,7 @@ public static class EndToEndRun
             AddLatency(table, "ROS 2", latency, withTargets: true);
             ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros2.Send, work.ConcurrentGoals);
             AddConcurrent(table, "ROS 2", concurrent, TimeSpan.FromSeconds(10));
+            ReportFailures("ROS 2", ros2);
         }
 
         Progress("ROS 1 actions");
@@ -73,6 +74,7 @@ public static class EndToEndRun
             AddLatency(table, "ROS 1", latency, withTargets: false);
             ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals);
             AddConcurrent(table, "ROS 1", concurrent, null);
+            ReportFailures("ROS 1", ros1);
         }
 
         return table;
@@ -98,10 +100,18 @@ public static class EndToEndRun
     {
         string checks = Checks(table, r.Goals, r.Lost, r.Wrong);
         table.Add(new ResultRow(
-            $"{dialect} {r.Goals} concurrent goals, orders 1–46, one server",
+            $"{dialect} {r.Goals} concurrent goals, orders 1–{GoalRuns.MaxConcurrentOrder}, one server",
             Invariant($"{r.Wall.TotalSeconds:0.00} s, {r.GoalsPerSecond:0} goals/s, peak working set {r.PeakWorkingSet / MB:0} MB; {checks}"),
             Target: limit is null ? "zero lost or wrong" : Invariant($"zero lost or wrong, < {limit.Value.TotalSeconds:0} s"),
             Met: r.Lost + r.Wrong == 0 && (limit is null || r.Wall < limit)));
+    }
+
+    private static void ReportFailures(string dialect, FibonacciSession session)
+    {
+        foreach ((string how, int count) in session.Failures)
+        {
+            Console.Error.WriteLine($"{dialect}: {count} goals ended {how}");
+        }
     }
 
     private static string Checks(ResultTable table, int goals, int lost, int wrong)

@@ -1,6 +1,7 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
 using System;
+using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Threading;
 using System.Threading.Tasks;
@@ -24,6 +25,9 @@ public sealed class FibonacciSession : IAsyncDisposable
         Send = send;
     }
 
+    /// <summary>How goals that did not succeed ended, with how many ended so: what the table's "lost" stands for.</summary>
+    public ConcurrentDictionary<string, int> Failures { get; } = new(StringComparer.Ordinal);
+
     /// <summary>Sends one goal and awaits its end.</summary>
     public SendGoal Send { get; private set; }
 
@@ -43,6 +47,11 @@ public sealed class FibonacciSession : IAsyncDisposable
         {
             var handle = await goals.SendGoalAsync(new Ros2Types.FibonacciGoal { order = order }, ct);
             var result = await handle.Result.WaitAsync(ct);
+            if (!result.Succeeded)
+            {
+                session.Failures.AddOrUpdate($"{result.Status}: {result.Error}", 1, (_, n) => n + 1);
+            }
+
             return result.Succeeded ? result.Result?.sequence : null;
         };
         return session;
@@ -57,7 +66,12 @@ public sealed class FibonacciSession : IAsyncDisposable
             server, "/fibonacci", ExecuteRos1Async, validate: g => FibonacciSequence.Refusal(g.order));
         action.Start();
         session.owned.Insert(0, action);
-        var goals = new Ros1.ActionClient<Ros1Types.FibonacciGoal, Ros1Types.FibonacciFeedback, Ros1Types.FibonacciResult>(client, "/fibonacci");
+        var goals = new Ros1.ActionClient<Ros1Types.FibonacciGoal, Ros1Types.FibonacciFeedback, Ros1Types.FibonacciResult>(client, "/fibonacci")
+        {
+            // The 1 s default is judged when a status is handled, behind every feedback queued before
+            // it: with a thousand goals under way that backlog alone exceeds it and every goal ends LOST.
+            ServerTimeout = TimeSpan.FromSeconds(10),
+        };
         session.owned.Insert(0, goals);
         if (!await goals.WaitForServerAsync(TimeSpan.FromSeconds(10)))
         {
@@ -68,6 +82,11 @@ public sealed class FibonacciSession : IAsyncDisposable
         {
             var handle = await goals.SendGoalAsync(new Ros1Types.FibonacciGoal { order = order }, ct);
             var result = await handle.Result.WaitAsync(ct);
+            if (!result.Succeeded)
+            {
+                session.Failures.AddOrUpdate($"{result.Status}: {result.Text}", 1, (_, n) => n + 1);
+            }
+
             return result.Succeeded ? result.Result?.sequence : null;
         };
         return session;

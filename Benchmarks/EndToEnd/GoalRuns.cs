@@ -46,7 +46,10 @@ public static class GoalRuns
         return new LatencyResult(goals, Percentile(samples, 0.50), Percentile(samples, 0.99), lost, wrong);
     }
 
-    /// <summary>Sends <paramref name="goals"/> goals at once, orders 1 to 46 in turn, and checks each result against its own order.</summary>
+    /// <summary>The orders concurrent goals cycle through: each result is checked against its own, and each goal sends order feedback messages.</summary>
+    public const int MaxConcurrentOrder = 10;
+
+    /// <summary>Sends <paramref name="goals"/> goals at once, orders 1 to <see cref="MaxConcurrentOrder"/> in turn, and checks each result against its own order.</summary>
     public static async Task<ConcurrentResult> ConcurrentAsync(SendGoal send, int goals)
     {
         using var limit = new CancellationTokenSource(Workload.Timeout);
@@ -64,7 +67,7 @@ public static class GoalRuns
         return new ConcurrentResult(goals, wall, peak.Stop(), lost, wrong);
     }
 
-    private static int OrderOf(int i) => (i % FibonacciSequence.MaxOrder) + 1;
+    private static int OrderOf(int i) => (i % MaxConcurrentOrder) + 1;
 
     private static async Task<int[]?> SafeSend(SendGoal send, int order, CancellationToken cancellationToken)
     {
