@@ -21,6 +21,10 @@ public sealed class FlowWindow : IDisposable
     {
         slots = new SemaphoreSlim(window, window);
         this.expected = expected;
+        if (expected == 0)
+        {
+            done.TrySetResult(true);
+        }
     }
 
     /// <summary>Waits for a free slot before a send.</summary>
@@ -52,22 +56,5 @@ public sealed class FlowWindow : IDisposable
 
         await done.Task.WaitAsync(limit.Token).ConfigureAwait(false);
         return clock.Elapsed;
-    }
-
-    /// <summary>Runs <paramref name="warmup"/> then <paramref name="count"/> messages through fresh windows and returns the measured run's rate per second.</summary>
-    public static async Task<double> RatePerSecondAsync(int warmup, int count, int window, Func<FlowWindow, Task> attach, Func<Task> send, TimeSpan timeout)
-    {
-        foreach (int n in new[] { warmup, count })
-        {
-            using var flow = new FlowWindow(window, n);
-            await attach(flow).ConfigureAwait(false);
-            TimeSpan elapsed = await flow.RunAsync(send, timeout).ConfigureAwait(false);
-            if (n == count)
-            {
-                return count / elapsed.TotalSeconds;
-            }
-        }
-
-        throw new InvalidOperationException("unreachable");
     }
 }

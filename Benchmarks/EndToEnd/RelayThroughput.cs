@@ -17,19 +17,14 @@ public static class RelayThroughput
         using var sender = new ClientWebSocket();
         await sender.ConnectAsync(new Uri(forwarder.Uri, "/pub"), CancellationToken.None);
 
-        FlowWindow? current = null;
-        Task reading = ReadAsync(receiver, () => current);
+        var meter = new FlowMeter();
+        Task reading = ReadAsync(receiver, meter);
         var payload = new byte[bytes];
         payload.AsSpan().Fill((byte)'x');
-        double rate = await FlowWindow.RatePerSecondAsync(
+        double rate = await meter.RatePerSecondAsync(
             warmup,
             count,
             window,
-            flow =>
-            {
-                current = flow;
-                return Task.CompletedTask;
-            },
             () => sender.SendAsync(payload.AsMemory(), WebSocketMessageType.Text, true, CancellationToken.None).AsTask(),
             Workload.Timeout);
         // The measurement is over: abort rather than handshake, and let the reader end with the socket.
@@ -39,7 +34,7 @@ public static class RelayThroughput
         return rate;
     }
 
-    private static async Task ReadAsync(ClientWebSocket socket, Func<FlowWindow?> flow)
+    private static async Task ReadAsync(ClientWebSocket socket, FlowMeter meter)
     {
         var buffer = new byte[256 * 1024];
         while (true)
@@ -52,7 +47,7 @@ public static class RelayThroughput
 
             if (result.EndOfMessage)
             {
-                flow()!.Received();
+                meter.Received();
             }
         }
     }

@@ -41,8 +41,8 @@ public static class RosSocketThroughput
         await using RosSocket subscriber = await ConnectAsync(new Uri(uri, "/sub"), serializer);
         await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
         const string topic = "/bench";
-        FlowWindow? current = null;
-        subscriber.Subscribe<T>(topic, _ => current!.Received());
+        var meter = new FlowMeter();
+        subscriber.Subscribe<T>(topic, _ => meter.Received());
         string id = publisher.Advertise<T>(topic);
         if (bridge is not null)
         {
@@ -51,15 +51,10 @@ public static class RosSocketThroughput
             await publisher.PingAsync();
         }
 
-        return await FlowWindow.RatePerSecondAsync(
+        return await meter.RatePerSecondAsync(
             warmup,
             count,
             window,
-            flow =>
-            {
-                current = flow;
-                return Task.CompletedTask;
-            },
             () =>
             {
                 publisher.Publish(id, message);

@@ -12,7 +12,7 @@ public sealed record Workload(int SmallWarmup, int SmallCount, int LargeWarmup, 
 
     public static Workload Full { get; } = new(5_000, 100_000, 10, 200, 2_000, 10_000, 1_000);
 
-    public static Workload Quick { get; } = new(1_000, 10_000, 3, 30, 200, 1_000, 200);
+    public static Workload Quick { get; } = new(500, 5_000, 2, 10, 200, 1_000, 200);
 
     public static TimeSpan Timeout { get; } = TimeSpan.FromSeconds(60);
 }

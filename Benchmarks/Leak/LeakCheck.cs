@@ -22,13 +22,14 @@ public static class LeakCheck
     public static async Task<int> RunAsync((int Publishes, int Goals) work)
     {
         const int Batch = 100;
-        await using FibonacciSession session = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance);
-
         // Warm up both paths so the baseline includes JIT, pools and caches, which a leak is not.
+        Console.Error.WriteLine("warming up");
         await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 1_000, 10_000, Workload.SmallWindow);
+        await using FibonacciSession session = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance);
         await GoalBatchesAsync(session, 1_000, Batch);
         Snapshot before = Snapshot.Take();
 
+        Console.Error.WriteLine("measuring");
         var clock = Stopwatch.StartNew();
         double rate = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 0, work.Publishes, Workload.SmallWindow);
         Console.WriteLine(Invariant($"{work.Publishes} publishes of 64 B through the bridge: {rate:0} msg/s"));

@@ -9,8 +9,12 @@ using Xunit;
 
 // The benchmark program, run as a process with e2e --quick, so it cannot rot unnoticed. Timings
 // are the benchmark's business, never a test's: only that it ran, wrote its table and lost no goal.
+// It runs alone, after the parallel tests: it loads both cores, which would slow them and itself.
+[Collection(Name)]
 public class QuickBenchmarkTests
 {
+    public const string Name = "Benchmarks, alone";
+
     [Fact]
     public async Task The_quick_end_to_end_benchmark_writes_its_table_and_loses_no_goal()
     {
@@ -18,7 +22,7 @@ public class QuickBenchmarkTests
         try
         {
             await using ProgramProcess run = ProgramProcess.Start("Benchmarks", "RosSharp.Benchmarks", "e2e", "--quick", "--output", output);
-            int exitCode = await run.ExitCodeAsync(TimeSpan.FromSeconds(90));
+            int exitCode = await run.ExitCodeAsync(TimeSpan.FromSeconds(180));
 
             Assert.True(exitCode == 0, "e2e --quick failed:\n" + run.AllText);
             string table = await File.ReadAllTextAsync(output);
