@@ -47,6 +47,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     private TaskCompletionSource<bool> nextStatus = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private long serverTimeoutTicks = TimeSpan.FromSeconds(1).Ticks;
     private long lastStatusAt;
+
+    // When a status array last arrived on the connection — stamped before it waits its turn
+    // behind feedback on the client's queue, so a busy client never takes a live server for gone.
+    private long lastStatusArrivedAt;
     private Timer? watchdog;
     private bool started;
     private bool disposed;
@@ -279,7 +283,15 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             // One queue for the three topics: a goal's feedback, published before its result, is
             // also handled before it, as the server sent them.
             var incoming = new SerialQueue(socket.LogSink, $"actionlib client {topics.ActionName}");
-            subscriptions.Add(socket.Subscribe<GoalStatusArray>(topics.Status, ActionlibTopics.StatusType, OnStatus, queue_length: 0, queue: incoming));
+            subscriptions.Add(socket.Subscribe<GoalStatusArray>(
+                topics.Status,
+                ActionlibTopics.StatusType,
+                status =>
+                {
+                    Volatile.Write(ref lastStatusArrivedAt, Stopwatch.GetTimestamp());
+                    incoming.Post(() => OnStatus(status));
+                },
+                queue_length: 0));
             subscriptions.Add(socket.Subscribe<WireFeedback<TFeedback>>(topics.Feedback, topics.FeedbackType, OnFeedback, queue_length: 0, queue: incoming));
             subscriptions.Add(socket.Subscribe<WireResult<TResult>>(topics.Result, topics.ResultType, OnResult, queue_length: 0, queue: incoming));
             goalPublication = socket.Advertise(topics.Goal, topics.GoalType, queueSize: PublisherQueueSize);
@@ -297,18 +309,18 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             TaskScheduler.Default);
     }
 
-    /// <summary>Ends as LOST every sent goal of a server that has published no status for <see cref="ServerTimeout"/>.</summary>
+    /// <summary>Ends as LOST every goal of a server that has published no status for <see cref="ServerTimeout"/>.</summary>
     private void LoseGoalsOfASilentServer()
     {
         Tracked[] silent;
         lock (gate)
         {
-            if (lastStatusAt == 0 || ServerHeardRecently())
+            if (Volatile.Read(ref lastStatusArrivedAt) == 0 || ServerHeardRecently())
             {
                 return;
             }
 
-            silent = goals.Values.Where(goal => goal.Sent).ToArray();
+            silent = goals.Values.ToArray();
             foreach (Tracked goal in silent)
             {
                 goals.Remove(goal.Handle.GoalId);
@@ -323,7 +335,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
     private bool ServerHeardRecently()
     {
-        long at = lastStatusAt;
+        long at = Volatile.Read(ref lastStatusArrivedAt);
         return at != 0 && Stopwatch.GetTimestamp() - at < ServerTimeout.TotalSeconds * Stopwatch.Frequency;
     }
 
@@ -344,7 +356,8 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         lock (gate)
         {
             // Decided under the gate: a status arriving now either sends the goal or finds it gone.
-            if (goal.Sent || !goals.Remove(goal.Handle.GoalId))
+            // A status that arrived but still waits behind feedback will send it too.
+            if (goal.Sent || ServerHeardRecently() || !goals.Remove(goal.Handle.GoalId))
             {
                 return;
             }
