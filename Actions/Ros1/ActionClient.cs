@@ -51,6 +51,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     // When a status array last arrived on the connection — stamped before it waits its turn
     // behind feedback on the client's queue, so a busy client never takes a live server for gone.
     private long lastStatusArrivedAt;
+
+    // How many server timeouts of silence end the goals under way (see LoseGoalsOfASilentServer).
+    private const int SilenceFactor = 5;
     private Timer? watchdog;
     private bool started;
     private bool disposed;
@@ -315,7 +318,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         Tracked[] silent;
         lock (gate)
         {
-            if (Volatile.Read(ref lastStatusArrivedAt) == 0 || ServerHeardRecently())
+            // Five times the server timeout: a busy client reads status late, and taking a live
+            // server for gone ends goals that would have succeeded.
+            long silentFor = Stopwatch.GetTimestamp() - Volatile.Read(ref lastStatusArrivedAt);
+            if (Volatile.Read(ref lastStatusArrivedAt) == 0 || silentFor < SilenceFactor * ServerTimeout.TotalSeconds * Stopwatch.Frequency)
             {
                 return;
             }
@@ -329,7 +335,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
         foreach (Tracked goal in silent)
         {
-            Deliver(goal, null, new GoalResult<TResult>(ActionStatus.LOST, null, $"the action server on {topics.ActionName} stopped publishing its status for {ServerTimeout.TotalSeconds:0.###} s"));
+            Deliver(goal, null, new GoalResult<TResult>(ActionStatus.LOST, null, $"the action server on {topics.ActionName} stopped publishing its status for {SilenceFactor * ServerTimeout.TotalSeconds:0.###} s"));
         }
     }
 

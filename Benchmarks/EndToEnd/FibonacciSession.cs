@@ -68,8 +68,8 @@ public sealed class FibonacciSession : IAsyncDisposable
         session.owned.Insert(0, action);
         var goals = new Ros1.ActionClient<Ros1Types.FibonacciGoal, Ros1Types.FibonacciFeedback, Ros1Types.FibonacciResult>(client, "/fibonacci")
         {
-            // The 1 s default is judged when a status is handled, behind every feedback queued before
-            // it: with a thousand goals under way that backlog alone exceeds it and every goal ends LOST.
+            // With hundreds of goals under way each status array lists them all and is sent on every
+            // change; reading that flood lags the 1 s default, and the client would take the server for gone.
             ServerTimeout = TimeSpan.FromSeconds(10),
         };
         session.owned.Insert(0, goals);

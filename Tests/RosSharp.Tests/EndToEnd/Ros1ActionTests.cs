@@ -141,8 +141,9 @@ public class Ros1ActionTests
         await firstFeedback.Task.WaitAsync(Limit);
 
         await serverSocket.CloseAsync();
-        // ROS 1 has no goodbye: the client learns from the status array going silent (ServerTimeout, 1 s).
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(3));
+        // ROS 1 has no goodbye: the client learns from the status array going silent for five
+        // server timeouts (5 s by default).
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(10));
 
         Assert.Equal(ActionStatus.LOST, result.Status);
         Assert.False(string.IsNullOrWhiteSpace(result.Text));
