@@ -3,11 +3,18 @@ namespace RosSharp.Bridge;
 using System;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
 internal sealed record BridgeCommandLine
 {
+    /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
+    public const string SecretVariable = "ROSSHARP_BRIDGE_AUTH_SECRET";
+
+    /// <summary>The environment variable that gives the certificate's password when <c>--cert-password</c> does not.</summary>
+    public const string CertificatePasswordVariable = "ROSSHARP_BRIDGE_CERT_PASSWORD";
+
     public const string Usage = """
-        Usage: RosSharp.Bridge [--host ADDRESS] [--port N]
+        Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N]
+                               [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
 
         A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
         between its WebSocket clients.
@@ -15,19 +22,39 @@ internal sealed record BridgeCommandLine
         Options:
           --host ADDRESS   IP address or 'localhost' to listen on (default 127.0.0.1)
           --port N         TCP port, 0 to let the system choose (default 9090)
+          --max-clients N  Clients served at once; the next is refused (default 256)
+          --auth-secret S  Require rosauth 'auth' first, checked with secret S
+                           (or set ROSSHARP_BRIDGE_AUTH_SECRET)
+          --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
+          --cert-password P  The certificate's password (or ROSSHARP_BRIDGE_CERT_PASSWORD)
           -h, --help       Show this help and exit
 
-        Prints 'Listening on ws://HOST:PORT' once it accepts connections; Ctrl+C stops it.
+        Prints 'Listening on ws://HOST:PORT' (wss:// with --cert) once it accepts connections;
+        Ctrl+C stops it.
         """;
 
     public RosBridgeServerOptions Options { get; init; } = RosBridgeServerOptions.Default;
 
     public bool ShowHelp { get; init; }
 
-    /// <summary>The options in <paramref name="args"/>; <paramref name="error"/> says what is wrong when they cannot be read.</summary>
-    public static BridgeCommandLine? Parse(string[] args, out string? error)
+    /// <summary>
+    /// The options in <paramref name="args"/>, with the secret and certificate password taken from
+    /// <paramref name="environment"/> when the arguments do not give them; <paramref name="error"/>
+    /// says what is wrong when they cannot be read.
+    /// </summary>
+    public static BridgeCommandLine? Parse(string[] args, out string? error, Func<string, string?>? environment = null)
     {
-        var result = new BridgeCommandLine();
+        environment ??= static _ => null;
+        string? secret = environment(SecretVariable);
+        string? password = environment(CertificatePasswordVariable);
+        var result = new BridgeCommandLine
+        {
+            Options = RosBridgeServerOptions.Default with
+            {
+                AuthenticationSecret = string.IsNullOrEmpty(secret) ? null : secret,
+                CertificatePassword = string.IsNullOrEmpty(password) ? null : password,
+            },
+        };
         error = null;
         for (int i = 0; i < args.Length; i++)
         {
@@ -67,6 +94,44 @@ internal sealed record BridgeCommandLine
                     }
 
                     result = result with { Options = result.Options with { Port = port } };
+                    break;
+                case "--max-clients":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    if (!int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int maxClients) || maxClients < 1)
+                    {
+                        error = $"--max-clients takes a positive number, not '{value}'";
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { MaxClients = maxClients } };
+                    break;
+                case "--auth-secret":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { AuthenticationSecret = value } };
+                    break;
+                case "--cert":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { CertificatePath = value } };
+                    break;
+                case "--cert-password":
+                    if (!TryValue(args, ref i, ref value, name, out error))
+                    {
+                        return null;
+                    }
+
+                    result = result with { Options = result.Options with { CertificatePassword = value } };
                     break;
                 default:
                     error = $"unknown option '{arg}'";

@@ -4,7 +4,6 @@ using System;
 using System.Buffers;
 using System.Net.WebSockets;
 using System.Threading;
-using System.Threading.Channels;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient.Internal;
@@ -33,10 +32,12 @@ internal sealed class BridgeConnection
     private readonly long maxMessageSize;
     private readonly CancellationTokenSource abort = new();
 
-    // Unbounded for now; a bound goes here (BoundedChannelOptions) and Send reports a full queue
-    // through its return value, which every caller already treats as "not delivered".
-    private readonly Channel<byte[]> outgoing = Channel.CreateUnbounded<byte[]>(new UnboundedChannelOptions { SingleReader = true });
+    private readonly SendQueue outgoing;
     private StatusLevel statusLevel = StatusLevel.Error;
+    private int authenticated;
+
+    // Set once when the bridge decides to end this connection itself; read by both loops.
+    private volatile Refusal? refusal;
 
     public BridgeConnection(long number, string remote, WebSocket socket, OperationDispatcher dispatcher, ISerializer serializer, RosBridgeServerOptions options, ILogger logger)
     {
@@ -47,6 +48,7 @@ internal sealed class BridgeConnection
         this.serializer = serializer;
         this.logger = logger;
         maxMessageSize = options.MaxMessageSize;
+        outgoing = new SendQueue(options.MaxSendQueueLength, options.MaxSendQueueBytes);
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
     }
 
@@ -66,11 +68,69 @@ internal sealed class BridgeConnection
         set => Volatile.Write(ref statusLevel, value);
     }
 
-    /// <summary>Queues one serialized message; <c>false</c> when the connection is closing.</summary>
-    public bool Send(byte[] utf8Json) => outgoing.Writer.TryWrite(utf8Json);
+    /// <summary>Whether the client has passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</summary>
+    public bool IsAuthenticated => Volatile.Read(ref authenticated) != 0;
 
-    /// <summary>Serializes and queues one envelope; <c>false</c> when the connection is closing.</summary>
-    public bool Send<T>(T envelope) => Send(serializer.Serialize(envelope));
+    /// <summary>How many topic messages this client lost because it did not keep up.</summary>
+    public long DroppedMessages => outgoing.Dropped;
+
+    /// <summary>How many messages wait in this client's send queue now.</summary>
+    public int QueuedMessages => outgoing.Count;
+
+    /// <summary>Records that the client passed the <c>auth</c> check.</summary>
+    public void MarkAuthenticated() => Volatile.Write(ref authenticated, 1);
+
+    /// <summary>
+    /// Queues one serialized topic message. When the client lags past the queue's bounds, its
+    /// oldest topic messages are dropped: a slow subscriber must not hold the bridge's memory.
+    /// </summary>
+    public bool SendTopicMessage(byte[] utf8Json)
+    {
+        SendOutcome outcome = outgoing.Enqueue(utf8Json, mayDrop: true);
+        if (outcome == SendOutcome.QueuedAfterDropping)
+        {
+            long dropped = outgoing.Dropped;
+            // One line for the first loss and one per thousand after it, so a stalled client cannot flood the log.
+            if (dropped == 1 || dropped % 1000 == 0)
+            {
+                logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped its oldest topic messages, {Dropped} so far.", Number, Remote, dropped);
+            }
+        }
+
+        return outcome is SendOutcome.Queued or SendOutcome.QueuedAfterDropping;
+    }
+
+    /// <summary>
+    /// Serializes and queues one envelope that must not be lost (a reply, a goal, a status);
+    /// <c>false</c> when the connection is closing. A client so far behind that these too pile
+    /// past the queue's bounds is disconnected rather than silently missing one.
+    /// </summary>
+    public bool Send<T>(T envelope)
+    {
+        SendOutcome outcome = outgoing.Enqueue(serializer.Serialize(envelope), mayDrop: false);
+        if (outcome == SendOutcome.Overflow)
+        {
+            logger.LogWarning("Client {Number} ({Remote}) let too many replies pile up unread; disconnecting it.", Number, Remote);
+            Close(WebSocketCloseStatus.PolicyViolation, "too slow: the send queue is full", abortNow: true);
+        }
+
+        return outcome == SendOutcome.Queued;
+    }
+
+    /// <summary>
+    /// Ends the connection on the bridge's own initiative: nothing more it sends is handled, what
+    /// is queued for it is flushed (unless <paramref name="abortNow"/>), then it gets a close
+    /// frame with <paramref name="description"/> (at most 123 bytes, as WebSocket allows).
+    /// </summary>
+    public void Close(WebSocketCloseStatus status, string description, bool abortNow = false)
+    {
+        refusal ??= new Refusal(status, description);
+        outgoing.Complete();
+        if (abortNow)
+        {
+            TryCancel();
+        }
+    }
 
     /// <summary>Sends a <c>status</c> message if the client's <c>set_level</c> admits its level.</summary>
     public void SendStatus(StatusLevel level, string text, string? id)
@@ -89,7 +149,7 @@ internal sealed class BridgeConnection
     {
         Task writer = WriteLoopAsync();
         string reason;
-        using (stopping.Register(static state => ((BridgeConnection)state!).outgoing.Writer.TryComplete(), this))
+        using (stopping.Register(static state => ((BridgeConnection)state!).outgoing.Complete(), this))
         {
             try
             {
@@ -101,7 +161,7 @@ internal sealed class BridgeConnection
             }
             catch (OperationCanceledException)
             {
-                reason = stopping.IsCancellationRequested ? "the bridge is stopping" : "the connection was closed";
+                reason = stopping.IsCancellationRequested ? "the bridge is stopping" : refusal?.Description ?? "the connection was closed";
             }
             catch (WebSocketException e)
             {
@@ -111,7 +171,7 @@ internal sealed class BridgeConnection
             {
                 // Others' goals, calls and subscriptions involving this client end before it is gone.
                 dispatcher.Disconnected(this);
-                outgoing.Writer.TryComplete();
+                outgoing.Complete();
                 TryCancelAfter(CloseGrace);
             }
 
@@ -158,12 +218,18 @@ internal sealed class BridgeConnection
             {
                 SendStatus(StatusLevel.Error, $"Refused a message of {length} bytes: the bridge accepts at most {maxMessageSize}.", null);
                 logger.LogWarning("Client {Number} sent a message of {Length} bytes, over the limit of {Limit}; refused it.", Number, length, maxMessageSize);
+                dispatcher.Oversized(this);
             }
             else
             {
                 // Binary frames are read as JSON text too: rosbridge clients send JSON either way.
                 // Dispatch is synchronous and keeps no reference to the buffer, which is reused below.
                 dispatcher.Dispatch(this, message.WrittenMemory);
+            }
+
+            if (refusal is { } refused)
+            {
+                return refused.Description;
             }
 
             length = 0;
@@ -183,9 +249,9 @@ internal sealed class BridgeConnection
     {
         try
         {
-            while (await outgoing.Reader.WaitToReadAsync(abort.Token).ConfigureAwait(false))
+            while (await outgoing.WaitToReadAsync(abort.Token).ConfigureAwait(false))
             {
-                while (outgoing.Reader.TryRead(out byte[]? item))
+                while (outgoing.TryDequeue(out byte[] item))
                 {
                     await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
                 }
@@ -193,7 +259,8 @@ internal sealed class BridgeConnection
 
             if (socket.State is WebSocketState.Open or WebSocketState.CloseReceived)
             {
-                await socket.CloseOutputAsync(WebSocketCloseStatus.NormalClosure, "bye", abort.Token).ConfigureAwait(false);
+                Refusal? refused = refusal;
+                await socket.CloseOutputAsync(refused?.Status ?? WebSocketCloseStatus.NormalClosure, refused?.Description ?? "bye", abort.Token).ConfigureAwait(false);
             }
 
             // The client's answer to our close ends the read loop; one that never answers is cut off.
@@ -229,4 +296,6 @@ internal sealed class BridgeConnection
             // Already over.
         }
     }
+
+    private sealed record Refusal(WebSocketCloseStatus Status, string Description);
 }

@@ -109,7 +109,7 @@ internal sealed class MessageThrottle : IDisposable
 
     private void SendNow(byte[] message, long now)
     {
-        client.Send(message);
+        client.SendTopicMessage(message);
         lastSent = now;
         sentAny = true;
     }

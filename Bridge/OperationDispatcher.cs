@@ -1,6 +1,7 @@
 namespace RosSharp.Bridge;
 
 using System;
+using System.Net.WebSockets;
 using System.Text;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient.Serializers;
@@ -16,10 +17,12 @@ internal sealed class OperationDispatcher
     private readonly TopicRouter topics;
     private readonly ServiceRouter services;
     private readonly ActionRouter actions;
+    private readonly AuthenticationCheck? authentication;
     private readonly ILogger logger;
 
-    public OperationDispatcher(ISerializer serializer, TopicRouter topics, ServiceRouter services, ActionRouter actions, ILogger logger)
+    public OperationDispatcher(ISerializer serializer, TopicRouter topics, ServiceRouter services, ActionRouter actions, AuthenticationCheck? authentication, ILogger logger)
     {
+        this.authentication = authentication;
         this.serializer = serializer;
         this.topics = topics;
         this.services = services;
@@ -37,12 +40,24 @@ internal sealed class OperationDispatcher
         }
         catch (RosSerializationException e)
         {
+            if (MustAuthenticate(client))
+            {
+                Unauthenticated(client, "authentication required: the first message must be 'auth'", null);
+                return;
+            }
+
             Refuse(client, StatusLevel.Error, e.Message, null);
             return;
         }
 
         string? id = message.Id;
         string op = message.Op ?? "";
+        if (MustAuthenticate(client))
+        {
+            Authenticate(client, message, op, id);
+            return;
+        }
+
         try
         {
             if (message.KindOf("op") != FieldKind.String)
@@ -66,6 +81,15 @@ internal sealed class OperationDispatcher
         {
             logger.LogError(e, "Client {Number}: the bridge failed to carry out '{Op}'.", client.Number, op);
             client.SendStatus(StatusLevel.Error, $"{op}: the bridge failed: {e.Message}", id);
+        }
+    }
+
+    /// <summary>Called when the client sent a message over the size limit, which the read loop refused unread.</summary>
+    public void Oversized(BridgeConnection client)
+    {
+        if (MustAuthenticate(client))
+        {
+            Unauthenticated(client, "authentication required: the first message must be 'auth'", null);
         }
     }
 
@@ -171,12 +195,54 @@ internal sealed class OperationDispatcher
                     ?? throw new OperationRefusedException($"set_level: the level '{level}' is unknown; it must be info, warning, error or none.");
                 break;
             case "auth":
-                // No secret is configured, so every client is let in; rosauth checking comes later.
-                logger.LogDebug("Client {Number} sent auth; accepted without checking.", client.Number);
+                // Without a secret every client is let in; with one, a client's first auth was checked already.
+                logger.LogDebug("Client {Number} sent auth; nothing to check.", client.Number);
                 break;
             default:
                 throw new OperationRefusedException($"The op '{op}' is unknown to this bridge.");
         }
+    }
+
+    private bool MustAuthenticate(BridgeConnection client) => authentication is not null && !client.IsAuthenticated;
+
+    private void Authenticate(BridgeConnection client, IncomingMessage message, string op, string? id)
+    {
+        string? refusal;
+        if (op != "auth")
+        {
+            string shown = op.Length > 24 ? op[..24] + "…" : op;
+            refusal = $"authentication required: the first message must be 'auth', not '{shown}'";
+        }
+        else
+        {
+            try
+            {
+                refusal = authentication!.Refusal(new OperationReader(message, op), message);
+            }
+            catch (OperationRefusedException e)
+            {
+                refusal = e.Message;
+            }
+        }
+
+        if (refusal is null)
+        {
+            client.MarkAuthenticated();
+            logger.LogInformation("Client {Number} ({Remote}) authenticated.", client.Number, client.Remote);
+            return;
+        }
+
+        Unauthenticated(client, refusal, id);
+    }
+
+    private void Unauthenticated(BridgeConnection client, string refusal, string? id)
+    {
+        logger.LogWarning("Client {Number} ({Remote}) refused: {Reason}; disconnecting it.", client.Number, client.Remote, refusal);
+        client.SendStatus(StatusLevel.Error, refusal, id);
+
+        // A close reason may hold at most 123 bytes.
+        string reason = Encoding.UTF8.GetByteCount(refusal) <= 123 ? refusal : "authentication failed";
+        client.Close(WebSocketCloseStatus.PolicyViolation, reason);
     }
 
     private void Reassemble(BridgeConnection client, OperationReader fields)

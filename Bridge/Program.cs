@@ -8,7 +8,7 @@ using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 
-/// <summary>The console program: <c>dotnet run --project Bridge -- [--host 127.0.0.1] [--port 9090]</c>.</summary>
+/// <summary>The console program: <c>dotnet run --project Bridge -- [--host 127.0.0.1] [--port 9090] [--auth-secret S] [--cert FILE]</c>.</summary>
 internal static class Program
 {
     private const int ExitOk = 0;
@@ -17,7 +17,7 @@ internal static class Program
 
     public static async Task<int> Main(string[] args)
     {
-        BridgeCommandLine? command = BridgeCommandLine.Parse(args, out string? error);
+        BridgeCommandLine? command = BridgeCommandLine.Parse(args, out string? error, Environment.GetEnvironmentVariable);
         if (command is null)
         {
             await Console.Error.WriteLineAsync($"RosSharp.Bridge: {error}; see --help.").ConfigureAwait(false);
@@ -51,7 +51,7 @@ internal static class Program
         {
             bridge = await RosBridgeServer.StartAsync(command.Options with { LoggerFactory = loggers }, stop.Token).ConfigureAwait(false);
         }
-        catch (Exception e) when (e is IOException or SocketException or ArgumentException)
+        catch (Exception e) when (e is IOException or SocketException or ArgumentException or System.Security.Cryptography.CryptographicException)
         {
             logger.LogError("Cannot start the bridge on {Host}:{Port}: {Reason}", command.Options.Host, command.Options.Port, e.Message);
             return ExitFailed;

@@ -2,9 +2,11 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Collections.Concurrent;
+using System.Collections.Generic;
 using System.Linq;
 using System.Net;
 using System.Net.WebSockets;
+using System.Security.Cryptography.X509Certificates;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.AspNetCore.Builder;
@@ -46,18 +48,24 @@ public sealed class RosBridgeServer : IAsyncDisposable
     private readonly ISerializer serializer;
     private readonly RosBridgeServerOptions options;
     private readonly ILogger logger;
+    private readonly X509Certificate2? ownedCertificate;
     private readonly CancellationTokenSource stopping = new();
-    private readonly ConcurrentDictionary<long, Task> running = new();
+    private readonly ConcurrentDictionary<long, (BridgeConnection Client, Task Run)> running = new();
     private long nextClient;
+    private int admitted;
     private int disposed;
 
-    private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger)
+    private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger, X509Certificate2? ownedCertificate)
     {
+        this.ownedCertificate = ownedCertificate;
         this.app = app;
         this.options = options;
         this.logger = logger;
         serializer = MicrosoftSerializer.Instance;
-        dispatcher = new OperationDispatcher(serializer, new TopicRouter(serializer), new ServiceRouter(), new ActionRouter(), logger);
+        AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
+            ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
+            : null;
+        dispatcher = new OperationDispatcher(serializer, new TopicRouter(serializer), new ServiceRouter(), new ActionRouter(), authentication, logger);
     }
 
     /// <summary>The address clients connect to, with the port the operating system chose when <see cref="RosBridgeServerOptions.Port"/> was 0.</summary>
@@ -66,9 +74,17 @@ public sealed class RosBridgeServer : IAsyncDisposable
     /// <summary>How many clients are connected now.</summary>
     public int ConnectionCount => running.Count;
 
+    /// <summary>A snapshot of every connected client (send queue, dropped messages, authentication), in connection order.</summary>
+    public IReadOnlyList<RosBridgeConnectionStatistics> GetConnectionStatistics() => running.Values
+        .Select(entry => entry.Client)
+        .OrderBy(client => client.Number)
+        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated))
+        .ToList();
+
     /// <summary>Starts a bridge and returns once it accepts connections.</summary>
-    /// <exception cref="ArgumentException">The options are invalid (host, port or sizes).</exception>
+    /// <exception cref="ArgumentException">The options are invalid (host, port, sizes, limits or secret).</exception>
     /// <exception cref="System.IO.IOException">The address is in use or cannot be bound.</exception>
+    /// <exception cref="System.Security.Cryptography.CryptographicException">The certificate file cannot be read (wrong password, not PKCS#12).</exception>
     public static async Task<RosBridgeServer> StartAsync(RosBridgeServerOptions options, CancellationToken cancellationToken = default)
     {
         ArgumentNullException.ThrowIfNull(options);
@@ -83,17 +99,35 @@ public sealed class RosBridgeServer : IAsyncDisposable
             throw new ArgumentException("MaxMessageSize must be at least 1 byte.", nameof(options));
         }
 
+        if (options.MaxClients < 1 || options.MaxSendQueueLength < 1 || options.MaxSendQueueBytes < 1)
+        {
+            throw new ArgumentException("MaxClients, MaxSendQueueLength and MaxSendQueueBytes must each be at least 1.", nameof(options));
+        }
+
+        if (options.AuthenticationSecret is { Length: 0 })
+        {
+            throw new ArgumentException("AuthenticationSecret is empty; leave it unset to run without authentication.", nameof(options));
+        }
+
+        X509Certificate2? certificate = LoadCertificate(options);
+
         ILogger logger = options.Logger ?? options.LoggerFactory?.CreateLogger("RosSharp.Bridge") ?? NullLogger.Instance;
         WebApplicationBuilder builder = WebApplication.CreateEmptyBuilder(new WebApplicationOptions());
         builder.WebHost.UseKestrelCore().ConfigureKestrel(kestrel =>
         {
             kestrel.AddServerHeader = false;
-            kestrel.Listen(address, options.Port);
+            kestrel.Listen(address, options.Port, listen =>
+            {
+                if (certificate is not null)
+                {
+                    listen.UseHttps(certificate);
+                }
+            });
         });
         builder.Services.AddSingleton<IHostLifetime, EmbeddedHostLifetime>();
         builder.Services.AddSingleton(options.LoggerFactory ?? NullLoggerFactory.Instance);
         WebApplication app = builder.Build();
-        var server = new RosBridgeServer(app, options, logger);
+        var server = new RosBridgeServer(app, options, logger, ReferenceEquals(certificate, options.Certificate) ? null : certificate);
         app.UseWebSockets(new WebSocketOptions { KeepAliveInterval = TimeSpan.FromSeconds(30) });
         app.Run(server.AcceptAsync);
         try
@@ -103,12 +137,13 @@ public sealed class RosBridgeServer : IAsyncDisposable
         catch
         {
             await app.DisposeAsync().ConfigureAwait(false);
+            server.ownedCertificate?.Dispose();
             throw;
         }
 
         string bound = app.Services.GetRequiredService<IServer>().Features.GetRequiredFeature<IServerAddressesFeature>().Addresses.First();
         int port = new Uri(bound).Port;
-        server.Uri = new UriBuilder("ws", address.ToString(), port).Uri;
+        server.Uri = new UriBuilder(certificate is null ? "ws" : "wss", address.ToString(), port).Uri;
         logger.LogInformation("rosbridge listening on {Uri}.", server.Uri);
         return server;
     }
@@ -122,7 +157,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
         }
 
         await stopping.CancelAsync().ConfigureAwait(false);
-        await Task.WhenAll(running.Values).ConfigureAwait(false);
+        await Task.WhenAll(running.Values.Select(entry => entry.Run)).ConfigureAwait(false);
         using (var timeout = new CancellationTokenSource(StopTimeout))
         {
             await app.StopAsync(timeout.Token).ConfigureAwait(false);
@@ -130,7 +165,20 @@ public sealed class RosBridgeServer : IAsyncDisposable
 
         await app.DisposeAsync().ConfigureAwait(false);
         stopping.Dispose();
+        ownedCertificate?.Dispose();
         logger.LogInformation("rosbridge on {Uri} stopped.", Uri);
+    }
+
+    private static X509Certificate2? LoadCertificate(RosBridgeServerOptions options)
+    {
+        if (options.Certificate is not null)
+        {
+            return options.Certificate;
+        }
+
+        return options.CertificatePath is { } path
+            ? X509CertificateLoader.LoadPkcs12FromFile(path, options.CertificatePassword)
+            : null;
     }
 
     private static IPAddress ParseHost(string host)
@@ -161,19 +209,57 @@ public sealed class RosBridgeServer : IAsyncDisposable
         }
 
         WebSocket socket = await context.WebSockets.AcceptWebSocketAsync().ConfigureAwait(false);
-        long number = Interlocked.Increment(ref nextClient);
         string remote = $"{context.Connection.RemoteIpAddress}:{context.Connection.RemotePort}";
-        var client = new BridgeConnection(number, remote, socket, dispatcher, serializer, options, logger);
-        logger.LogInformation("Client {Number} ({Remote}) connected.", number, remote);
-        Task run = client.RunAsync(stopping.Token);
-        running[number] = run;
+        if (Interlocked.Increment(ref admitted) > options.MaxClients)
+        {
+            try
+            {
+                await RefuseFullAsync(socket, remote).ConfigureAwait(false);
+            }
+            finally
+            {
+                Interlocked.Decrement(ref admitted);
+            }
+
+            return;
+        }
+
         try
         {
-            await run.ConfigureAwait(false);
+            long number = Interlocked.Increment(ref nextClient);
+            var client = new BridgeConnection(number, remote, socket, dispatcher, serializer, options, logger);
+            logger.LogInformation("Client {Number} ({Remote}) connected.", number, remote);
+            Task run = client.RunAsync(stopping.Token);
+            running[number] = (client, run);
+            try
+            {
+                await run.ConfigureAwait(false);
+            }
+            finally
+            {
+                running.TryRemove(number, out _);
+            }
         }
         finally
         {
-            running.TryRemove(number, out _);
+            Interlocked.Decrement(ref admitted);
+        }
+    }
+
+    private async Task RefuseFullAsync(WebSocket socket, string remote)
+    {
+        logger.LogWarning("Refused a connection from {Remote}: the bridge already serves its maximum of {MaxClients} clients.", remote, options.MaxClients);
+
+        // 1013 "try again later" says the refusal is about load, not about the client.
+        const WebSocketCloseStatus TryAgainLater = (WebSocketCloseStatus)1013;
+        using var timeout = new CancellationTokenSource(TimeSpan.FromSeconds(1));
+        try
+        {
+            await socket.CloseOutputAsync(TryAgainLater, $"the bridge is full: at most {options.MaxClients} clients", timeout.Token).ConfigureAwait(false);
+        }
+        catch (Exception e) when (e is WebSocketException or OperationCanceledException)
+        {
+            // The client left first; there is nobody to tell.
         }
     }
 }

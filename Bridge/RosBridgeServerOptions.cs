@@ -1,12 +1,14 @@
 namespace RosSharp.Bridge;
 
 using System;
+using System.Globalization;
+using System.Security.Cryptography.X509Certificates;
 using Microsoft.Extensions.Logging;
 
 /// <summary>How a <see cref="RosBridgeServer"/> listens and behaves. Immutable; derive variants with <c>with</c>.</summary>
 public sealed record RosBridgeServerOptions
 {
-    /// <summary>The defaults: <c>127.0.0.1:9090</c>, messages up to 64 MiB, no logging.</summary>
+    /// <summary>The defaults: <c>ws://127.0.0.1:9090</c>, messages up to 64 MiB, 256 clients, no authentication, no logging.</summary>
     public static RosBridgeServerOptions Default { get; } = new();
 
     /// <summary>
@@ -26,6 +28,47 @@ public sealed record RosBridgeServerOptions
     /// </summary>
     public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
 
+    /// <summary>
+    /// How many clients may be connected at once; the next one is accepted only to be closed at
+    /// once with the reason (close status 1013, "try again later"), and a warning is logged.
+    /// </summary>
+    public int MaxClients { get; init; } = 256;
+
+    /// <summary>
+    /// How many messages may wait for one client that reads slower than they come. Past it, the
+    /// client's oldest topic messages are dropped (logged and counted in
+    /// <see cref="RosBridgeConnectionStatistics.DroppedMessages"/>); messages that must not be
+    /// lost — service calls and responses, action goals, cancels, feedback and results, status
+    /// messages — are never dropped: a client that lets that many of those pile up is disconnected.
+    /// </summary>
+    public int MaxSendQueueLength { get; init; } = 1000;
+
+    /// <summary>The most bytes that may wait for one client; beyond it the same rules as <see cref="MaxSendQueueLength"/> apply.</summary>
+    public long MaxSendQueueBytes { get; init; } = 16L * 1024 * 1024;
+
+    /// <summary>
+    /// The shared secret of the rosauth scheme. When set, every client must send a valid
+    /// <c>auth</c> operation first; one that sends anything else first, a wrong MAC, or an
+    /// expired <c>end</c> is disconnected and nothing it sent is relayed. Unset, no
+    /// authentication is asked for and <c>auth</c> is accepted unchecked.
+    /// </summary>
+    public string? AuthenticationSecret { get; init; }
+
+    /// <summary>How far an <c>auth</c> operation's time <c>t</c> may be from the bridge's clock, either way (rosauth allows 5 s).</summary>
+    public TimeSpan AuthenticationClockSkew { get; init; } = TimeSpan.FromSeconds(5);
+
+    /// <summary>
+    /// The TLS certificate (with its private key) to serve <c>wss://</c> with. When neither this
+    /// nor <see cref="CertificatePath"/> is set, the bridge serves plain <c>ws://</c>.
+    /// </summary>
+    public X509Certificate2? Certificate { get; init; }
+
+    /// <summary>A PKCS#12 (<c>.pfx</c>/<c>.p12</c>) file holding the TLS certificate and its private key, to serve <c>wss://</c>.</summary>
+    public string? CertificatePath { get; init; }
+
+    /// <summary>The password of <see cref="CertificatePath"/>, if it has one.</summary>
+    public string? CertificatePassword { get; init; }
+
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
@@ -34,4 +77,13 @@ public sealed record RosBridgeServerOptions
 
     /// <summary>A logger factory for the bridge and its web host (Kestrel); no logging unless set.</summary>
     public ILoggerFactory? LoggerFactory { get; init; }
+
+    // The generated ToString would print the secret and the certificate password into any log line that shows the options.
+    private bool PrintMembers(System.Text.StringBuilder builder)
+    {
+        builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, MaxClients = {MaxClients}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueLength = {MaxSendQueueLength}, MaxSendQueueBytes = {MaxSendQueueBytes}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}");
+        return true;
+    }
 }

@@ -53,7 +53,7 @@ internal sealed class TopicSubscriber : IDisposable
     {
         if (throttle is null)
         {
-            Client.Send(publish);
+            Client.SendTopicMessage(publish);
         }
         else
         {

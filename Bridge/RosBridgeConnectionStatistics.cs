@@ -1,0 +1,9 @@
+namespace RosSharp.Bridge;
+
+/// <summary>A snapshot of one connected client, for diagnostics and tests.</summary>
+/// <param name="Number">The bridge's number for the client, as its log lines give it.</param>
+/// <param name="Remote">The client's address and port.</param>
+/// <param name="QueuedMessages">How many messages wait in its send queue.</param>
+/// <param name="DroppedMessages">How many topic messages it lost so far because it did not keep up.</param>
+/// <param name="IsAuthenticated">Whether it passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</param>
+public sealed record RosBridgeConnectionStatistics(long Number, string Remote, int QueuedMessages, long DroppedMessages, bool IsAuthenticated);
