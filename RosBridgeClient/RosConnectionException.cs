@@ -28,6 +28,11 @@ public sealed class RosConnectionException : Exception
     {
         for (Exception? inner = e; inner is not null; inner = inner.InnerException)
         {
+            if (inner is System.Security.Authentication.AuthenticationException tls)
+            {
+                return "the TLS handshake failed (the server's certificate is not trusted unless a RemoteCertificateValidationCallback accepts it): " + tls.Message.TrimEnd('.');
+            }
+
             if (inner is SocketException socketError)
             {
                 return socketError.SocketErrorCode switch

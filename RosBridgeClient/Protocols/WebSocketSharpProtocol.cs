@@ -77,9 +77,11 @@ public sealed class WebSocketSharpProtocol : IProtocol
     /// <inheritdoc />
     public async Task ConnectAsync(CancellationToken cancellationToken)
     {
-        if (Uri.Scheme == "wss" && RemoteCertificateValidationCallback is not null)
+        if (Uri.Scheme == "wss")
         {
-            socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback;
+            // websocket-sharp's own default trusts every certificate; keep the system's verdict unless the caller opts out.
+            socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback
+                ?? ((_, _, _, errors) => errors == SslPolicyErrors.None);
         }
 
         // websocket-sharp connects synchronously; keep that off the caller's thread.

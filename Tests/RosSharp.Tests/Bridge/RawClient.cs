@@ -103,6 +103,41 @@ internal sealed class RawClient : IAsyncDisposable
         }
     }
 
+    /// <summary>
+    /// Reads until the bridge closes the connection, skipping what comes before, and returns the
+    /// close frame's status and reason and every message that came first.
+    /// </summary>
+    public async Task<(WebSocketCloseStatus? Status, string? Reason, List<JsonElement> Before)> ClosedAsync(TimeSpan? timeout = null)
+    {
+        var before = new List<JsonElement>();
+        using var cts = new CancellationTokenSource(timeout ?? Wait.Default);
+        using var message = new MemoryStream();
+        var buffer = new byte[16 * 1024];
+        try
+        {
+            while (true)
+            {
+                WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cts.Token);
+                if (result.MessageType == WebSocketMessageType.Close)
+                {
+                    return (result.CloseStatus, result.CloseStatusDescription, before);
+                }
+
+                message.Write(buffer, 0, result.Count);
+                if (result.EndOfMessage)
+                {
+                    using JsonDocument document = JsonDocument.Parse(message.ToArray());
+                    before.Add(document.RootElement.Clone());
+                    message.SetLength(0);
+                }
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            throw new TimeoutException("The bridge did not close the connection in time.");
+        }
+    }
+
     public async ValueTask DisposeAsync()
     {
         try
