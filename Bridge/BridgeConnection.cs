@@ -194,7 +194,7 @@ internal sealed class BridgeConnection
             ValueWebSocketReceiveResult received = await socket.ReceiveAsync(space, abort.Token).ConfigureAwait(false);
             if (received.MessageType == WebSocketMessageType.Close)
             {
-                return "closed by the client";
+                return refusal?.Description ?? "closed by the client";
             }
 
             length += received.Count;
@@ -214,7 +214,12 @@ internal sealed class BridgeConnection
                 continue;
             }
 
-            if (tooLarge)
+            if (refusal is not null)
+            {
+                // Refused: what it still sends is read and ignored until it answers the close
+                // frame (or the grace period cuts it off), so it does see the reason.
+            }
+            else if (tooLarge)
             {
                 SendStatus(StatusLevel.Error, $"Refused a message of {length} bytes: the bridge accepts at most {maxMessageSize}.", null);
                 logger.LogWarning("Client {Number} sent a message of {Length} bytes, over the limit of {Limit}; refused it.", Number, length, maxMessageSize);
@@ -225,11 +230,6 @@ internal sealed class BridgeConnection
                 // Binary frames are read as JSON text too: rosbridge clients send JSON either way.
                 // Dispatch is synchronous and keeps no reference to the buffer, which is reused below.
                 dispatcher.Dispatch(this, message.WrittenMemory);
-            }
-
-            if (refusal is { } refused)
-            {
-                return refused.Description;
             }
 
             length = 0;
