@@ -82,6 +82,9 @@ public sealed class WebSocketSharpProtocol : IProtocol
             // websocket-sharp's own default trusts every certificate; keep the system's verdict unless the caller opts out.
             socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback
                 ?? ((_, _, _, errors) => errors == SslPolicyErrors.None);
+
+            // Its default asks for TLS 1.0 only, which current servers refuse; let the system pick (TLS 1.2/1.3).
+            socket.SslConfiguration.EnabledSslProtocols = System.Security.Authentication.SslProtocols.None;
         }
 
         // websocket-sharp connects synchronously; keep that off the caller's thread.
