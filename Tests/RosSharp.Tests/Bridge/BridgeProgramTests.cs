@@ -80,6 +80,29 @@ public class BridgeProgramTests
         Assert.False(parsed.ShowHelp);
     }
 
+    [Fact]
+    public void The_command_line_reads_limits_secret_and_certificate_and_takes_secrets_from_the_environment()
+    {
+        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--cert", "bridge.pfx" }, out string? error, name => name switch
+        {
+            BridgeCommandLine.SecretVariable => "from the environment",
+            BridgeCommandLine.CertificatePasswordVariable => "pfx password",
+            _ => null,
+        });
+        BridgeCommandLine? overridden = BridgeCommandLine.Parse(new[] { "--auth-secret=given", "--cert-password", "p" }, out _, _ => "ignored");
+
+        Assert.Null(error);
+        Assert.Equal(3, parsed!.Options.MaxClients);
+        Assert.Equal("bridge.pfx", parsed.Options.CertificatePath);
+        Assert.Equal("from the environment", parsed.Options.AuthenticationSecret);
+        Assert.Equal("pfx password", parsed.Options.CertificatePassword);
+        Assert.Equal("given", overridden!.Options.AuthenticationSecret);
+        Assert.Equal("p", overridden.Options.CertificatePassword);
+        Assert.DoesNotContain("from the environment", parsed.Options.ToString());
+        Assert.Null(BridgeCommandLine.Parse(new[] { "--max-clients", "0" }, out string? refused));
+        Assert.Contains("--max-clients", refused);
+    }
+
     private static Process Start(params string[] args)
     {
         string dll = Path.Combine(AppContext.BaseDirectory, "RosSharp.Bridge.dll");
