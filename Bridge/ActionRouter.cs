@@ -102,7 +102,7 @@ internal sealed class ActionRouter
             Goal goal = RunningAt(client, action, id, "action_feedback");
             if (goal.FeedbackWanted && goal.Sender is { } sender)
             {
-                sender.Send(new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
+                sender.SendDroppable(new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
             }
         }
     }

@@ -80,11 +80,15 @@ internal sealed class BridgeConnection
     /// <summary>Records that the client passed the <c>auth</c> check.</summary>
     public void MarkAuthenticated() => Volatile.Write(ref authenticated, 1);
 
+    /// <summary>Serializes and queues one message that may be dropped under load (ROS 2 action feedback), as <see cref="SendDroppable(byte[])"/> does.</summary>
+    public bool SendDroppable<T>(T envelope) => SendDroppable(serializer.Serialize(envelope));
+
     /// <summary>
-    /// Queues one serialized topic message. When the client lags past the queue's bounds, its
-    /// oldest topic messages are dropped: a slow subscriber must not hold the bridge's memory.
+    /// Queues one serialized message that may be dropped (topic traffic). When the client lags
+    /// past the queue's bounds, its oldest such messages are dropped: a slow subscriber must not
+    /// hold the bridge's memory.
     /// </summary>
-    public bool SendTopicMessage(byte[] utf8Json)
+    public bool SendDroppable(byte[] utf8Json)
     {
         SendOutcome outcome = outgoing.Enqueue(utf8Json, mayDrop: true);
         if (outcome == SendOutcome.QueuedAfterDropping)
@@ -93,7 +97,7 @@ internal sealed class BridgeConnection
             // One line for the first loss and one per thousand after it, so a stalled client cannot flood the log.
             if (dropped == 1 || dropped % 1000 == 0)
             {
-                logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped its oldest topic messages, {Dropped} so far.", Number, Remote, dropped);
+                logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped its oldest topic and feedback messages, {Dropped} so far.", Number, Remote, dropped);
             }
         }
 

@@ -109,7 +109,7 @@ internal sealed class MessageThrottle : IDisposable
 
     private void SendNow(byte[] message, long now)
     {
-        client.SendTopicMessage(message);
+        client.SendDroppable(message);
         lastSent = now;
         sentAny = true;
     }

@@ -38,8 +38,8 @@ public sealed record RosBridgeServerOptions
     /// How many messages may wait for one client that reads slower than they come. Past it, the
     /// client's oldest topic messages are dropped (logged and counted in
     /// <see cref="RosBridgeConnectionStatistics.DroppedMessages"/>); messages that must not be
-    /// lost — service calls and responses, action goals, cancels, feedback and results, status
-    /// messages — are never dropped: a client that lets that many of those pile up is disconnected.
+    /// lost — service calls and responses, action goals, cancels and results, status messages —
+    /// are never dropped (ROS 2 action feedback may be, like topic traffic): a client that lets that many of those pile up is disconnected.
     /// </summary>
     public int MaxSendQueueLength { get; init; } = 1000;
 

@@ -7,8 +7,9 @@ using System.Threading.Tasks;
 
 /// <summary>
 /// One client's bounded queue of outgoing messages, read by its single writer loop. Topic
-/// traffic may be dropped, oldest first, when the bounds are reached; everything else (service
-/// calls and responses, action goals, feedback and results, status messages) is kept, because
+/// traffic and ROS 2 action feedback may be dropped, oldest first, when the bounds are reached
+/// (feedback is a stream like a topic, and ROS 1 feedback is a topic); everything else (service
+/// calls and responses, action goals, cancels and results, status messages) is kept, because
 /// losing one would leave a call or a goal hanging. Messages leave in the order they came.
 /// </summary>
 internal sealed class SendQueue
@@ -33,7 +34,7 @@ internal sealed class SendQueue
         this.maxBytes = maxBytes;
     }
 
-    /// <summary>How many topic messages were dropped so far to keep within the bounds.</summary>
+    /// <summary>How many droppable messages were dropped so far to keep within the bounds.</summary>
     public long Dropped => Interlocked.Read(ref dropped);
 
     /// <summary>How many messages wait now.</summary>

@@ -53,7 +53,7 @@ internal sealed class TopicSubscriber : IDisposable
     {
         if (throttle is null)
         {
-            Client.SendTopicMessage(publish);
+            Client.SendDroppable(publish);
         }
         else
         {
