@@ -1,6 +1,7 @@
 namespace RosSharp.Bridge;
 
 using System;
+using System.Collections.Generic;
 using System.Globalization;
 
 /// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
@@ -32,6 +33,17 @@ internal sealed record BridgeCommandLine
         Prints 'Listening on ws://HOST:PORT' (wss:// with --cert) once it accepts connections;
         Ctrl+C stops it.
         """;
+
+    // Each option that takes a value, and how it changes the options; null means the value is not a valid number.
+    private static readonly Dictionary<string, Func<RosBridgeServerOptions, string, RosBridgeServerOptions?>> Setters = new(StringComparer.Ordinal)
+    {
+        ["--host"] = (options, value) => options with { Host = value },
+        ["--port"] = (options, value) => Number(value, 0, 65535) is { } port ? options with { Port = port } : null,
+        ["--max-clients"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxClients = max } : null,
+        ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
+        ["--cert"] = (options, value) => options with { CertificatePath = value },
+        ["--cert-password"] = (options, value) => options with { CertificatePassword = value },
+    };
 
     public RosBridgeServerOptions Options { get; init; } = RosBridgeServerOptions.Default;
 
@@ -68,79 +80,40 @@ internal sealed record BridgeCommandLine
                 value = arg[(equals + 1)..];
             }
 
-            switch (name)
+            if (name is "-h" or "--help")
             {
-                case "-h" or "--help":
-                    result = result with { ShowHelp = true };
-                    break;
-                case "--host":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { Host = value! } };
-                    break;
-                case "--port":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    if (!int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int port) || port > 65535)
-                    {
-                        error = $"--port takes a number from 0 to 65535, not '{value}'";
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { Port = port } };
-                    break;
-                case "--max-clients":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    if (!int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int maxClients) || maxClients < 1)
-                    {
-                        error = $"--max-clients takes a positive number, not '{value}'";
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { MaxClients = maxClients } };
-                    break;
-                case "--auth-secret":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { AuthenticationSecret = value } };
-                    break;
-                case "--cert":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { CertificatePath = value } };
-                    break;
-                case "--cert-password":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { CertificatePassword = value } };
-                    break;
-                default:
-                    error = $"unknown option '{arg}'";
-                    return null;
+                result = result with { ShowHelp = true };
+                continue;
             }
+
+            if (!Setters.TryGetValue(name, out Func<RosBridgeServerOptions, string, RosBridgeServerOptions?>? set))
+            {
+                error = $"unknown option '{arg}'";
+                return null;
+            }
+
+            if (!TryValue(args, ref i, ref value, name, out error))
+            {
+                return null;
+            }
+
+            RosBridgeServerOptions? options = set(result.Options, value!);
+            if (options is null)
+            {
+                error = name == "--port"
+                    ? $"--port takes a number from 0 to 65535, not '{value}'"
+                    : $"{name} takes a positive number, not '{value}'";
+                return null;
+            }
+
+            result = result with { Options = options };
         }
 
         return result;
     }
+
+    private static int? Number(string value, int min, int max) =>
+        int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int number) && number >= min && number <= max ? number : null;
 
     private static bool TryValue(string[] args, ref int i, ref string? value, string name, out string? error)
     {

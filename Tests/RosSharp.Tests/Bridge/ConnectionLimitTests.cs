@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
+[Collection(HeavyLoadCollection.Name)]
 public class ConnectionLimitTests
 {
     [Fact]

@@ -41,30 +41,8 @@ internal sealed class RawClient : IAsyncDisposable
     public async Task<JsonElement> ReceiveAsync(TimeSpan? timeout = null)
     {
         using var cts = new CancellationTokenSource(timeout ?? Wait.Default);
-        using var message = new MemoryStream();
-        var buffer = new byte[16 * 1024];
-        try
-        {
-            while (true)
-            {
-                WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cts.Token);
-                if (result.MessageType == WebSocketMessageType.Close)
-                {
-                    throw new InvalidOperationException("The bridge closed the connection.");
-                }
-
-                message.Write(buffer, 0, result.Count);
-                if (result.EndOfMessage)
-                {
-                    using JsonDocument document = JsonDocument.Parse(message.ToArray());
-                    return document.RootElement.Clone();
-                }
-            }
-        }
-        catch (OperationCanceledException)
-        {
-            throw new TimeoutException("The bridge sent nothing in time.");
-        }
+        (JsonElement? message, _, _) = await NextFrameAsync(cts.Token, "The bridge sent nothing in time.");
+        return message ?? throw new InvalidOperationException("The bridge closed the connection.");
     }
 
     /// <summary>The next message, which must be of <paramref name="op"/>.</summary>
@@ -111,30 +89,44 @@ internal sealed class RawClient : IAsyncDisposable
     {
         var before = new List<JsonElement>();
         using var cts = new CancellationTokenSource(timeout ?? Wait.Default);
+        while (true)
+        {
+            (JsonElement? message, WebSocketCloseStatus? status, string? reason) = await NextFrameAsync(cts.Token, "The bridge did not close the connection in time.");
+            if (message is null)
+            {
+                return (status, reason, before);
+            }
+
+            before.Add(message.Value);
+        }
+    }
+
+    /// <summary>The next whole message, or <c>null</c> with the close frame's status and reason.</summary>
+    private async Task<(JsonElement? Message, WebSocketCloseStatus? Status, string? Reason)> NextFrameAsync(CancellationToken cancellationToken, string timedOut)
+    {
         using var message = new MemoryStream();
         var buffer = new byte[16 * 1024];
         try
         {
             while (true)
             {
-                WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cts.Token);
+                WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cancellationToken);
                 if (result.MessageType == WebSocketMessageType.Close)
                 {
-                    return (result.CloseStatus, result.CloseStatusDescription, before);
+                    return (null, result.CloseStatus, result.CloseStatusDescription);
                 }
 
                 message.Write(buffer, 0, result.Count);
                 if (result.EndOfMessage)
                 {
                     using JsonDocument document = JsonDocument.Parse(message.ToArray());
-                    before.Add(document.RootElement.Clone());
-                    message.SetLength(0);
+                    return (document.RootElement.Clone(), null, null);
                 }
             }
         }
         catch (OperationCanceledException)
         {
-            throw new TimeoutException("The bridge did not close the connection in time.");
+            throw new TimeoutException(timedOut);
         }
     }
 
