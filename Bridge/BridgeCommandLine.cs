@@ -1,13 +1,21 @@
 namespace RosSharp.Bridge;
 
 using System;
+using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
 internal sealed record BridgeCommandLine
 {
+    /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
+    public const string SecretVariable = "ROSSHARP_BRIDGE_AUTH_SECRET";
+
+    /// <summary>The environment variable that gives the certificate's password when <c>--cert-password</c> does not.</summary>
+    public const string CertificatePasswordVariable = "ROSSHARP_BRIDGE_CERT_PASSWORD";
+
     public const string Usage = """
-        Usage: RosSharp.Bridge [--host ADDRESS] [--port N]
+        Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N]
+                               [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
 
         A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
         between its WebSocket clients.
@@ -15,19 +23,50 @@ internal sealed record BridgeCommandLine
         Options:
           --host ADDRESS   IP address or 'localhost' to listen on (default 127.0.0.1)
           --port N         TCP port, 0 to let the system choose (default 9090)
+          --max-clients N  Clients served at once; the next is refused (default 256)
+          --auth-secret S  Require rosauth 'auth' first, checked with secret S
+                           (or set ROSSHARP_BRIDGE_AUTH_SECRET)
+          --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
+          --cert-password P  The certificate's password (or ROSSHARP_BRIDGE_CERT_PASSWORD)
           -h, --help       Show this help and exit
 
-        Prints 'Listening on ws://HOST:PORT' once it accepts connections; Ctrl+C stops it.
+        Prints 'Listening on ws://HOST:PORT' (wss:// with --cert) once it accepts connections;
+        Ctrl+C stops it.
         """;
+
+    // Each option that takes a value, and how it changes the options; null means the value is not a valid number.
+    private static readonly Dictionary<string, Func<RosBridgeServerOptions, string, RosBridgeServerOptions?>> Setters = new(StringComparer.Ordinal)
+    {
+        ["--host"] = (options, value) => options with { Host = value },
+        ["--port"] = (options, value) => Number(value, 0, 65535) is { } port ? options with { Port = port } : null,
+        ["--max-clients"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxClients = max } : null,
+        ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
+        ["--cert"] = (options, value) => options with { CertificatePath = value },
+        ["--cert-password"] = (options, value) => options with { CertificatePassword = value },
+    };
 
     public RosBridgeServerOptions Options { get; init; } = RosBridgeServerOptions.Default;
 
     public bool ShowHelp { get; init; }
 
-    /// <summary>The options in <paramref name="args"/>; <paramref name="error"/> says what is wrong when they cannot be read.</summary>
-    public static BridgeCommandLine? Parse(string[] args, out string? error)
+    /// <summary>
+    /// The options in <paramref name="args"/>, with the secret and certificate password taken from
+    /// <paramref name="environment"/> when the arguments do not give them; <paramref name="error"/>
+    /// says what is wrong when they cannot be read.
+    /// </summary>
+    public static BridgeCommandLine? Parse(string[] args, out string? error, Func<string, string?>? environment = null)
     {
-        var result = new BridgeCommandLine();
+        environment ??= static _ => null;
+        string? secret = environment(SecretVariable);
+        string? password = environment(CertificatePasswordVariable);
+        var result = new BridgeCommandLine
+        {
+            Options = RosBridgeServerOptions.Default with
+            {
+                AuthenticationSecret = string.IsNullOrEmpty(secret) ? null : secret,
+                CertificatePassword = string.IsNullOrEmpty(password) ? null : password,
+            },
+        };
         error = null;
         for (int i = 0; i < args.Length; i++)
         {
@@ -41,41 +80,40 @@ internal sealed record BridgeCommandLine
                 value = arg[(equals + 1)..];
             }
 
-            switch (name)
+            if (name is "-h" or "--help")
             {
-                case "-h" or "--help":
-                    result = result with { ShowHelp = true };
-                    break;
-                case "--host":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { Host = value! } };
-                    break;
-                case "--port":
-                    if (!TryValue(args, ref i, ref value, name, out error))
-                    {
-                        return null;
-                    }
-
-                    if (!int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int port) || port > 65535)
-                    {
-                        error = $"--port takes a number from 0 to 65535, not '{value}'";
-                        return null;
-                    }
-
-                    result = result with { Options = result.Options with { Port = port } };
-                    break;
-                default:
-                    error = $"unknown option '{arg}'";
-                    return null;
+                result = result with { ShowHelp = true };
+                continue;
             }
+
+            if (!Setters.TryGetValue(name, out Func<RosBridgeServerOptions, string, RosBridgeServerOptions?>? set))
+            {
+                error = $"unknown option '{arg}'";
+                return null;
+            }
+
+            if (!TryValue(args, ref i, ref value, name, out error))
+            {
+                return null;
+            }
+
+            RosBridgeServerOptions? options = set(result.Options, value!);
+            if (options is null)
+            {
+                error = name == "--port"
+                    ? $"--port takes a number from 0 to 65535, not '{value}'"
+                    : $"{name} takes a positive number, not '{value}'";
+                return null;
+            }
+
+            result = result with { Options = options };
         }
 
         return result;
     }
+
+    private static int? Number(string value, int min, int max) =>
+        int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int number) && number >= min && number <= max ? number : null;
 
     private static bool TryValue(string[] args, ref int i, ref string? value, string name, out string? error)
     {

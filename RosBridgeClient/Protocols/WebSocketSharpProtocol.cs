@@ -77,9 +77,14 @@ public sealed class WebSocketSharpProtocol : IProtocol
     /// <inheritdoc />
     public async Task ConnectAsync(CancellationToken cancellationToken)
     {
-        if (Uri.Scheme == "wss" && RemoteCertificateValidationCallback is not null)
+        if (Uri.Scheme == "wss")
         {
-            socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback;
+            // websocket-sharp's own default trusts every certificate; keep the system's verdict unless the caller opts out.
+            socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback
+                ?? ((_, _, _, errors) => errors == SslPolicyErrors.None);
+
+            // Its default asks for TLS 1.0 only, which current servers refuse; let the system pick (TLS 1.2/1.3).
+            socket.SslConfiguration.EnabledSslProtocols = System.Security.Authentication.SslProtocols.None;
         }
 
         // websocket-sharp connects synchronously; keep that off the caller's thread.
