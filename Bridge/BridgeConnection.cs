@@ -109,9 +109,12 @@ internal sealed class BridgeConnection
     /// <c>false</c> when the connection is closing. A client so far behind that these too pile
     /// past the queue's bounds is disconnected rather than silently missing one.
     /// </summary>
-    public bool Send<T>(T envelope)
+    public bool Send<T>(T envelope) => SendKept(serializer.Serialize(envelope));
+
+    /// <summary>Queues one serialized message that must not be lost, as <see cref="Send{T}(T)"/> does.</summary>
+    public bool SendKept(byte[] utf8Json)
     {
-        SendOutcome outcome = outgoing.Enqueue(serializer.Serialize(envelope), mayDrop: false);
+        SendOutcome outcome = outgoing.Enqueue(utf8Json, mayDrop: false);
         if (outcome == SendOutcome.Overflow)
         {
             logger.LogWarning("Client {Number} ({Remote}) let too many replies pile up unread; disconnecting it.", Number, Remote);

@@ -94,12 +94,22 @@ internal sealed class TopicRouter
                 state.Latched[client] = publish;
             }
 
+            bool mayDrop = !MustNotBeDropped(state.Type);
             foreach (TopicSubscriber subscriber in state.Subscribers.Values)
             {
-                subscriber.Deliver(publish);
+                subscriber.Deliver(publish, mayDrop);
             }
         }
     }
+
+    // actionlib's goals, cancels and results travel as topics, but each one is an event that is
+    // never repeated: a lagging client that lost one would wait forever (or mark the goal LOST).
+    // Status arrays and feedback are superseded by the next ones, so they stay droppable.
+    private static bool MustNotBeDropped(string? type) =>
+        type is not null
+        && (type.EndsWith("ActionResult", StringComparison.Ordinal)
+            || type.EndsWith("ActionGoal", StringComparison.Ordinal)
+            || RosTypeName.AreSame(type, "actionlib_msgs/GoalID"));
 
     public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength)
     {

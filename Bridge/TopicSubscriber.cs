@@ -49,9 +49,14 @@ internal sealed class TopicSubscriber : IDisposable
         return removed;
     }
 
-    public void Deliver(byte[] publish)
+    /// <summary>Sends one publish; <paramref name="mayDrop"/> <c>false</c> keeps it even when the client lags (see <see cref="TopicRouter"/>).</summary>
+    public void Deliver(byte[] publish, bool mayDrop = true)
     {
-        if (throttle is null)
+        if (!mayDrop)
+        {
+            Client.SendKept(publish);
+        }
+        else if (throttle is null)
         {
             Client.SendDroppable(publish);
         }
