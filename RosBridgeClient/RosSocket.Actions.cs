@@ -112,7 +112,7 @@ public sealed partial class RosSocket
             message => queue.Post(() => AcceptGoal(action, message, onGoal)),
             goalId => queue.Post(() => onCancel(goalId)));
         actions[action] = provider;
-        _ = Send(new ActionAdvertisement { type = actionType, action = action }, track: false);
+        Announce("advertise_action:" + action, new ActionAdvertisement { type = actionType, action = action });
     }
 
     /// <summary>Withdraws an action offered with <see cref="AdvertiseAction{TGoal}"/>.</summary>
@@ -120,6 +120,7 @@ public sealed partial class RosSocket
     {
         if (action is not null && actions.TryRemove(action, out _))
         {
+            Withdraw("advertise_action:" + action);
             _ = Send(new ActionUnadvertisement { action = action }, track: false);
         }
     }

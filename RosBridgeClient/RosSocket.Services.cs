@@ -171,7 +171,7 @@ public sealed partial class RosSocket
         string type = Message.GetRosMessageName<TRequest>();
         var queue = new SerialQueue(log, $"service {service}");
         services[service] = new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler)));
-        _ = Send(new ServiceAdvertisement { type = type, service = service }, track: false);
+        Announce("advertise_service:" + service, new ServiceAdvertisement { type = type, service = service });
         return service;
     }
 
@@ -180,6 +180,7 @@ public sealed partial class RosSocket
     {
         if (service is not null && services.TryRemove(service, out _))
         {
+            Withdraw("advertise_service:" + service);
             _ = Send(new ServiceUnadvertisement { service = service }, track: false);
         }
     }

@@ -31,7 +31,7 @@ public sealed partial class RosSocket
         RequireName(type, nameof(type));
         string id = NextId("advertise", topic);
         publishers[id] = new Publisher(topic, type);
-        _ = Send(new Advertisement { id = id, topic = topic, type = type, latch = latch ? true : null, queue_size = queueSize }, track: false);
+        Announce(id, new Advertisement { id = id, topic = topic, type = type, latch = latch ? true : null, queue_size = queueSize });
         return id;
     }
 
@@ -57,7 +57,8 @@ public sealed partial class RosSocket
         cancellationToken.ThrowIfCancellationRequested();
         // The advertisement id is this socket's handle; on the wire each message gets its own
         // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
-        return Send(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message }, track: true);
+        byte[] bytes = serializer.Serialize(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message });
+        return SendRaw(bytes, track: true, publish: true);
     }
 
     /// <summary>Withdraws an advertisement.</summary>
@@ -65,6 +66,7 @@ public sealed partial class RosSocket
     {
         if (id is not null && publishers.TryRemove(id, out Publisher? publisher))
         {
+            Withdraw(id);
             _ = Send(new Unadvertisement { id = NextId("unadvertise", publisher.Topic), topic = publisher.Topic }, track: false);
         }
     }
@@ -129,7 +131,8 @@ public sealed partial class RosSocket
                 : new[] { subscriber };
         }
 
-        _ = Send(
+        Announce(
+            id,
             new Subscription
             {
                 id = id,
@@ -139,8 +142,7 @@ public sealed partial class RosSocket
                 queue_length = queue_length,
                 fragment_size = fragment_size == int.MaxValue ? null : fragment_size,
                 compression = compression,
-            },
-            track: false);
+            });
         return id;
     }
 
@@ -153,6 +155,7 @@ public sealed partial class RosSocket
         }
 
         subscriber.Active = false;
+        Withdraw(id);
         lock (topicLock)
         {
             TopicSubscriber[] rest = subscribersByTopic.TryGetValue(subscriber.Topic, out TopicSubscriber[]? existing)

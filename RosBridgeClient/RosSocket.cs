@@ -39,11 +39,14 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private long nextId;
     private RosSocketState state = RosSocketState.Disconnected;
+    private readonly ConcurrentDictionary<string, Announcement> announcements = new(StringComparer.Ordinal);
+    private readonly Random jitter = new();
     private Task? connecting;
-    private Task? reader;
-    private Task? writer;
+    private Connection? current;
+    private Task? reconnecting;
     private Exception? closeReason;
     private volatile bool closeRequested;
+    private int queuedPublishes;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -79,6 +82,13 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     /// <summary>Raised when <see cref="State"/> changes; never on the receive loop.</summary>
     public event EventHandler<RosSocketState>? StateChanged;
+
+    /// <summary>
+    /// Raised when an open connection breaks and the socket starts reconnecting (see
+    /// <see cref="RosSocketOptions.Reconnect"/>), after pending calls and goals sent from here have
+    /// failed; never on the receive loop. A socket that closes instead completes <see cref="Completion"/>.
+    /// </summary>
+    public event EventHandler<RosConnectionException>? ConnectionLost;
 
     /// <summary>Raised for each <c>status</c> message from the bridge; never on the receive loop. Each is also logged.</summary>
     public event EventHandler<RosStatusMessage>? StatusReceived;
@@ -209,8 +219,103 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         log.Info($"Connected to {Uri}.");
-        reader = Task.Run(ReadLoopAsync);
-        writer = Task.Run(WriteLoopAsync);
+        StartConnection(restore: false);
+    }
+
+    private void StartConnection(bool restore)
+    {
+        var connection = new Connection(lifetime.Token, restore);
+        lock (stateLock)
+        {
+            current = connection;
+        }
+
+        connection.Reader = Task.Run(() => ReadLoopAsync(connection));
+        connection.Writer = Task.Run(() => WriteLoopAsync(connection));
+        connection.Started.TrySetResult(true);
+    }
+
+    /// <summary>
+    /// An open connection broke: closes the socket, or, with reconnect on, fails what was in
+    /// flight and starts reconnecting. Runs once per connection, on its reader or writer.
+    /// </summary>
+    private void OnConnectionBroken(Connection connection, RosConnectionException lost)
+    {
+        if (Interlocked.Exchange(ref connection.Broken, 1) != 0)
+        {
+            return;
+        }
+
+        if (!options.Reconnect.Enabled || closeRequested)
+        {
+            Shutdown(lost);
+            return;
+        }
+
+        connection.Stop();
+        if (!SetState(RosSocketState.Reconnecting))
+        {
+            return;
+        }
+
+        log.Warn($"Lost the connection to {Uri} ({lost.Cause}); reconnecting.");
+        FailPendingCalls(lost);
+        EndSentGoals(lost.Cause);
+        events.Post(() => ConnectionLost?.Invoke(this, lost));
+        lock (stateLock)
+        {
+            reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
+        }
+    }
+
+    private async Task ReconnectAsync(Connection broken, RosConnectionException lost)
+    {
+        // The transport serves one connection at a time: the old one's loops must be done with it.
+        await broken.Started.Task.ConfigureAwait(false);
+        await Task.WhenAll(broken.Reader, broken.Writer).ConfigureAwait(false);
+        broken.Dispose();
+        ReconnectOptions policy = options.Reconnect;
+        string cause = lost.Cause;
+        int attempt = 0;
+        while (policy.MaxAttempts is not { } most || attempt < most)
+        {
+            attempt++;
+            try
+            {
+                await Task.Delay(policy.DelayBefore(attempt, jitter.NextDouble()), lifetime.Token).ConfigureAwait(false);
+                using var timeout = CancellationTokenSource.CreateLinkedTokenSource(lifetime.Token);
+                timeout.CancelAfter(options.ConnectTimeout);
+                await protocol.ConnectAsync(timeout.Token).ConfigureAwait(false);
+            }
+            catch (OperationCanceledException) when (lifetime.IsCancellationRequested)
+            {
+                return;
+            }
+#pragma warning disable CA1031 // Any failure to connect is one more attempt.
+            catch (Exception e)
+#pragma warning restore CA1031
+            {
+                cause = e is RosConnectionException known ? known.Cause : e is OperationCanceledException ? "timed out" : RosConnectionException.Describe(e);
+                log.Info($"Reconnect attempt {attempt} to {Uri} failed: {cause}.");
+                continue;
+            }
+
+            if (closeRequested || State != RosSocketState.Reconnecting)
+            {
+                return;
+            }
+
+            StartConnection(restore: true);
+            if (SetState(RosSocketState.Connected))
+            {
+                log.Info($"Reconnected to {Uri} after {attempt} attempt(s).");
+            }
+
+            return;
+        }
+
+        log.Error($"Gave up reconnecting to {Uri} after {attempt} attempt(s).");
+        Shutdown(new RosConnectionException(Uri, $"gave up reconnecting after {attempt} attempt(s): {cause}"));
     }
 
     private async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
@@ -220,8 +325,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         lock (stateLock)
         {
             bool open = state != RosSocketState.Closed;
-            running = open ? writer : null;
-            receiving = open ? reader : null;
+            running = open ? current?.Writer : null;
+            receiving = open ? current?.Reader : null;
         }
 
         // From here on, the end of the stream is the close we asked for, not a lost connection.
@@ -269,10 +374,25 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         Shutdown(null);
-        await protocol.DisposeAsync().ConfigureAwait(false);
-        if (reader is not null)
+        Task? retrying;
+        Connection? last;
+        lock (stateLock)
         {
-            await reader.ConfigureAwait(false);
+            retrying = reconnecting;
+            last = current;
+        }
+
+        // A reconnect under way stops at the lifetime's end; the transport must be free of it first.
+        if (retrying is not null)
+        {
+            await retrying.ConfigureAwait(false);
+        }
+
+        await protocol.DisposeAsync().ConfigureAwait(false);
+        if (last is not null)
+        {
+            await last.Started.Task.ConfigureAwait(false);
+            await last.Reader.ConfigureAwait(false);
         }
     }
 
@@ -295,6 +415,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
         while (outgoing.Reader.TryRead(out Outgoing item))
         {
+            Dequeued(item);
             item.Sent?.TrySetException(lost);
         }
 
@@ -339,28 +460,88 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         return SendRaw(bytes, track);
     }
 
-    private Task SendRaw(byte[] bytes, bool track)
+    /// <summary>
+    /// Queues an envelope that sets up something on the bridge (an advertisement, a subscription,
+    /// an advertised service or action) and keeps it under <paramref name="key"/>, so a new
+    /// connection sends it again before any other traffic.
+    /// </summary>
+    private void Announce<T>(string key, T envelope)
     {
-        TaskCompletionSource<bool>? sent = track ? new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously) : null;
-        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent)))
+        byte[] bytes = serializer.Serialize(envelope);
+        announcements[key] = new Announcement(Interlocked.Increment(ref nextId), bytes);
+        _ = SendRaw(bytes, track: false);
+    }
+
+    /// <summary>Forgets what <see cref="Announce"/> kept under <paramref name="key"/>.</summary>
+    private void Withdraw(string key) => announcements.TryRemove(key, out _);
+
+    private Task SendRaw(byte[] bytes, bool track, bool publish = false)
+    {
+        if (publish && State == RosSocketState.Reconnecting)
         {
+            ReconnectOptions policy = options.Reconnect;
+            if (policy.WhileReconnecting == PublishWhileReconnecting.Refuse)
+            {
+                throw new RosConnectionException(Uri, "the connection was lost and the socket is reconnecting");
+            }
+
+            if (Interlocked.Increment(ref queuedPublishes) > policy.MaxQueuedPublishes)
+            {
+                Interlocked.Decrement(ref queuedPublishes);
+                throw new RosSendQueueFullException(policy.MaxQueuedPublishes);
+            }
+        }
+        else if (publish)
+        {
+            Interlocked.Increment(ref queuedPublishes);
+        }
+
+        TaskCompletionSource<bool>? sent = track ? new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously) : null;
+        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent, publish)))
+        {
+            if (publish)
+            {
+                Interlocked.Decrement(ref queuedPublishes);
+            }
+
             throw new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
         }
 
         return sent?.Task ?? Task.CompletedTask;
     }
 
-    private async Task WriteLoopAsync()
+    private void Dequeued(Outgoing item)
     {
+        if (item.Publish)
+        {
+            Interlocked.Decrement(ref queuedPublishes);
+        }
+    }
+
+    private async Task WriteLoopAsync(Connection connection)
+    {
+        await connection.Started.Task.ConfigureAwait(false);
+        CancellationToken token = connection.Token;
         try
         {
-            while (await outgoing.Reader.WaitToReadAsync(lifetime.Token).ConfigureAwait(false))
+            if (connection.Restore)
+            {
+                // Everything set up before the break goes first, so queued publishes, calls and
+                // goals find their advertisements and subscriptions in place on the new bridge.
+                foreach (Announcement announcement in announcements.Values.OrderBy(a => a.Order).ToArray())
+                {
+                    await protocol.SendAsync(announcement.Bytes, token).ConfigureAwait(false);
+                }
+            }
+
+            while (await outgoing.Reader.WaitToReadAsync(token).ConfigureAwait(false))
             {
                 while (outgoing.Reader.TryRead(out Outgoing item))
                 {
+                    Dequeued(item);
                     try
                     {
-                        await protocol.SendAsync(item.Bytes, lifetime.Token).ConfigureAwait(false);
+                        await protocol.SendAsync(item.Bytes, token).ConfigureAwait(false);
                         item.Sent?.TrySetResult(true);
                     }
                     catch (Exception e)
@@ -373,32 +554,34 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
         catch (OperationCanceledException)
         {
-            // Closing.
+            // Closing, or the connection broke and its reader saw it first.
         }
 #pragma warning disable CA1031 // Any transport failure ends the connection the same way.
         catch (Exception e)
 #pragma warning restore CA1031
         {
-            log.Error($"Sending to {Uri} failed; closing the connection.", e);
-            Shutdown(e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
+            log.Error($"Sending to {Uri} failed; the connection is lost.", e);
+            OnConnectionBroken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
         }
     }
 
-    private async Task ReadLoopAsync()
+    private async Task ReadLoopAsync(Connection connection)
     {
+        await connection.Started.Task.ConfigureAwait(false);
+        CancellationToken token = connection.Token;
         try
         {
-            while (!lifetime.IsCancellationRequested)
+            while (!token.IsCancellationRequested)
             {
-                byte[]? message = await protocol.ReceiveAsync(lifetime.Token).ConfigureAwait(false);
+                byte[]? message = await protocol.ReceiveAsync(token).ConfigureAwait(false);
                 if (message is null)
                 {
                     // The server's answer to our own close handshake also ends the stream.
-                    if (State != RosSocketState.Closed && !lifetime.IsCancellationRequested && !closeRequested)
+                    if (State != RosSocketState.Closed && !token.IsCancellationRequested && !closeRequested)
                     {
                         log.Warn($"The connection to {Uri} was closed by the server.");
-                        Shutdown(new RosConnectionException(Uri, "the connection was lost"));
-                        await AnswerServerCloseAsync().ConfigureAwait(false);
+                        OnConnectionBroken(connection, new RosConnectionException(Uri, "the connection was lost"));
+                        await AnswerServerCloseAsync(connection).ConfigureAwait(false);
                     }
 
                     return;
@@ -421,20 +604,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 return;
             }
 
-            log.Error($"Receiving from {Uri} failed; closing the connection.", e);
-            Shutdown(new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
+            log.Error($"Receiving from {Uri} failed; the connection is lost.", e);
+            OnConnectionBroken(connection, new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
         }
     }
 
     /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
-    private async Task AnswerServerCloseAsync()
+    private async Task AnswerServerCloseAsync(Connection connection)
     {
-        // The writer stops on Shutdown; only then may the close frame be sent.
-        if (writer is not null)
-        {
-            await writer.ConfigureAwait(false);
-        }
-
+        // The writer stops when the connection breaks; only then may the close frame be sent.
+        await connection.Writer.ConfigureAwait(false);
         using var wait = new CancellationTokenSource(CloseGrace);
         try
         {
@@ -580,14 +759,64 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private readonly struct Outgoing
     {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent)
+        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, bool publish)
         {
             Bytes = bytes;
             Sent = sent;
+            Publish = publish;
         }
 
         public byte[] Bytes { get; }
 
         public TaskCompletionSource<bool>? Sent { get; }
+
+        /// <summary>Whether this is a publish, which counts against <see cref="ReconnectOptions.MaxQueuedPublishes"/>.</summary>
+        public bool Publish { get; }
+    }
+
+    /// <summary>What <see cref="Announce"/> keeps: the envelope, and when it was first sent, to restore in that order.</summary>
+    private sealed class Announcement
+    {
+        public Announcement(long order, byte[] bytes)
+        {
+            Order = order;
+            Bytes = bytes;
+        }
+
+        public long Order { get; }
+
+        public byte[] Bytes { get; }
+    }
+
+    /// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>
+    private sealed class Connection
+    {
+        private readonly CancellationTokenSource stop;
+
+        public Connection(CancellationToken lifetime, bool restore)
+        {
+            stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
+            Token = stop.Token;
+            Restore = restore;
+        }
+
+        public CancellationToken Token { get; }
+
+        /// <summary>Whether the writer first sends every announcement again: this connection replaces a broken one.</summary>
+        public bool Restore { get; }
+
+        /// <summary>Set once both loops are assigned; each loop, and whoever awaits them, waits for it first.</summary>
+        public TaskCompletionSource<bool> Started { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
+
+        public Task Reader { get; set; } = Task.CompletedTask;
+
+        public Task Writer { get; set; } = Task.CompletedTask;
+
+        /// <summary>1 once the break has been handled.</summary>
+        public int Broken;
+
+        public void Stop() => stop.Cancel();
+
+        public void Dispose() => stop.Dispose();
     }
 }

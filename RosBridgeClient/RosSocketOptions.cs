@@ -36,4 +36,11 @@ public sealed record RosSocketOptions
 
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
+
+    /// <summary>
+    /// Whether the socket reconnects after an open connection breaks, how it backs off, and what
+    /// publishing does meanwhile; off unless set (<see cref="ReconnectOptions.Default"/>), use
+    /// <see cref="ReconnectOptions.On"/> to turn it on.
+    /// </summary>
+    public ReconnectOptions Reconnect { get; init; } = ReconnectOptions.Default;
 }

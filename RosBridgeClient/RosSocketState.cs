@@ -14,4 +14,10 @@ public enum RosSocketState
 
     /// <summary>Closed by the user, by the server, or after a failed connect. Nothing more is sent.</summary>
     Closed,
+
+    /// <summary>
+    /// The connection broke and the socket is opening a new one (see <see cref="RosSocketOptions.Reconnect"/>).
+    /// What was in flight has failed; new messages wait, within <see cref="ReconnectOptions.MaxQueuedPublishes"/>.
+    /// </summary>
+    Reconnecting,
 }

@@ -191,6 +191,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             }
 
             disposed = true;
+            socket.ConnectionLost -= OnConnectionLost;
             watchdog?.Dispose();
             live = TakeAllLive();
             subscribed = subscriptions.ToArray<string?>();
@@ -290,6 +291,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             watchdog = new Timer(static s => ((ActionClient<TGoal, TFeedback, TResult>)s!).LoseGoalsOfASilentServer(), this, period, period);
         }
 
+        // With reconnect on, a broken connection does not close the socket, but the goals' messages
+        // in flight are gone: they end LOST just the same, and the client goes on with new goals.
+        socket.ConnectionLost += OnConnectionLost;
         _ = socket.Completion.ContinueWith(
             _ => OnSocketClosed(),
             CancellationToken.None,
@@ -523,14 +527,24 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
     private void OnSocketClosed()
     {
-        Tracked[] live;
         lock (gate)
         {
             watchdog?.Dispose();
+        }
+
+        LoseLiveGoals(socket.CloseReason?.Message ?? "the connection to rosbridge was closed");
+    }
+
+    private void OnConnectionLost(object? sender, RosConnectionException lost) => LoseLiveGoals(lost.Message);
+
+    private void LoseLiveGoals(string reason)
+    {
+        Tracked[] live;
+        lock (gate)
+        {
             live = TakeAllLive();
         }
 
-        string reason = socket.CloseReason?.Message ?? "the connection to rosbridge was closed";
         foreach (Tracked goal in live)
         {
             Deliver(goal, null, new GoalResult<TResult>(ActionStatus.LOST, null, reason));

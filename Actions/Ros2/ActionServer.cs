@@ -91,6 +91,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     {
         if (Interlocked.Exchange(ref started, 1) == 0)
         {
+            socket.ConnectionLost += OnConnectionLost;
             socket.AdvertiseAction<TGoal>(ActionName, ActionType, OnGoal, OnCancel);
         }
     }
@@ -110,6 +111,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     {
         if (Interlocked.Exchange(ref started, 0) == 1)
         {
+            socket.ConnectionLost -= OnConnectionLost;
             socket.UnadvertiseAction(ActionName);
         }
 
@@ -199,6 +201,19 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
                 socket.LogSink.Error($"Goal {context.GoalId} of {ActionName} failed.", e);
                 context.SetAborted(null, e.Message);
             });
+
+    /// <summary>
+    /// The bridge aborts, at its clients, every goal of an advertiser whose connection broke, and
+    /// will not take their results; so they end here too. The advertisement itself comes back
+    /// with the connection, and new goals arrive as before.
+    /// </summary>
+    private void OnConnectionLost(object? sender, RosConnectionException lost)
+    {
+        foreach (GoalContext<TGoal, TFeedback, TResult> goal in goals.Values)
+        {
+            goal.End("the connection to rosbridge was lost");
+        }
+    }
 
     private void OnCancel(string goalId)
     {

@@ -17,7 +17,11 @@ public interface IProtocol : IAsyncDisposable
     /// <summary>Whether the connection is open.</summary>
     bool IsAlive { get; }
 
-    /// <summary>Opens the connection.</summary>
+    /// <summary>
+    /// Opens the connection. With <see cref="RosSocketOptions.Reconnect"/> on, a socket calls this
+    /// again after the connection ended (never while it is open); the transport then opens a new
+    /// one. <see cref="WebSocketNetProtocol"/> does; a transport that cannot fails the attempt.
+    /// </summary>
     /// <exception cref="RosConnectionException">The server cannot be reached; the message names the address and the cause.</exception>
     Task ConnectAsync(CancellationToken cancellationToken);
 

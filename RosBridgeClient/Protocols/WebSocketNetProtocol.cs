@@ -11,7 +11,7 @@ using System.Threading.Tasks;
 public sealed class WebSocketNetProtocol : IProtocol
 {
     private const int ReceiveChunk = 64 * 1024;
-    private readonly ClientWebSocket socket = new();
+    private ClientWebSocket socket = new();
 
     // One reader at a time (IProtocol's contract), so one buffer serves every receive.
     private readonly byte[] buffer = new byte[ReceiveChunk];
@@ -45,8 +45,16 @@ public sealed class WebSocketNetProtocol : IProtocol
     public bool IsAlive => socket.State == WebSocketState.Open;
 
     /// <inheritdoc />
+    /// <remarks>Called again after a connection has ended, it opens a new one, so a <see cref="RosSocket"/> can reconnect.</remarks>
     public async Task ConnectAsync(CancellationToken cancellationToken)
     {
+        if (socket.State != WebSocketState.None)
+        {
+            // A ClientWebSocket connects once; a reconnect needs a fresh one.
+            socket.Dispose();
+            socket = new ClientWebSocket();
+        }
+
         if (RemoteCertificateValidationCallback is not null)
         {
             socket.Options.RemoteCertificateValidationCallback = RemoteCertificateValidationCallback;
