@@ -102,12 +102,12 @@ public sealed class LoopbackBridge : IAsyncDisposable
     /// <summary>JSON text of <paramref name="value"/> (an anonymous object will do), non-ASCII characters unescaped, as a bridge would send it.</summary>
     public static string ToJson(object value) => JsonSerializer.Serialize(value, Relaxed);
 
-    /// <summary>Starts a bridge on 127.0.0.1 at a port the OS picks.</summary>
-    public static async Task<LoopbackBridge> StartAsync()
+    /// <summary>Starts a bridge on 127.0.0.1 at <paramref name="port"/>, or at a port the OS picks; a stopped bridge's port restarts it.</summary>
+    public static async Task<LoopbackBridge> StartAsync(int port = 0)
     {
         WebApplicationBuilder builder = WebApplication.CreateSlimBuilder();
         builder.Logging.ClearProviders();
-        builder.WebHost.UseKestrel(kestrel => kestrel.Listen(IPAddress.Loopback, 0));
+        builder.WebHost.UseKestrel(kestrel => kestrel.Listen(IPAddress.Loopback, port));
         builder.Services.Configure<HostOptions>(host => host.ShutdownTimeout = TimeSpan.FromSeconds(2));
         WebApplication app = builder.Build();
         var bridge = new LoopbackBridge(app);

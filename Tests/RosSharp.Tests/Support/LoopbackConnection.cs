@@ -18,6 +18,9 @@ public sealed class LoopbackConnection
     private static readonly UTF8Encoding StrictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private readonly LoopbackBridge bridge;
     private readonly WebSocket socket;
+    // Stands in the outbox for "send half of halfThenAbort, then cut the connection".
+    private static readonly byte[] HalfMarker = new byte[1];
+    private ReadOnlyMemory<byte> halfThenAbort;
     private readonly Channel<(byte[] Bytes, TaskCompletionSource<bool> Sent)> outbox = Channel.CreateUnbounded<(byte[], TaskCompletionSource<bool>)>();
     private readonly TaskCompletionSource<bool> ended = new(TaskCreationOptions.RunContinuationsAsynchronously);
 
@@ -39,6 +42,19 @@ public sealed class LoopbackConnection
             sent.TrySetException(new InvalidOperationException("The connection has ended."));
         }
 
+        return sent.Task;
+    }
+
+    /// <summary>
+    /// Sends the first half of <paramref name="text"/> as the start of a text message, then cuts
+    /// the connection, as a server that crashes in the middle of a large message would.
+    /// </summary>
+    public Task SendHalfThenAbortAsync(string text)
+    {
+        byte[] bytes = StrictUtf8.GetBytes(text);
+        halfThenAbort = bytes.AsMemory(0, bytes.Length / 2);
+        var sent = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        outbox.Writer.TryWrite((HalfMarker, sent));
         return sent.Task;
     }
 
@@ -154,6 +170,14 @@ public sealed class LoopbackConnection
         {
             try
             {
+                if (ReferenceEquals(bytes, HalfMarker))
+                {
+                    await socket.SendAsync(halfThenAbort, WebSocketMessageType.Text, endOfMessage: false, aborted).ConfigureAwait(false);
+                    sent.TrySetResult(true);
+                    Abort();
+                    return;
+                }
+
                 if (bytes.Length == 0)
                 {
                     await socket.CloseOutputAsync(WebSocketCloseStatus.NormalClosure, "closing", aborted).ConfigureAwait(false);
