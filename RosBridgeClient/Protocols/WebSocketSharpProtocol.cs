@@ -15,8 +15,9 @@ using WebSocketSharp;
 public sealed class WebSocketSharpProtocol : IProtocol
 {
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
-    private readonly WebSocket socket;
-    private readonly Channel<byte[]?> received = Channel.CreateUnbounded<byte[]?>(new UnboundedChannelOptions { SingleReader = true });
+    private WebSocket socket;
+    private Channel<byte[]?> received = NewInbox();
+    private bool used;
     private volatile string? lastError;
     private volatile Exception? lastException;
     private Task? connecting;
@@ -36,30 +37,7 @@ public sealed class WebSocketSharpProtocol : IProtocol
             throw new ArgumentException($"A rosbridge address starts with ws:// or wss://, not {uri.Scheme}://.", nameof(uri));
         }
 
-        socket = new WebSocket(uri.ToString());
-        // A failed connect raises no OnError in this websocket-sharp build: its only trace is a
-        // Fatal log line whose first line is the exception ("...SocketException (111): Connection refused ...").
-        socket.Log.Output = (data, _) =>
-        {
-            if (data.Level >= LogLevel.Error)
-            {
-                lastError = FirstLine(data.Message);
-            }
-        };
-        socket.OnMessage += (_, e) =>
-        {
-            if (e.IsText || e.IsBinary)
-            {
-                received.Writer.TryWrite(e.RawData);
-            }
-        };
-        socket.OnError += (_, e) =>
-        {
-            // The message is generic ("An exception has occurred while connecting."); the cause is in the exception.
-            lastException = e.Exception;
-            lastError = e.Message;
-        };
-        socket.OnClose += (_, _) => received.Writer.TryComplete();
+        socket = Open();
     }
 
     /// <inheritdoc />
@@ -74,9 +52,60 @@ public sealed class WebSocketSharpProtocol : IProtocol
     /// <inheritdoc />
     public bool IsAlive => socket.ReadyState == WebSocketState.Open;
 
+    private static Channel<byte[]?> NewInbox() => Channel.CreateUnbounded<byte[]?>(new UnboundedChannelOptions { SingleReader = true });
+
+    private WebSocket Open()
+    {
+        var socket = new WebSocket(Uri.ToString());
+        Channel<byte[]?> inbox = received;
+        // A failed connect raises no OnError in this websocket-sharp build: its only trace is a
+        // Fatal log line whose first line is the exception ("...SocketException (111): Connection refused ...").
+        socket.Log.Output = (data, _) =>
+        {
+            if (data.Level >= LogLevel.Error)
+            {
+                lastError = FirstLine(data.Message);
+            }
+        };
+        socket.OnMessage += (_, e) =>
+        {
+            if (e.IsText || e.IsBinary)
+            {
+                inbox.Writer.TryWrite(e.RawData);
+            }
+        };
+        socket.OnError += (_, e) =>
+        {
+            // The message is generic ("An exception has occurred while connecting."); the cause is in the exception.
+            lastException = e.Exception;
+            lastError = e.Message;
+        };
+        socket.OnClose += (_, _) => inbox.Writer.TryComplete();
+        return socket;
+    }
+
     /// <inheritdoc />
+    /// <remarks>Called again after a connection has ended, it opens a new one, so a <see cref="RosSocket"/> can reconnect.</remarks>
     public async Task ConnectAsync(CancellationToken cancellationToken)
     {
+        if (used)
+        {
+            // Each connection gets its own websocket-sharp socket and inbox, so nothing of the
+            // old one (a late close event, a message in flight) reaches the new one.
+            if (connecting is null || connecting.IsCompleted)
+            {
+                // An abandoned connect disposes its socket itself when it ends.
+                ((IDisposable)socket).Dispose();
+            }
+
+            received.Writer.TryComplete();
+            received = NewInbox();
+            socket = Open();
+            lastError = null;
+            lastException = null;
+        }
+
+        used = true;
         if (Uri.Scheme == "wss" && RemoteCertificateValidationCallback is not null)
         {
             socket.SslConfiguration.ServerCertificateValidationCallback = RemoteCertificateValidationCallback;

@@ -23,13 +23,14 @@ public class RosSocketReconnectTests : LoopbackSocketTest
     {
     }
 
-    [Fact]
-    public async Task After_a_restart_every_announcement_is_sent_again_before_the_publishes_queued_meanwhile()
+    [Theory]
+    [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
+    public async Task After_a_restart_every_announcement_is_sent_again_before_the_publishes_queued_meanwhile(string transport)
     {
         LoopbackBridge bridge = await LoopbackBridge.StartAsync();
         int port = bridge.Uri.Port;
         var states = new List<RosSocketState>();
-        await using RosSocket socket = await ConnectAsync(bridge, Fast);
+        await using RosSocket socket = await ConnectAsync(bridge, Fast, transport);
         socket.StateChanged += (_, state) =>
         {
             lock (states)
@@ -204,6 +205,6 @@ public class RosSocketReconnectTests : LoopbackSocketTest
         Assert.Equal(nominalMs * 0.5, policy.DelayBefore(attempt, 1).TotalMilliseconds, 3);
     }
 
-    private async Task<RosSocket> ConnectAsync(LoopbackBridge bridge, ReconnectOptions reconnect) =>
-        await TestTransports.ConnectAsync("net", "microsoft", bridge.Uri, Output, o => o with { Reconnect = reconnect });
+    private async Task<RosSocket> ConnectAsync(LoopbackBridge bridge, ReconnectOptions reconnect, string transport = "net") =>
+        await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output, o => o with { Reconnect = reconnect });
 }
