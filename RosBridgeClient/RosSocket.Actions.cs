@@ -59,18 +59,17 @@ public sealed partial class RosSocket
 
         try
         {
-            _ = Send(
-                new ActionGoalRequest
-                {
-                    id = id,
-                    action = action,
-                    action_type = actionType,
-                    args = goal,
-                    feedback = feedback,
-                    fragment_size = fragmentSize,
-                    compression = compression,
-                },
-                track: false);
+            byte[] request = serializer.Serialize(new ActionGoalRequest
+            {
+                id = id,
+                action = action,
+                action_type = actionType,
+                args = goal,
+                feedback = feedback,
+                fragment_size = fragmentSize,
+                compression = compression,
+            });
+            _ = SendRaw(request, track: false, wanted: () => sentGoals.ContainsKey(id));
         }
         catch
         {

@@ -102,7 +102,7 @@ public sealed partial class RosSocket
         pendingCalls[id] = call;
         try
         {
-            await Send(new ServiceCall { id = id, service = service, args = request }, track: false).ConfigureAwait(false);
+            await SendRaw(serializer.Serialize(new ServiceCall { id = id, service = service, args = request }), track: false, wanted: () => pendingCalls.ContainsKey(id)).ConfigureAwait(false);
             using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
             wait.CancelAfter(limit);
             IncomingMessage response;

@@ -475,7 +475,15 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <summary>Forgets what <see cref="Announce"/> kept under <paramref name="key"/>.</summary>
     private void Withdraw(string key) => announcements.TryRemove(key, out _);
 
-    private Task SendRaw(byte[] bytes, bool track, bool publish = false)
+    /// <summary>Queues bytes for the writer.</summary>
+    /// <param name="bytes">The envelope's JSON.</param>
+    /// <param name="track">Whether the returned task completes when the bytes are written, rather than at once.</param>
+    /// <param name="publish">Whether this counts against <see cref="ReconnectOptions.MaxQueuedPublishes"/>.</param>
+    /// <param name="wanted">
+    /// Asked just before the bytes are written: a call or goal that already failed, because the
+    /// connection broke before it went out, must not reach the next connection as a stray.
+    /// </param>
+    private Task SendRaw(byte[] bytes, bool track, bool publish = false, Func<bool>? wanted = null)
     {
         if (publish && State == RosSocketState.Reconnecting)
         {
@@ -497,7 +505,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         TaskCompletionSource<bool>? sent = track ? new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously) : null;
-        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent, publish)))
+        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent, publish, wanted)))
         {
             if (publish)
             {
@@ -539,6 +547,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 while (outgoing.Reader.TryRead(out Outgoing item))
                 {
                     Dequeued(item);
+                    if (item.Wanted is { } wanted && !wanted())
+                    {
+                        item.Sent?.TrySetResult(true);
+                        continue;
+                    }
+
                     try
                     {
                         await protocol.SendAsync(item.Bytes, token).ConfigureAwait(false);
@@ -759,11 +773,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private readonly struct Outgoing
     {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, bool publish)
+        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, bool publish, Func<bool>? wanted)
         {
             Bytes = bytes;
             Sent = sent;
             Publish = publish;
+            Wanted = wanted;
         }
 
         public byte[] Bytes { get; }
@@ -772,6 +787,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         /// <summary>Whether this is a publish, which counts against <see cref="ReconnectOptions.MaxQueuedPublishes"/>.</summary>
         public bool Publish { get; }
+
+        /// <summary>Whether the bytes are still to be written, asked just before writing them; always, when <c>null</c>.</summary>
+        public Func<bool>? Wanted { get; }
     }
 
     /// <summary>What <see cref="Announce"/> keeps: the envelope, and when it was first sent, to restore in that order.</summary>

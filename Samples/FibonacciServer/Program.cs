@@ -15,13 +15,19 @@ var step = new Option<TimeSpan?>("--step")
     CustomParser = DurationParser.Parse,
 };
 
+var reconnect = new Option<bool>("--reconnect")
+{
+    Description = "when the connection to rosbridge breaks (a bridge restart), reconnect with backoff and go on serving instead of exiting",
+};
+
 var root = new RootCommand("Serves the Fibonacci action through rosbridge, logging as the reference server does.");
 connection.AddTo(root);
 root.Options.Add(step);
+root.Options.Add(reconnect);
 root.SetAction(async (parsed, stop) =>
 {
     using ILoggerFactory logging = ConsoleLogging.Create(parsed.GetValue(connection.Verbose));
-    await using RosSocket socket = connection.CreateSocket(parsed, logging);
+    await using RosSocket socket = connection.CreateSocket(parsed, logging, parsed.GetValue(reconnect) ? ReconnectOptions.On : null);
     try
     {
         await socket.ConnectAsync(stop);

@@ -79,7 +79,8 @@ public sealed class ConnectionOptions
     /// <summary>A socket as the parsed options describe, not yet connected, logging through <paramref name="logging"/>.</summary>
     /// <param name="parsed">The parsed command line.</param>
     /// <param name="logging">From <see cref="ConsoleLogging.Create"/> with the <c>--verbose</c> value; the caller disposes it after the socket.</param>
-    public RosSocket CreateSocket(ParseResult parsed, ILoggerFactory logging)
+    /// <param name="reconnect">Whether the socket reopens a broken connection (<see cref="ReconnectOptions.On"/>); off unless given.</param>
+    public RosSocket CreateSocket(ParseResult parsed, ILoggerFactory logging, ReconnectOptions? reconnect = null)
     {
         ArgumentNullException.ThrowIfNull(parsed);
         ArgumentNullException.ThrowIfNull(logging);
@@ -91,6 +92,7 @@ public sealed class ConnectionOptions
             Serializer = serializer,
             AutoConnect = false,
             Logger = parsed.GetValue(Verbose) ? logging.CreateLogger(ConsoleLogging.SocketCategory) : null,
+            Reconnect = reconnect ?? ReconnectOptions.Default,
         });
     }
 }

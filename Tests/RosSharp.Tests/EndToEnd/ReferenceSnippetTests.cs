@@ -84,8 +84,12 @@ public class ReferenceSnippetTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        var server = new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(name, await session.ConnectAsync(), new Log(_ => { })) { StepDelay = TimeSpan.Zero };
+        RosSocket serverSocket = await session.ConnectAsync();
+        var server = new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(name, serverSocket, new Log(_ => { })) { StepDelay = TimeSpan.Zero };
         server.Initialize();
+        // The reference client sends its goal at once, and ROS 1 topics keep nothing for a
+        // subscriber that is not there yet: the server's subscriptions must be in place first.
+        await serverSocket.PingAsync();
 
         // The reference's console flow, verbatim: construct, SendGoal, poll goalStatus until
         // SUCCEEDED, print the result, close. It blocks, so it runs on its own thread.
