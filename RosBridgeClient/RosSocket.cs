@@ -375,17 +375,21 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         Shutdown(null);
         Task? retrying;
-        Connection? last;
         lock (stateLock)
         {
             retrying = reconnecting;
-            last = current;
         }
 
         // A reconnect under way stops at the lifetime's end; the transport must be free of it first.
         if (retrying is not null)
         {
             await retrying.ConfigureAwait(false);
+        }
+
+        Connection? last;
+        lock (stateLock)
+        {
+            last = current;
         }
 
         await protocol.DisposeAsync().ConfigureAwait(false);

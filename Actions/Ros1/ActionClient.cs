@@ -367,6 +367,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         {
             EndLocally(goal, ActionStatus.LOST, e.Message);
         }
+        catch (RosSendQueueFullException e)
+        {
+            EndLocally(goal, ActionStatus.LOST, e.Message);
+        }
         catch (ArgumentException)
         {
             // Disposed meanwhile, and the goal publisher withdrawn.

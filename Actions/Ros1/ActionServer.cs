@@ -208,7 +208,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     {
         lock (statusGate)
         {
-            if (statusPublication is null)
+            // A status is stale by the next tick: while reconnecting, queuing it would only crowd
+            // out results and feedback, which must not be lost.
+            if (statusPublication is null || socket.State == RosSocketState.Reconnecting)
             {
                 return;
             }
@@ -594,6 +596,10 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         catch (RosConnectionException e)
         {
             Log.Debug($"{ActionName}: {what} could not be published: {e.Message}");
+        }
+        catch (RosSendQueueFullException e)
+        {
+            Log.Warn($"{ActionName}: {what} could not be published: {e.Message}");
         }
         catch (ArgumentException)
         {
