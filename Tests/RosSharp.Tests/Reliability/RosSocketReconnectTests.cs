@@ -4,6 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Linq;
 using System.Text.Json;
+using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions;
@@ -11,6 +12,8 @@ using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
 using Fib = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Ros2 = RosSharp.RosBridgeClient.Actions.Ros2;
+using Ros2Status = RosSharp.RosBridgeClient.MessageTypes.Action.ActionStatus;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
 /// <summary>A socket with reconnect on, against a scripted bridge that drops, stops and restarts.</summary>
@@ -144,6 +147,44 @@ public class RosSocketReconnectTests : LoopbackSocketTest
         await lost.Task.WaitAsync(Bound);
         Assert.Equal(0, socket.PendingActionGoals);
         await Poll.UntilAsync(() => bridge.Connections.Count == 2 && socket.State == RosSocketState.Connected, "the socket to reconnect");
+    }
+
+    [Fact]
+    public async Task A_ROS_2_action_server_ends_the_goals_it_runs_when_its_connection_drops_and_takes_new_ones_after()
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        await using RosSocket socket = await ConnectAsync(bridge, Fast);
+        string action = UniqueName.For("/fibonacci");
+        var ended = new TaskCompletionSource<Ros2Status>(TaskCreationOptions.RunContinuationsAsynchronously);
+        int goals = 0;
+        await using var server = new Ros2.ActionServer<Fib.FibonacciGoal, Fib.FibonacciFeedback, Fib.FibonacciResult>(
+            socket,
+            action,
+            async goal =>
+            {
+                if (Interlocked.Increment(ref goals) == 1)
+                {
+                    _ = goal.Completion.ContinueWith(t => ended.TrySetResult(t.Result), TaskScheduler.Default);
+                    await Task.Delay(Timeout.Infinite, goal.CancellationToken);
+                }
+
+                return new Fib.FibonacciResult { sequence = new[] { 0, 1 } };
+            });
+        server.Start();
+        await bridge.WaitForOpAsync("advertise_action");
+        string goalJson = LoopbackBridge.ToJson(new { op = "send_action_goal", id = "action_goal:" + action + ":1", action, action_type = "action_tutorials_interfaces/action/Fibonacci", args = new { order = 1 }, feedback = true });
+        await bridge.SendAsync(goalJson);
+        await Poll.UntilAsync(() => server.ActiveGoals == 1, "the server to take the goal");
+
+        bridge.AbortConnections();
+
+        // Ended here either way: aborted, or canceled when the goal's token fired first.
+        Assert.Contains(await ended.Task.WaitAsync(Bound), new[] { Ros2Status.STATUS_ABORTED, Ros2Status.STATUS_CANCELED });
+        await Poll.UntilAsync(() => server.ActiveGoals == 0, "the goal to be forgotten");
+        await Poll.UntilAsync(() => bridge.Connections.Count == 2 && bridge.CountOf("advertise_action") == 2, "the action to be advertised again");
+        await bridge.Connections[1].SendAsync(goalJson.Replace(":1\"", ":2\"", StringComparison.Ordinal));
+        JsonElement result = await bridge.WaitForOpAsync("action_result", m => m.GetProperty("status").GetInt32() == 4);
+        Assert.Equal("action_goal:" + action + ":2", result.GetProperty("id").GetString());
     }
 
     [Fact]
