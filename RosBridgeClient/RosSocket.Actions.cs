@@ -59,18 +59,17 @@ public sealed partial class RosSocket
 
         try
         {
-            _ = Send(
-                new ActionGoalRequest
-                {
-                    id = id,
-                    action = action,
-                    action_type = actionType,
-                    args = goal,
-                    feedback = feedback,
-                    fragment_size = fragmentSize,
-                    compression = compression,
-                },
-                track: false);
+            byte[] request = serializer.Serialize(new ActionGoalRequest
+            {
+                id = id,
+                action = action,
+                action_type = actionType,
+                args = goal,
+                feedback = feedback,
+                fragment_size = fragmentSize,
+                compression = compression,
+            });
+            _ = SendRaw(request, track: false, wanted: () => sentGoals.ContainsKey(id));
         }
         catch
         {
@@ -112,7 +111,7 @@ public sealed partial class RosSocket
             message => queue.Post(() => AcceptGoal(action, message, onGoal)),
             goalId => queue.Post(() => onCancel(goalId)));
         actions[action] = provider;
-        _ = Send(new ActionAdvertisement { type = actionType, action = action }, track: false);
+        Announce("advertise_action:" + action, new ActionAdvertisement { type = actionType, action = action });
     }
 
     /// <summary>Withdraws an action offered with <see cref="AdvertiseAction{TGoal}"/>.</summary>
@@ -120,6 +119,7 @@ public sealed partial class RosSocket
     {
         if (action is not null && actions.TryRemove(action, out _))
         {
+            Withdraw("advertise_action:" + action);
             _ = Send(new ActionUnadvertisement { action = action }, track: false);
         }
     }

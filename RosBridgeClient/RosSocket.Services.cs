@@ -102,7 +102,7 @@ public sealed partial class RosSocket
         pendingCalls[id] = call;
         try
         {
-            await Send(new ServiceCall { id = id, service = service, args = request }, track: false).ConfigureAwait(false);
+            await SendRaw(serializer.Serialize(new ServiceCall { id = id, service = service, args = request }), track: false, wanted: () => pendingCalls.ContainsKey(id)).ConfigureAwait(false);
             using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
             wait.CancelAfter(limit);
             IncomingMessage response;
@@ -171,7 +171,7 @@ public sealed partial class RosSocket
         string type = Message.GetRosMessageName<TRequest>();
         var queue = new SerialQueue(log, $"service {service}");
         services[service] = new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler)));
-        _ = Send(new ServiceAdvertisement { type = type, service = service }, track: false);
+        Announce("advertise_service:" + service, new ServiceAdvertisement { type = type, service = service });
         return service;
     }
 
@@ -180,6 +180,7 @@ public sealed partial class RosSocket
     {
         if (service is not null && services.TryRemove(service, out _))
         {
+            Withdraw("advertise_service:" + service);
             _ = Send(new ServiceUnadvertisement { service = service }, track: false);
         }
     }
