@@ -58,7 +58,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     private readonly Dictionary<string, RememberedCancel> remembered = new(StringComparer.Ordinal);
     private readonly Queue<string> rememberedOrder = new();
 
-    // Serializes status publication, so arrays leave in the order their snapshots were taken.
+    // Serializes status publication, so arrays leave in the order their snapshots were taken, and
+    // orders feedback and results with them: an array read before a goal's result or feedback
+    // never leaves after it (roslibjs takes each status it hears as the goal's latest).
     private readonly object statusGate = new();
     private Time lastCancel = RosTime.Zero();
     private GoalContext<TGoal, TFeedback, TResult>? current;
@@ -145,6 +147,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     }
 
     internal LogSink Log { get; }
+
+    /// <summary>Held while a goal publishes feedback (before its own gate) and while a result goes out with the status after it.</summary>
+    internal object PublicationGate => statusGate;
 
     /// <summary>Advertises the status, feedback and result topics and subscribes to goals and cancels; goals arrive from then on.</summary>
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
@@ -257,8 +262,11 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     internal void PublishFeedback(GoalStatus status, TFeedback feedback) =>
         TryPublish(feedbackPublication, new WireFeedback<TFeedback> { header = NextHeader(), status = status, feedback = feedback }, $"feedback of goal {status.goal_id.id}");
 
-    /// <summary>Called by a goal after each of its transitions, outside its gate.</summary>
-    internal void OnGoalChanged(GoalContext<TGoal, TFeedback, TResult> goal, ActionStatus status)
+    /// <summary>
+    /// Called by a goal after each of its transitions, outside its gate; a terminal one brings the
+    /// status its result carries (<paramref name="ending"/>), published here before the status array.
+    /// </summary>
+    internal void OnGoalChanged(GoalContext<TGoal, TFeedback, TResult> goal, ActionStatus status, GoalStatus? ending, TResult? result)
     {
         if (GoalTransitions.IsTerminal(status))
         {
@@ -285,7 +293,15 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             }
         }
 
-        PublishStatus();
+        lock (statusGate)
+        {
+            if (ending is not null)
+            {
+                PublishResult(ending, result ?? new TResult());
+            }
+
+            PublishStatus();
+        }
     }
 
     private void OnGoal(WireGoal<TGoal> message)

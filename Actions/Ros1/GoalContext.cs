@@ -87,6 +87,8 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         }
 
         ActionStatus status;
+        // In the server's publication order, so no status array read before it is published after it.
+        lock (server.PublicationGate)
         lock (gate)
         {
             status = machine.State;
@@ -129,9 +131,10 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     {
         bool applied;
         ActionStatus from;
+        GoalStatus? ending;
         lock (gate)
         {
-            applied = Apply(trigger, newText, result, out from, out to);
+            applied = Apply(trigger, newText, out from, out to, out ending);
         }
 
         if (!applied)
@@ -144,7 +147,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             return false;
         }
 
-        AfterTransition(trigger, to);
+        AfterTransition(trigger, to, ending, result);
         return true;
     }
 
@@ -193,23 +196,28 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     {
         ActionStatus to;
         bool applied;
+        GoalStatus? ending;
         lock (gate)
         {
             (trigger, string text) = decide(machine.State);
-            applied = Apply(trigger, text, result, out _, out to);
+            applied = Apply(trigger, text, out _, out to, out ending);
         }
 
         if (applied)
         {
-            AfterTransition(trigger, to);
+            AfterTransition(trigger, to, ending, result);
         }
 
         return applied;
     }
 
-    /// <summary>The transition itself, with the result it publishes; the caller holds the gate.</summary>
-    private bool Apply(GoalEvent trigger, string? newText, TResult? result, out ActionStatus from, out ActionStatus to)
+    /// <summary>
+    /// The transition itself; the caller holds the gate. A terminal one gives the status its
+    /// result is to carry in <paramref name="ending"/> (else <c>null</c>).
+    /// </summary>
+    private bool Apply(GoalEvent trigger, string? newText, out ActionStatus from, out ActionStatus to, out GoalStatus? ending)
     {
+        ending = null;
         if (!machine.TryFire(trigger, out from, out to))
         {
             return false;
@@ -227,17 +235,19 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
 
         if (GoalTransitions.IsTerminal(to))
         {
-            server.PublishResult(StatusOf(to), result ?? new TResult());
+            ending = StatusOf(to);
         }
 
         return true;
     }
 
     /// <summary>
-    /// What follows a transition, outside the gate: the server publishes the status array, which
-    /// reads every goal, so calling it while holding one goal's gate could deadlock with another.
+    /// What follows a transition, outside the gate: the server publishes the result of a terminal
+    /// one and the status array, which reads every goal, so calling it while holding one goal's
+    /// gate could deadlock with another. Only one transition is terminal, so the result goes once;
+    /// no feedback can follow it, as feedback is refused from the terminal transition on.
     /// </summary>
-    private void AfterTransition(GoalEvent trigger, ActionStatus to)
+    private void AfterTransition(GoalEvent trigger, ActionStatus to, GoalStatus? ending, TResult? result)
     {
         if (trigger == GoalEvent.CancelRequest)
         {
@@ -245,7 +255,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
         }
 
-        server.OnGoalChanged(this, to);
+        server.OnGoalChanged(this, to, ending, result);
         if (GoalTransitions.IsTerminal(to))
         {
             completion.TrySetResult(to);
