@@ -1,8 +1,12 @@
 namespace RosSharp.Tests.Interop;
 
 using System;
+using System.Collections.Concurrent;
+using System.Collections.Generic;
+using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
+using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.EndToEnd;
 using Xunit;
 
@@ -42,6 +46,31 @@ internal sealed class InteropSession : IAsyncDisposable
         NodePeer peer = await StartPeerAsync(script, arguments);
         await peer.NextAsync("ready");
         return peer;
+    }
+
+    /// <summary>Runs a peer until its <paramref name="last"/> event, expects it to exit cleanly then, and returns its events.</summary>
+    public async Task<List<JsonElement>> RunPeerAsync(string script, string last, params string[] arguments)
+    {
+        NodePeer peer = await StartPeerAsync(script, arguments);
+        List<JsonElement> events = await peer.ReadThroughAsync(last);
+        await peer.ExitsCleanlyAsync();
+        return events;
+    }
+
+    /// <summary>
+    /// Starts one of our Fibonacci servers (<paramref name="create"/> gets the socket and the log)
+    /// taking <paramref name="step"/> per term, and returns what it logs.
+    /// </summary>
+    public async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(Func<RosSocket, Log, IFibonacciActionServer> create, TimeSpan step)
+    {
+        RosSocket socket = await ConnectAsync();
+        var log = new ConcurrentQueue<string>();
+        IFibonacciActionServer server = create(socket, log.Enqueue);
+        server.StepDelay = step;
+        server.Initialize();
+        // roslibjs's goal comes on another connection: it must not overtake what the server set up.
+        await socket.PingAsync();
+        return log;
     }
 
     /// <summary>Fails the test if the bridge logged an error: it met something it did not expect.</summary>

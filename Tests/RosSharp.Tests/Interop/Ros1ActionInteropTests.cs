@@ -228,25 +228,12 @@ public class Ros1ActionInteropTests
         Assert.Equal(expected[^1], events[^1].At("status").GetInt32());
     }
 
-    private static async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step)
-    {
-        RosSocket socket = await run.ConnectAsync();
-        var log = new ConcurrentQueue<string>();
-        var server = new FibonacciActionServer(run.Name, socket, log.Enqueue) { StepDelay = step };
-        server.Initialize();
-        // roslibjs's goal comes on another connection: it must not overtake our subscriptions.
-        await socket.PingAsync();
-        return log;
-    }
+    private static Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step) =>
+        run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log), step);
 
     /// <summary>Runs the roslibjs client to its end and returns its events, the last one the result as it arrived.</summary>
-    private static async Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments)
-    {
-        NodePeer client = await run.StartPeerAsync("ros1-action-client.mjs", new[] { "--server", run.Name }.Concat(arguments).ToArray());
-        List<JsonElement> events = await client.ReadThroughAsync("result");
-        await client.ExitsCleanlyAsync();
-        return events;
-    }
+    private static Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments) =>
+        run.RunPeerAsync("ros1-action-client.mjs", "result", new[] { "--server", run.Name }.Concat(arguments).ToArray());
 
     private static Task<NodePeer> StartRoslibjsServerAsync(InteropSession run, string mode) =>
         run.StartReadyPeerAsync("ros1-simple-action-server.mjs", "--server", run.Name, "--mode", mode);

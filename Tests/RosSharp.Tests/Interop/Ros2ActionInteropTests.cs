@@ -233,25 +233,12 @@ public class Ros2ActionInteropTests
         run.AssertBridgeLoggedNoErrors();
     }
 
-    private static async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step)
-    {
-        RosSocket socket = await run.ConnectAsync();
-        var log = new ConcurrentQueue<string>();
-        var server = new FibonacciActionServer(run.Name, socket, log.Enqueue) { StepDelay = step };
-        server.Initialize();
-        // roslibjs's goal comes on another connection: it must not overtake the advertisement.
-        await socket.PingAsync();
-        return log;
-    }
+    private static Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step) =>
+        run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log), step);
 
     /// <summary>Runs the roslibjs client to its end and returns its events, the last one the action_result as it arrived.</summary>
-    private static async Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments)
-    {
-        NodePeer client = await run.StartPeerAsync("ros2-action-client.mjs", new[] { "--action", run.Name }.Concat(arguments).ToArray());
-        List<JsonElement> events = await client.ReadThroughAsync("action_result");
-        await client.ExitsCleanlyAsync();
-        return events;
-    }
+    private static Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments) =>
+        run.RunPeerAsync("ros2-action-client.mjs", "action_result", new[] { "--action", run.Name }.Concat(arguments).ToArray());
 
     private static Task<NodePeer> StartRoslibjsServerAsync(InteropSession run, string mode, params string[] arguments) =>
         run.StartReadyPeerAsync("ros2-action-server.mjs", new[] { "--action", run.Name, "--mode", mode }.Concat(arguments).ToArray());
