@@ -160,7 +160,15 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     internal void End(string reason)
     {
         Volatile.Write(ref cancelPending, 1);
+        EndInState(reason);
+
+        // Only now, with the goal ended, does the handler's token fire: a handler that returns on
+        // it can no longer race the end we chose here.
         ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
+    }
+
+    private void EndInState(string reason)
+    {
         switch (Status)
         {
             case ActionStatus.STATUS_UNKNOWN:

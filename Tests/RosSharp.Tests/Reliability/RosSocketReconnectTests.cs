@@ -178,8 +178,8 @@ public class RosSocketReconnectTests : LoopbackSocketTest
 
         bridge.AbortConnections();
 
-        // Ended here either way: aborted, or canceled when the goal's token fired first.
-        Assert.Contains(await ended.Task.WaitAsync(Bound), new[] { Ros2Status.STATUS_ABORTED, Ros2Status.STATUS_CANCELED });
+        // Ended here as aborted: the end is decided before the goal's token fires.
+        Assert.Equal(Ros2Status.STATUS_ABORTED, await ended.Task.WaitAsync(Bound));
         await Poll.UntilAsync(() => server.ActiveGoals == 0, "the goal to be forgotten");
         await Poll.UntilAsync(() => bridge.Connections.Count == 2 && bridge.CountOf("advertise_action") == 2, "the action to be advertised again");
         await bridge.Connections[1].SendAsync(goalJson.Replace(":1\"", ":2\"", StringComparison.Ordinal));
