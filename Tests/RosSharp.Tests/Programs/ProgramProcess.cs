@@ -8,79 +8,44 @@ using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
 
-/// <summary>One of the solution's console programs, run as a real process with <c>dotnet</c>, its output captured line by line.</summary>
+/// <summary>
+/// One of the solution's console programs, run as a real process with <c>dotnet</c> through the
+/// tests' <see cref="ChildProcess"/>, with its output kept line by line for assertions.
+/// </summary>
 public sealed class ProgramProcess : IAsyncDisposable
 {
-    private readonly Process process;
+    private readonly ChildProcess child;
     private readonly ConcurrentQueue<string> output = new();
-    private readonly ConcurrentQueue<string> errors = new();
-    private readonly TaskCompletionSource<bool> exited = new(TaskCreationOptions.RunContinuationsAsynchronously);
+    private readonly Task pumped;
 
-    private ProgramProcess(Process process)
+    private ProgramProcess(ChildProcess child)
     {
-        this.process = process;
+        this.child = child;
+        pumped = PumpAsync();
     }
 
     public string[] Output => output.ToArray();
 
-    public string[] Errors => errors.ToArray();
+    public string[] Errors => child.Error.Split('\n', StringSplitOptions.RemoveEmptyEntries).Select(line => line.TrimEnd('\r')).ToArray();
 
     public string AllText => string.Join('\n', Output.Concat(Errors));
 
     /// <summary>Starts <c>dotnet &lt;program&gt;.dll args</c>, the program built beside this test run.</summary>
-    public static ProgramProcess Start(string project, string program, params string[] args)
-    {
-        var start = new ProcessStartInfo("dotnet")
-        {
-            RedirectStandardOutput = true,
-            RedirectStandardError = true,
-            RedirectStandardInput = true,
-            UseShellExecute = false,
-        };
-        start.ArgumentList.Add(PathOf(project, program));
-        foreach (string arg in args)
-        {
-            start.ArgumentList.Add(arg);
-        }
-
-        var process = new Process { StartInfo = start, EnableRaisingEvents = true };
-        var running = new ProgramProcess(process);
-        process.OutputDataReceived += (_, e) =>
-        {
-            if (e.Data is not null)
-            {
-                running.output.Enqueue(e.Data);
-            }
-        };
-        process.ErrorDataReceived += (_, e) =>
-        {
-            if (e.Data is not null)
-            {
-                running.errors.Enqueue(e.Data);
-            }
-        };
-        process.Exited += (_, _) => running.exited.TrySetResult(true);
-        process.Start();
-        process.BeginOutputReadLine();
-        process.BeginErrorReadLine();
-        return running;
-    }
+    public static ProgramProcess Start(string project, string program, params string[] args) =>
+        new(ChildProcess.Start(Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet", new[] { PathOf(project, program) }.Concat(args)));
 
     /// <summary>Waits for the program to exit and returns its exit code; fails the test after <paramref name="timeout"/>.</summary>
     public async Task<int> ExitCodeAsync(TimeSpan timeout)
     {
         try
         {
-            await exited.Task.WaitAsync(timeout);
+            await pumped.WaitAsync(timeout);
+            return await child.WaitForExitAsync(timeout);
         }
         catch (TimeoutException)
         {
             throw new TimeoutException($"The program did not exit within {timeout.TotalSeconds} s. Output:\n{AllText}");
         }
-
-        // Exited can fire before the last redirected lines are read; this waits for them.
-        process.WaitForExit();
-        return process.ExitCode;
     }
 
     /// <summary>Waits until a line of standard output satisfies <paramref name="match"/>, and returns it.</summary>
@@ -95,7 +60,7 @@ public sealed class ProgramProcess : IAsyncDisposable
                 return line;
             }
 
-            if (exited.Task.IsCompleted)
+            if (pumped.IsCompleted)
             {
                 break;
             }
@@ -109,22 +74,21 @@ public sealed class ProgramProcess : IAsyncDisposable
     /// <summary>Asks the program to stop as Ctrl+C or SIGTERM would.</summary>
     public void Terminate()
     {
-        if (!process.HasExited)
+        if (!child.HasExited)
         {
             // SIGTERM: the programs stop cleanly on it.
-            _ = Process.Start("kill", new[] { "-TERM", process.Id.ToString(System.Globalization.CultureInfo.InvariantCulture) });
+            _ = Process.Start("kill", new[] { "-TERM", child.Id.ToString(System.Globalization.CultureInfo.InvariantCulture) });
         }
     }
 
-    public async ValueTask DisposeAsync()
-    {
-        if (!process.HasExited)
-        {
-            process.Kill(entireProcessTree: true);
-            await exited.Task.WaitAsync(TimeSpan.FromSeconds(10));
-        }
+    public async ValueTask DisposeAsync() => await child.DisposeAsync();
 
-        process.Dispose();
+    private async Task PumpAsync()
+    {
+        while (await child.ReadLineAsync(CancellationToken.None) is { } line)
+        {
+            output.Enqueue(line);
+        }
     }
 
     private static string PathOf(string project, string program)
