@@ -1,0 +1,143 @@
+namespace RosSharp.Tests.RealRos1;
+
+using System;
+using System.Collections.Concurrent;
+using System.Linq;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.Tests.Support;
+using Xunit;
+using Xunit.Abstractions;
+using StdString = RosSharp.RosBridgeClient.MessageTypes.Std.String;
+
+// Topics through the real ROS 1 rosbridge_server: each test is a row of the table in which our
+// embedded bridge was more lenient than the real one. Publisher and subscriber are both ours, on
+// separate connections, so every message crosses a real ROS publisher and subscriber.
+public class RealRos1TopicTests
+{
+    private static readonly TimeSpan Connected = TimeSpan.FromSeconds(15);
+    private readonly ITestOutputHelper output;
+
+    public RealRos1TopicTests(ITestOutputHelper output) => this.output = output;
+
+    [RealRos1Fact]
+    public async Task Five_thousand_back_to_back_publishes_with_the_default_advertise_and_subscribe_all_arrive_in_order()
+    {
+        // The real bridge makes `queue_size` the ROS publisher's queue and `queue_length` the
+        // subscriber's: sent as 1, 5,000 publishes lost 1,250 and a 2,000 burst reached 792.
+        const int Count = 5_000;
+        string topic = UniqueName.For("/rossharp_burst");
+        await using RosSocket subscriber = await RealRos1.ConnectAsync(output);
+        await using RosSocket publisher = await RealRos1.ConnectAsync(output);
+        var received = new ConcurrentQueue<string>();
+        subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data));
+        string id = publisher.Advertise<StdString>(topic);
+        await PublishUntilReceivedAsync(publisher, id, received, "probe");
+
+        for (int i = 0; i < Count; i++)
+        {
+            publisher.Publish(id, new StdString { data = $"burst {i}" });
+        }
+
+        string[] burst = await WaitForAsync(received, "burst ", Count, TimeSpan.FromSeconds(40));
+        Assert.Equal(Enumerable.Range(0, Count).Select(i => $"burst {i}"), burst);
+    }
+
+    [RealRos1Fact]
+    public async Task Unadvertise_takes_the_publisher_off_the_ROS_graph()
+    {
+        // The real bridge removes only the advertisement whose id matches the advertise id.
+        string topic = UniqueName.For("/rossharp_unadvertise");
+        await using RosSocket publisher = await RealRos1.ConnectAsync(output);
+        string id = publisher.Advertise<StdString>(topic);
+        await UntilAsync(() => RealRos1.HasPublisherAsync(topic), expected: true, TimeSpan.FromSeconds(10), $"the master to list a publisher of {topic}");
+
+        publisher.Unadvertise(id);
+
+        // rosbridge keeps an unused ROS publisher for 10 s before unregistering it.
+        await UntilAsync(() => RealRos1.HasPublisherAsync(topic), expected: false, TimeSpan.FromSeconds(30), $"the master to drop the publisher of {topic}");
+    }
+
+    [RealRos1Fact]
+    public async Task A_subscription_with_fragment_size_100_gets_a_5000_character_message_whole()
+    {
+        // The real bridge's fragments carry `total` as a float and, for a publish, the id 0.
+        string topic = UniqueName.For("/rossharp_fragments");
+        string text = string.Concat(Enumerable.Range(0, 500).Select(i => $"{i % 10}abcdefghi"));
+        await using RosSocket subscriber = await RealRos1.ConnectAsync(output);
+        await using RosSocket publisher = await RealRos1.ConnectAsync(output);
+        var received = new ConcurrentQueue<string>();
+        subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data), fragment_size: 100);
+        string id = publisher.Advertise<StdString>(topic);
+
+        await PublishUntilReceivedAsync(publisher, id, received, text);
+
+        Assert.Equal(5_000, text.Length);
+        Assert.Contains(text, received);
+    }
+
+    [RealRos1Theory]
+    [InlineData("cbor")]
+    [InlineData("png")]
+    public async Task A_compressed_subscription_gets_the_same_messages_as_a_json_one(string compression)
+    {
+        const int Count = 50;
+        string topic = UniqueName.For("/rossharp_compressed");
+        await using RosSocket plain = await RealRos1.ConnectAsync(output);
+        await using RosSocket compressed = await RealRos1.ConnectAsync(output);
+        await using RosSocket publisher = await RealRos1.ConnectAsync(output);
+        var viaJson = new ConcurrentQueue<string>();
+        var viaCompression = new ConcurrentQueue<string>();
+        plain.Subscribe<StdString>(topic, message => viaJson.Enqueue(message.data));
+        compressed.Subscribe<StdString>(topic, message => viaCompression.Enqueue(message.data), compression: compression);
+        string id = publisher.Advertise<StdString>(topic);
+        await PublishUntilReceivedAsync(publisher, id, viaJson, "probe");
+        await PublishUntilReceivedAsync(publisher, id, viaCompression, "probe");
+
+        for (int i = 0; i < Count; i++)
+        {
+            publisher.Publish(id, new StdString { data = $"message {i} \"quoted\" ünïcödé" });
+        }
+
+        string[] json = await WaitForAsync(viaJson, "message ", Count, TimeSpan.FromSeconds(20));
+        string[] decoded = await WaitForAsync(viaCompression, "message ", Count, TimeSpan.FromSeconds(20));
+        Assert.Equal(json, decoded);
+    }
+
+    /// <summary>ROS 1 connects a publisher to a subscriber some time after both exist: publish <paramref name="text"/> until it arrives.</summary>
+    private static async Task PublishUntilReceivedAsync(RosSocket publisher, string id, ConcurrentQueue<string> received, string text)
+    {
+        DateTime deadline = DateTime.UtcNow + Connected;
+        while (!received.Contains(text))
+        {
+            Assert.True(DateTime.UtcNow < deadline, $"'{text[..Math.Min(text.Length, 20)]}…' never arrived within {Connected.TotalSeconds} s");
+            await publisher.PublishAsync(id, new StdString { data = text });
+            await Task.Delay(200);
+        }
+    }
+
+    private static async Task<string[]> WaitForAsync(ConcurrentQueue<string> received, string prefix, int count, TimeSpan timeout)
+    {
+        string[] Seen() => received.Where(m => m.StartsWith(prefix, StringComparison.Ordinal)).ToArray();
+        try
+        {
+            await Poll.UntilAsync(() => Seen().Length >= count, $"{count} messages", timeout);
+        }
+        catch (TimeoutException)
+        {
+            Assert.Fail($"{Seen().Length} of {count} messages arrived within {timeout.TotalSeconds} s");
+        }
+
+        return Seen();
+    }
+
+    private static async Task UntilAsync(Func<Task<bool>> probe, bool expected, TimeSpan timeout, string what)
+    {
+        DateTime deadline = DateTime.UtcNow + timeout;
+        while (await probe() != expected)
+        {
+            Assert.True(DateTime.UtcNow < deadline, $"gave up waiting for {what} after {timeout.TotalSeconds} s");
+            await Task.Delay(250);
+        }
+    }
+}
