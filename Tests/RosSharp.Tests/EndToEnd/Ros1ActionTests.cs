@@ -12,6 +12,7 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Samples.Fibonacci;
+using RosSharp.Tests.Support.Ros1;
 using Xunit;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer;
@@ -63,26 +64,7 @@ public class Ros1ActionTests
         string name = BridgeSession.UniqueName("fibonacci");
         StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
         await using var client = await ConnectedClientAsync(session, name);
-        var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        int seen = 0;
-
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(
-            new FibonacciGoal { order = 40 },
-            _ =>
-            {
-                if (Interlocked.Increment(ref seen) == 3)
-                {
-                    thirdFeedback.TrySetResult(true);
-                }
-            });
-        await thirdFeedback.Task.WaitAsync(Limit);
-        await goal.CancelAsync();
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.PREEMPTED, result.Status);
-        int[] partial = result.Result!.sequence;
-        Assert.InRange(partial.Length, 4, 40);
-        Assert.Equal(FibonacciSequence.Of(partial.Length - 1), partial);
+        await FibonacciActions.CancelAfterThirdFeedbackEndsPreemptedAsync(client, Limit);
     }
 
     [Fact]

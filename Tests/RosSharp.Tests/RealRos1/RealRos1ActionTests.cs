@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Support;
+using RosSharp.Tests.Support.Ros1;
 using Xunit;
 using Xunit.Abstractions;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient;
@@ -49,24 +50,8 @@ public class RealRos1ActionTests
         await using RosSocket socket = await RealRos1.ConnectAsync(output);
         await using var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, RealServer);
         Assert.True(await client.WaitForServerAsync(Limit));
-        var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        int seen = 0;
 
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = 40 }, _ =>
-        {
-            if (Interlocked.Increment(ref seen) == 3)
-            {
-                thirdFeedback.TrySetResult(true);
-            }
-        });
-        await thirdFeedback.Task.WaitAsync(Limit);
-        await goal.CancelAsync();
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.PREEMPTED, result.Status);
-        int[] partial = result.Result!.sequence;
-        Assert.InRange(partial.Length, 4, 40);
-        Assert.Equal(FibonacciSequence.Of(partial.Length - 1), partial);
+        await FibonacciActions.CancelAfterThirdFeedbackEndsPreemptedAsync(client, Limit);
     }
 
     [RealRos1Fact]

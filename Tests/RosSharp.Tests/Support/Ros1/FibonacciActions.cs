@@ -61,4 +61,31 @@ internal static class FibonacciActions
 
         return Result(goal.Goal.order);
     }
+
+    /// <summary>
+    /// Sends a long goal, cancels it after its third feedback and checks that it ended PREEMPTED
+    /// with a correct partial sequence, as actionlib's SimpleActionServer and ours both end it.
+    /// </summary>
+    public static async Task CancelAfterThirdFeedbackEndsPreemptedAsync(ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> client, TimeSpan limit)
+    {
+        var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        int seen = 0;
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(
+            new FibonacciGoal { order = 40 },
+            _ =>
+            {
+                if (System.Threading.Interlocked.Increment(ref seen) == 3)
+                {
+                    thirdFeedback.TrySetResult(true);
+                }
+            });
+        await thirdFeedback.Task.WaitAsync(limit);
+        await goal.CancelAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(limit);
+
+        Assert.Equal(RosSharp.RosBridgeClient.MessageTypes.Actionlib.ActionStatus.PREEMPTED, result.Status);
+        int[] partial = result.Result!.sequence;
+        Assert.InRange(partial.Length, 4, 40);
+        Assert.Equal(RosSharp.Samples.Fibonacci.FibonacciSequence.Of(partial.Length - 1), partial);
+    }
 }
