@@ -59,10 +59,16 @@ internal sealed class TopicRouter
                 throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise: this client does not advertise {topic}.");
             }
 
-            // An id this client never advertised under (some clients send a fresh one) withdraws all of its advertisements of the topic.
-            if (id is null || !advertisements.Remove(id))
+            // As rosbridge_server: no id withdraws all of this client's advertisements of the
+            // topic; an id withdraws only the advertisement made under it, and any other id
+            // leaves the publisher in place (said here, where rosbridge says nothing).
+            if (id is null)
             {
                 advertisements.Clear();
+            }
+            else if (!advertisements.Remove(id))
+            {
+                throw new OperationRefusedException(StatusLevel.Warning, $"unadvertise: this client has no advertisement '{id}' of {topic}; it stays advertised.");
             }
 
             if (advertisements.Count == 0)

@@ -18,14 +18,24 @@ public sealed partial class RosSocket
     private readonly ConcurrentDictionary<string, TopicSubscriber[]> subscribersByTopic = new(StringComparer.Ordinal);
 
     /// <summary>Announces that this socket publishes <typeparamref name="T"/> on <paramref name="topic"/>.</summary>
+    /// <param name="topic">The topic.</param>
+    /// <param name="latch">Whether the bridge keeps the last message for late subscribers.</param>
+    /// <param name="queueSize">
+    /// The queue of the ROS publisher the bridge creates; <c>null</c> sends none, and the bridge
+    /// uses its own (100 in rosbridge_server). A small queue loses messages published in a burst.
+    /// </param>
     /// <returns>The publication id that <see cref="Publish"/> and <see cref="Unadvertise"/> take.</returns>
-    public string Advertise<T>(string topic, bool latch = false, int queueSize = 1)
+    public string Advertise<T>(string topic, bool latch = false, int? queueSize = null)
         where T : Message =>
         Advertise(topic, Message.GetRosMessageName<T>(), latch, queueSize);
 
     /// <summary>Announces that this socket publishes messages of the ROS type <paramref name="type"/> on <paramref name="topic"/>.</summary>
+    /// <param name="topic">The topic.</param>
+    /// <param name="type">The ROS message type name.</param>
+    /// <param name="latch">Whether the bridge keeps the last message for late subscribers.</param>
+    /// <param name="queueSize">As for <see cref="Advertise{T}(string, bool, int?)"/>: <c>null</c> leaves it to the bridge.</param>
     /// <returns>The publication id that <see cref="Publish"/> and <see cref="Unadvertise"/> take.</returns>
-    public string Advertise(string topic, string type, bool latch = false, int queueSize = 1)
+    public string Advertise(string topic, string type, bool latch = false, int? queueSize = null)
     {
         RequireName(topic, nameof(topic));
         RequireName(type, nameof(type));
@@ -67,7 +77,9 @@ public sealed partial class RosSocket
         if (id is not null && publishers.TryRemove(id, out Publisher? publisher))
         {
             Withdraw(id);
-            _ = Send(new Unadvertisement { id = NextId("unadvertise", publisher.Topic), topic = publisher.Topic }, track: false);
+            // rosbridge_server removes only the advertisement whose id this names: any other id
+            // would leave the ROS publisher in place.
+            _ = Send(new Unadvertisement { id = id, topic = publisher.Topic }, track: false);
         }
     }
 
@@ -76,20 +88,34 @@ public sealed partial class RosSocket
     /// order, on its own queue, never on the receive loop; if it throws, the error is logged and
     /// delivery goes on.
     /// </summary>
+    /// <param name="topic">The topic.</param>
+    /// <param name="handler">Receives each message, in order, off the receive loop.</param>
+    /// <param name="throttle_rate">The least time between two messages, in milliseconds (0: no limit).</param>
+    /// <param name="queue_length">
+    /// How many messages the bridge holds for this subscription when they come faster than it
+    /// sends; older ones are dropped. 0 (the default) keeps them all.
+    /// </param>
+    /// <param name="fragment_size">The largest message the bridge should send whole.</param>
+    /// <param name="compression">Only <c>none</c> is supported.</param>
+    /// <param name="ensureThreadSafety">
+    /// ROS#'s switch to run the handler under a lock, so two receive threads never run it at
+    /// once. Here it changes nothing: each subscription's handler always runs on its own serial
+    /// queue, one message at a time. Accepted so ROS# calls compile.
+    /// </param>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
-    public string Subscribe<T>(string topic, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
+    public string Subscribe<T>(string topic, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 0, int fragment_size = int.MaxValue, string compression = "none", bool ensureThreadSafety = false)
         where T : Message =>
         Subscribe(topic, Message.GetRosMessageName<T>(), handler, throttle_rate, queue_length, fragment_size, compression);
 
     /// <summary>
     /// Subscribes to <paramref name="topic"/>, naming the ROS type explicitly (for generic message
-    /// classes that declare no <c>RosMessageName</c>). Delivery is as for <see cref="Subscribe{T}(string, SubscriptionHandler{T}, int, int, int, string)"/>.
+    /// classes that declare no <c>RosMessageName</c>). Delivery is as for <see cref="Subscribe{T}(string, SubscriptionHandler{T}, int, int, int, string, bool)"/>.
     /// </summary>
     /// <param name="topic">The topic.</param>
     /// <param name="type">The ROS message type name.</param>
     /// <param name="handler">Receives each message, in order, off the receive loop.</param>
     /// <param name="throttle_rate">The least time between two messages, in milliseconds (0: no limit).</param>
-    /// <param name="queue_length">How many messages the bridge buffers for a throttled subscription.</param>
+    /// <param name="queue_length">How many messages the bridge holds when they come faster than it sends; older ones are dropped. 0 (the default) keeps them all.</param>
     /// <param name="fragment_size">The largest message the bridge should send whole.</param>
     /// <param name="compression">Only <c>none</c> is supported.</param>
     /// <param name="queue">
@@ -98,7 +124,7 @@ public sealed partial class RosSocket
     /// status, feedback and result, or goal and cancel, must not overtake one another.
     /// </param>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
-    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none", SerialQueue? queue = null)
+    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 0, int fragment_size = int.MaxValue, string compression = "none", SerialQueue? queue = null)
         where T : Message
     {
         RequireName(topic, nameof(topic));

@@ -3,7 +3,9 @@ namespace RosSharp.RosBridgeClient;
 using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
+using System.Globalization;
 using System.Linq;
+using System.Security.Cryptography;
 using System.Text;
 using System.Threading;
 using System.Threading.Channels;
@@ -38,6 +40,11 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly object stateLock = new();
     private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private long nextId;
+
+    // Part of every id this socket mints. The real ROS 2 bridge keeps one goal table for all
+    // connections, so a counter alone would collide with another process's `…:1`; 64 random bits
+    // keep ids apart across sockets and processes while the counter keeps them readable.
+    private readonly string idToken = NewIdToken();
     private RosSocketState state = RosSocketState.Disconnected;
     private readonly ConcurrentDictionary<string, Announcement> announcements = new(StringComparer.Ordinal);
     private readonly Random jitter = new();
@@ -455,7 +462,15 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         return true;
     }
 
-    private string NextId(string op, string name) => $"{op}:{name}:{Interlocked.Increment(ref nextId)}";
+    /// <summary>A new id, <c>op:name:token:n</c>: unique across sockets and processes (see <see cref="idToken"/>).</summary>
+    private static string NewIdToken()
+    {
+        byte[] bytes = new byte[8];
+        RandomNumberGenerator.Fill(bytes);
+        return BitConverter.ToUInt64(bytes, 0).ToString("x16", CultureInfo.InvariantCulture);
+    }
+
+    private string NextId(string op, string name) => $"{op}:{name}:{idToken}:{Interlocked.Increment(ref nextId)}";
 
     /// <summary>Queues an envelope for the writer; serialization errors surface here, at the caller.</summary>
     private Task Send<T>(T envelope, bool track)

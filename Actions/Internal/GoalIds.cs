@@ -3,10 +3,14 @@ namespace RosSharp.RosBridgeClient.Actions.Internal;
 using System;
 using System.Threading;
 
-/// <summary>Goal ids that are unique across clients and processes: a random client prefix, a counter and the time.</summary>
+/// <summary>
+/// Goal ids that are unique across clients and processes: a random prefix (a whole GUID), a counter
+/// and the time. The real ROS 2 bridge keeps one goal table for every connection, and actionlib
+/// servers key goals by id alone, so an id must not repeat anywhere another process might use it.
+/// </summary>
 internal sealed class GoalIds
 {
-    private readonly string prefix = "rossharp_" + Guid.NewGuid().ToString("N").Substring(0, 12);
+    private readonly string prefix = "rossharp_" + Guid.NewGuid().ToString("N");
     private long next;
 
     public string Next(DateTime now) =>

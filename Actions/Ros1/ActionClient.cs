@@ -36,8 +36,6 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     where TFeedback : Message, new()
     where TResult : Message, new()
 {
-    private const int PublisherQueueSize = 10;
-
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
     private readonly ActionlibTopics topics;
@@ -298,8 +296,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
                 queue_length: 0));
             subscriptions.Add(socket.Subscribe<WireFeedback<TFeedback>>(topics.Feedback, topics.FeedbackType, OnFeedback, queue_length: 0, queue: incoming));
             subscriptions.Add(socket.Subscribe<WireResult<TResult>>(topics.Result, topics.ResultType, OnResult, queue_length: 0, queue: incoming));
-            goalPublication = socket.Advertise(topics.Goal, topics.GoalType, queueSize: PublisherQueueSize);
-            cancelPublication = socket.Advertise(topics.Cancel, ActionlibTopics.CancelType, queueSize: PublisherQueueSize);
+            // No queue_size: rosbridge's default publisher queue (100) keeps a burst of goals.
+            goalPublication = socket.Advertise(topics.Goal, topics.GoalType);
+            cancelPublication = socket.Advertise(topics.Cancel, ActionlibTopics.CancelType);
             started = true;
             // ROS 1 has no goodbye: a server that vanishes just stops publishing its status.
             TimeSpan period = TimeSpan.FromTicks(Math.Max(ServerTimeout.Ticks / 4, TimeSpan.FromMilliseconds(50).Ticks));

@@ -35,8 +35,6 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     where TFeedback : Message, new()
     where TResult : Message, new()
 {
-    private const int PublisherQueueSize = 10;
-
     // Cancels for goals not seen yet: goal and cancel travel on different topics, so a client's
     // cancel may be handled before its goal. Bounded, because ids that never come would pile up.
     private const int RememberedCancelLimit = 1024;
@@ -162,9 +160,11 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
         try
         {
-            statusPublication = socket.Advertise(topics.Status, ActionlibTopics.StatusType, queueSize: PublisherQueueSize);
-            feedbackPublication = socket.Advertise(topics.Feedback, topics.FeedbackType, queueSize: PublisherQueueSize);
-            resultPublication = socket.Advertise(topics.Result, topics.ResultType, queueSize: PublisherQueueSize);
+            // No queue_size: rosbridge's default publisher queue (100) keeps a burst of results;
+            // a small one drops them, and a lost result leaves its client waiting.
+            statusPublication = socket.Advertise(topics.Status, ActionlibTopics.StatusType);
+            feedbackPublication = socket.Advertise(topics.Feedback, topics.FeedbackType);
+            resultPublication = socket.Advertise(topics.Result, topics.ResultType);
         }
         catch (RosConnectionException)
         {

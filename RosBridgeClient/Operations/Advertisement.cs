@@ -7,7 +7,7 @@ public sealed class Advertisement
     /// <summary>The operation's name on the wire, <c>advertise</c>.</summary>
     public string op => "advertise";
 
-    /// <summary>Names this advertisement; <c>unadvertise</c> may repeat it.</summary>
+    /// <summary>Names this advertisement; <c>unadvertise</c> repeats it, as the bridge withdraws only the advertisement it names.</summary>
     public string? id { get; set; }
 
     /// <summary>The topic.</summary>
@@ -19,7 +19,7 @@ public sealed class Advertisement
     /// <summary>Whether the last message is kept for late subscribers.</summary>
     public bool? latch { get; set; }
 
-    /// <summary>The publisher's queue size on the bridge.</summary>
+    /// <summary>The queue of the ROS publisher the bridge creates (rosbridge's default, when absent: 100).</summary>
     public int? queue_size { get; set; }
 }
 #pragma warning restore CA1707, IDE1006

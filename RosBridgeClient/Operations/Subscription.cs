@@ -19,7 +19,7 @@ public sealed class Subscription
     /// <summary>The least time between two messages, in milliseconds (0: no limit).</summary>
     public int? throttle_rate { get; set; }
 
-    /// <summary>How many messages the bridge buffers for a throttled subscription.</summary>
+    /// <summary>How many messages the bridge holds when they come faster than it sends, dropping older ones (0: no limit).</summary>
     public int? queue_length { get; set; }
 
     /// <summary>The largest message the bridge sends unfragmented.</summary>

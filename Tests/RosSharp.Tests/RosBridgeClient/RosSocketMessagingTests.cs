@@ -178,14 +178,15 @@ public class RosSocketMessagingTests : LoopbackSocketTest
         socket.SetLevel("warning");
         await Poll.UntilAsync(() => results.Count == 2 && bridge.CountOf("set_level") == 2 && bridge.CountOf("cancel_action_goal") == 1, "both results and the last messages");
 
-        string[] originating = { "advertise", "unadvertise", "publish", "subscribe", "call_service", "send_action_goal", "set_level" };
+        string[] originating = { "advertise", "publish", "subscribe", "call_service", "send_action_goal", "set_level" };
         JsonElement[] sent = bridge.ReceivedMessages().Where(m => originating.Contains(m.GetProperty("op").GetString())).ToArray();
         string?[] ids = sent.Select(m => m.TryGetProperty("id", out JsonElement id) ? id.GetString() : null).ToArray();
-        Assert.Equal(2 + 1 + 10 + 2 + 3 + 2 + 2, sent.Length);
+        Assert.Equal(2 + 10 + 2 + 3 + 2 + 2, sent.Length);
         Assert.All(ids, id => Assert.False(string.IsNullOrEmpty(id)));
         Assert.Equal(ids.Length, ids.Distinct(StringComparer.Ordinal).Count());
         // Correlated operations reuse the id they refer to, as rosbridge requires.
         Assert.Equal(dropped, bridge.ReceivedOps("unsubscribe").Single().GetProperty("id").GetString());
+        Assert.Equal(first, bridge.ReceivedOps("unadvertise").Single().GetProperty("id").GetString());
         Assert.Equal(goals[0], bridge.ReceivedOps("cancel_action_goal").Single().GetProperty("id").GetString());
         Assert.Equal(new[] { first, second, kept, dropped }, bridge.ReceivedOps("advertise").Concat(bridge.ReceivedOps("subscribe")).Select(m => m.GetProperty("id").GetString()));
         Assert.Equal(goals, bridge.ReceivedOps("send_action_goal").Select(m => m.GetProperty("id").GetString()));
