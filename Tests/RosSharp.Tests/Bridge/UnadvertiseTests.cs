@@ -37,6 +37,24 @@ public class UnadvertiseTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
+    public async Task A_socket_that_advertised_a_topic_twice_keeps_it_until_both_are_withdrawn()
+    {
+        string topic = Names.Unique("/advertised_twice");
+        await using RosSocket talker = await BridgeClient.ConnectAsync(bridge.Uri);
+        string first = talker.Advertise<Std.String>(topic);
+        string second = talker.Advertise<Std.String>(topic);
+
+        talker.Unadvertise(first);
+        await talker.CaughtUpAsync();
+        Assert.True(await IsHeldAsync(topic));
+        talker.Publish(second, new Std.String { data = "still mine" });
+
+        talker.Unadvertise(second);
+        await talker.CaughtUpAsync();
+        Assert.False(await IsHeldAsync(topic));
+    }
+
+    [Fact]
     public async Task An_unadvertise_under_a_foreign_id_leaves_the_advertisement_in_place()
     {
         string topic = Names.Unique("/kept");
