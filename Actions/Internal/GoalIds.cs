@@ -13,6 +13,7 @@ internal sealed class GoalIds
     private readonly string prefix = "rossharp_" + Guid.NewGuid().ToString("N");
     private long next;
 
+    // Invariant, so the seconds read the same (with a point) whatever the process's culture.
     public string Next(DateTime now) =>
-        $"{prefix}-{Interlocked.Increment(ref next)}-{(now - DateTime.UnixEpoch).TotalSeconds:0.000000}";
+        FormattableString.Invariant($"{prefix}-{Interlocked.Increment(ref next)}-{(now - DateTime.UnixEpoch).TotalSeconds:0.000000}");
 }
