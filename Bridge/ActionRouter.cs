@@ -15,6 +15,10 @@ using RosSharp.RosBridgeClient.Serializers;
 /// Where the Python rosbridge falls short, this does better:
 /// <list type="bullet">
 /// <item>A cancel is relayed while the goal runs: no read loop ever waits for a goal to finish.</item>
+/// <item>A goal to an action nobody advertises (or of another type) ends at once with rosbridge's
+/// error shape (status 0, <c>result: false</c>, the reason in <c>values</c>); rosbridge waits for ever.</item>
+/// <item>An advertiser's answer rosbridge would drop for its types ends the goal aborted instead of
+/// leaving it open (see <see cref="Result"/>).</item>
 /// <item>Goals of a sender that disconnects are cancelled at the advertiser (<c>cancel_action_goal</c>).</item>
 /// <item>Goals of an advertiser that disconnects or unadvertises end at once at the sender, with
 /// status 6 (ABORTED), <c>result: false</c> and the reason in <c>values</c>.</item>
@@ -27,6 +31,8 @@ using RosSharp.RosBridgeClient.Serializers;
 internal sealed class ActionRouter
 {
     private const int StatusUnknown = 0;
+    private const int StatusSucceeded = 4;
+    private const int StatusCanceled = 5;
     private const int StatusAborted = 6;
     private const string CancelServiceSuffix = "/_action/cancel_goal";
 
@@ -168,13 +174,37 @@ internal sealed class ActionRouter
         }
     }
 
-    public void Result(BridgeConnection client, string action, string id, RawJson? values, int status, bool result)
+    /// <summary>
+    /// An advertiser's <c>action_result</c>, passed on as rosbridge's ROS 2 bridge delivers it:
+    /// through rclpy, every end reaches the client as <c>result: true</c> with a result object —
+    /// status 4 or 5 as sent, any other status as 6 (its done callback aborts the goal), and
+    /// <c>result: false</c> as status 6 with an empty result (<c>handle_abort</c>; the values are
+    /// ignored). An answer rosbridge drops for its types — <c>values</c> not an object, or missing
+    /// with <c>result: true</c> — leaves its goal open there for ever; here the goal ends aborted
+    /// for the client in the same way, and the advertiser gets a <c>status</c> error naming the field.
+    /// </summary>
+    public void Result(BridgeConnection client, string action, string id, RawJson? values, string? valuesRefusal, int status, bool result)
     {
         lock (gate)
         {
             Goal goal = RunningAt(client, action, id, "action_result");
             Forget(goal);
-            goal.Sender?.Send(new ActionResultMessage { id = goal.SenderId ?? "", action = goal.Action, values = values, status = status, result = result });
+            string? refusal = valuesRefusal
+                ?? (result && values is null ? "action_result: the field 'values' is missing; with result true it must be the result object." : null);
+            if (refusal is not null || !result)
+            {
+                Deliver(goal, StatusAborted, OperationReader.EmptyObject);
+            }
+            else
+            {
+                Deliver(goal, status is StatusSucceeded or StatusCanceled ? status : StatusAborted, values!);
+            }
+
+            if (refusal is not null)
+            {
+                throw new OperationRefusedException(
+                    $"{refusal} rosbridge drops such an answer and the goal never ends for its client; this bridge ended goal '{id}' as aborted (status 6, empty result).");
+            }
         }
     }
 
@@ -197,6 +227,9 @@ internal sealed class ActionRouter
             }
         }
     }
+
+    private static void Deliver(Goal goal, int status, RawJson values) =>
+        goal.Sender?.Send(new ActionResultMessage { id = goal.SenderId ?? "", action = goal.Action, values = values, status = status, result = true });
 
     private static void Refuse(BridgeConnection client, string action, string? id, string reason) =>
         client.Send(new ActionResultMessage { id = id ?? "", action = action, values = reason, status = StatusUnknown, result = false });

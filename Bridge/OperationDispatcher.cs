@@ -159,7 +159,10 @@ internal sealed class OperationDispatcher
                 services.Unadvertise(client, fields.RequireString("service"));
                 break;
             case "service_response":
-                services.Respond(client, fields.RequireString("service"), id, fields.OptionalJson("values"), fields.RequireBoolean("result"));
+                string answered = fields.RequireString("service");
+                // Required, as rosbridge requires it, and then ignored, as rosbridge ignores it.
+                fields.RequireBoolean("result");
+                services.Respond(client, answered, id, fields.AnswerValues("values", out string? responseRefusal), responseRefusal);
                 break;
             case "advertise_action":
                 actions.Advertise(client, fields.RequireString("action"), fields.RequireString("type"));
@@ -185,13 +188,11 @@ internal sealed class OperationDispatcher
                 actions.Feedback(client, fields.RequireString("action"), fields.RequireString("id"), fields.RequireJson("values"));
                 break;
             case "action_result":
-                actions.Result(
-                    client,
-                    fields.RequireString("action"),
-                    fields.RequireString("id"),
-                    fields.OptionalJson("values"),
-                    (int)fields.RequireInteger("status", 0, 6),
-                    fields.RequireBoolean("result"));
+                string ended = fields.RequireString("action");
+                string goalId = fields.RequireString("id");
+                int status = (int)fields.RequireInteger("status", 0, 6);
+                bool delivered = fields.RequireBoolean("result");
+                actions.Result(client, ended, goalId, fields.AnswerValues("values", out string? resultRefusal), resultRefusal, status, delivered);
                 break;
             case "fragment":
                 Reassemble(client, fields);

@@ -9,7 +9,8 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </summary>
 internal readonly struct OperationReader
 {
-    private static readonly RawJson EmptyObject = new("{}");
+    /// <summary><c>{}</c>: the empty result or request rosbridge hands on where it has nothing else.</summary>
+    public static readonly RawJson EmptyObject = new("{}");
 
     private readonly IncomingMessage message;
 
@@ -54,6 +55,32 @@ internal readonly struct OperationReader
         OptionalJson(field) ?? throw Refuse(field, "a JSON value");
 
     /// <summary>
+    /// An advertiser's answer <c>values</c>: the object, or <c>null</c> when absent. rosbridge
+    /// type-checks this field as a dict (<c>action_result.py</c>, <c>service_response.py</c>) and
+    /// drops the whole message otherwise, JSON null included; then <paramref name="refusal"/> says
+    /// why (with the text, if it was one), so the router can end what waits on the answer before
+    /// refusing it.
+    /// </summary>
+    public RawJson? AnswerValues(string field, out string? refusal)
+    {
+        FieldKind kind = message.KindOf(field);
+        refusal = null;
+        if (kind == FieldKind.Object)
+        {
+            return OptionalJson(field);
+        }
+
+        if (kind != FieldKind.Missing)
+        {
+            string? text = kind == FieldKind.String ? message.GetString(field) : null;
+            string shown = text is null ? "" : $" (\"{(text.Length > 200 ? text[..200] + "…" : text)}\")";
+            refusal = $"{Op}: the field '{field}' is {Found(kind)}{shown}; it must be an object (the result or response message).";
+        }
+
+        return null;
+    }
+
+    /// <summary>
     /// A request's arguments, forwarded verbatim; <c>{}</c> when missing or null. rosbridge always
     /// hands an advertiser a whole request (it fills in ROS defaults), and clients such as
     /// roslibjs rely on finding an object there.
@@ -68,10 +95,11 @@ internal readonly struct OperationReader
         ? value
         : throw new OperationRefusedException($"{Op}: the field '{field}' is {value}; it must be between {min} and {max}.");
 
-    private OperationRefusedException Refuse(string field, string expected)
-    {
-        FieldKind kind = message.KindOf(field);
-        string found = kind switch
+    private OperationRefusedException Refuse(string field, string expected) =>
+        new($"{Op}: the field '{field}' is {Found(message.KindOf(field))}; it must be {expected}.");
+
+    private static string Found(FieldKind kind) =>
+        kind switch
         {
             FieldKind.Missing => "missing",
             FieldKind.Null => "null",
@@ -82,6 +110,4 @@ internal readonly struct OperationReader
             FieldKind.Array => "an array",
             _ => kind.ToString(),
         };
-        return new OperationRefusedException($"{Op}: the field '{field}' is {found}; it must be {expected}.");
-    }
 }

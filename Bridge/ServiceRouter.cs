@@ -13,7 +13,9 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </summary>
 /// <remarks>
 /// Better than rosbridge's Python server: a call pending at a provider that unadvertises or
-/// disconnects is answered at once with <c>result: false</c> and the reason, instead of hanging.
+/// disconnects, a call to a service nobody offers, and a call whose provider's answer rosbridge
+/// would drop (see <see cref="Respond"/>) are answered at once with <c>result: false</c> and the
+/// reason, instead of hanging.
 /// </remarks>
 internal sealed class ServiceRouter
 {
@@ -64,7 +66,16 @@ internal sealed class ServiceRouter
         }
     }
 
-    public void Respond(BridgeConnection client, string service, string? id, RawJson? values, bool result)
+    /// <summary>
+    /// A provider's <c>service_response</c>, passed on as rosbridge delivers it: both branches
+    /// (<c>service_response.py</c>) ignore <c>result</c> and hand the caller the provider's
+    /// <c>values</c> as the response, so the caller gets <c>result: true</c> either way. An answer
+    /// rosbridge drops for its types — <c>values</c> missing or not an object — leaves its caller
+    /// waiting for ever; here the call fails for the caller with rosbridge's error shape
+    /// (<c>result: false</c>, the reason in <c>values</c>), and the provider gets a <c>status</c>
+    /// error naming the field.
+    /// </summary>
+    public void Respond(BridgeConnection client, string service, string? id, RawJson? values, string? valuesRefusal)
     {
         lock (gate)
         {
@@ -75,7 +86,18 @@ internal sealed class ServiceRouter
             }
 
             pending.Remove(id);
-            call.Caller.Send(new ServiceResponse { id = call.CallerId, service = call.Service, values = values, result = result });
+            string? refusal = valuesRefusal
+                ?? (values is null ? "service_response: the field 'values' is missing; it must be the response object, with result true or false." : null);
+            if (refusal is not null)
+            {
+                call.Caller.Send(new ServiceResponse { id = call.CallerId, service = call.Service, values = $"service {call.Service} gave an answer rosbridge drops: {refusal}", result = false });
+                throw new OperationRefusedException(
+                    $"{refusal} rosbridge drops such an answer and its caller waits for ever; this bridge failed call '{id}' for its caller.");
+            }
+
+            // A provider's result:false reaches a ROS caller through rosbridge as a response of
+            // defaults (rosbridge fills them in; this bridge relays the values as sent).
+            call.Caller.Send(new ServiceResponse { id = call.CallerId, service = call.Service, values = values, result = true });
         }
     }
 

@@ -128,14 +128,47 @@ public sealed partial class RosSocket
     public void SendActionFeedback<TFeedback>(string action, string goalId, TFeedback feedback) =>
         _ = Send(new ActionFeedbackMessage { id = goalId, action = action, values = feedback }, track: false);
 
-    /// <summary>Ends a goal of an advertised action (<c>action_result</c>). Pass an error text as <paramref name="result"/>'s values when <paramref name="succeeded"/> is false.</summary>
+    /// <summary>
+    /// Ends a goal of an advertised action (<c>action_result</c>). rosbridge type-checks
+    /// <c>values</c> and silently drops an answer whose <c>values</c> is not an object, leaving the
+    /// goal open for ever at its caller, so <paramref name="result"/> must be a message or
+    /// <c>null</c>. With <paramref name="succeeded"/> <c>false</c> rosbridge aborts the goal and
+    /// ignores the values: its caller sees status 6 and an empty result. To abort with a partial
+    /// result, send status 6 with <paramref name="succeeded"/> <c>true</c> and the result.
+    /// </summary>
     /// <param name="action">The action.</param>
     /// <param name="goalId">The bridge's id of the goal.</param>
-    /// <param name="result">The result message (or an error text).</param>
+    /// <param name="result">The result message, or <c>null</c> for none (only with <paramref name="succeeded"/> <c>false</c>: rosbridge requires values with <c>true</c>).</param>
     /// <param name="status">The terminal <c>action_msgs/GoalStatus</c> code.</param>
-    /// <param name="succeeded">rosbridge's <c>result</c> flag: <c>true</c> when a result is delivered (also for canceled goals).</param>
-    public void SendActionResult(string action, string goalId, object? result, int status, bool succeeded) =>
+    /// <param name="succeeded">rosbridge's <c>result</c> flag: <c>true</c> when a result is delivered (also for canceled and aborted goals); <c>false</c> aborts the goal without one.</param>
+    /// <exception cref="ArgumentException"><paramref name="result"/> is a string (or another JSON scalar), which rosbridge would drop.</exception>
+    public void SendActionResult(string action, string goalId, object? result, int status, bool succeeded)
+    {
+        RequireObjectValues(result, nameof(result));
         _ = Send(new ActionResultMessage { id = goalId, action = action, values = result, status = status, result = succeeded }, track: false);
+    }
+
+    /// <summary>
+    /// rosbridge (<c>action_result</c>, <c>service_response</c>, both branches) type-checks an
+    /// advertiser's <c>values</c> as a JSON object and drops the whole answer otherwise; refusing
+    /// here turns a caller hung for ever into an exception at the line that caused it.
+    /// </summary>
+    private static void RequireObjectValues(object? values, string parameter)
+    {
+        if (values is null)
+        {
+            return;
+        }
+
+        Type type = values.GetType();
+        if (values is string || type.IsPrimitive || type.IsEnum || values is decimal
+            || (values is System.Collections.IEnumerable && values is not System.Collections.IDictionary))
+        {
+            throw new ArgumentException(
+                $"rosbridge takes an advertiser's values only as an object (a message), not a {type.Name}: it drops the answer, and its caller waits for ever. Log an error text instead.",
+                parameter);
+        }
+    }
 
     private static ActionResultReceived<TResult> ReadResult<TResult>(string id, IncomingMessage message)
         where TResult : class
@@ -147,7 +180,7 @@ public sealed partial class RosSocket
         {
             // An advertiser may end a goal without values (roslibjs's setFailed always does, its
             // setSucceeded and setCanceled when given no result): that is not the bridge's refusal.
-            return new ActionResultReceived<TResult>(id, status, result, null, result ? null : $"the goal ended with status {status} and no reason was given");
+            return new ActionResultReceived<TResult>(id, status, result, null, NoReason(status, result));
         }
 
         if (values.Kind != FieldKind.Object)
@@ -160,13 +193,20 @@ public sealed partial class RosSocket
         {
             // An aborted goal (result: false) may still carry a partial result; keep it.
             TResult typed = values.Deserialize<TResult>();
-            return new ActionResultReceived<TResult>(id, status, result, typed, result ? null : $"the goal failed with status {status}");
+            return new ActionResultReceived<TResult>(id, status, result, typed, result ? NoReason(status, result) : $"the goal failed with status {status}");
         }
         catch (RosSerializationException e)
         {
             return new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, "the result could not be read: " + e.Message);
         }
     }
+
+    /// <summary>
+    /// An aborted goal comes from rosbridge as status 6 with <c>result: true</c> and a result,
+    /// never a reason (an advertiser's text cannot pass its type check); say so rather than nothing.
+    /// </summary>
+    private static string? NoReason(int status, bool result) =>
+        result && status is 4 or 5 ? null : $"the goal ended with status {status} and no reason was given";
 
     private void AcceptGoal<TGoal>(string action, IncomingMessage message, Action<ActionGoalReceived<TGoal>> onGoal)
         where TGoal : class
@@ -186,8 +226,10 @@ public sealed partial class RosSocket
         }
         catch (RosSerializationException e)
         {
-            log.Warn($"Refused goal {id} of {action}: {e.Message}");
-            SendActionResult(action, id, $"invalid goal: {e.Message}", ActionStatusAborted, false);
+            // rosbridge lets no error text through an advertiser's action_result: the reason stays
+            // in this log, and the caller sees the goal aborted (status 6).
+            log.Warn($"Aborted goal {id} of {action}: its args are not a goal: {e.Message}");
+            SendActionResult(action, id, null, ActionStatusAborted, false);
             return;
         }
 

@@ -155,7 +155,9 @@ public sealed partial class RosSocket
 
     /// <summary>
     /// Offers <paramref name="service"/> with an asynchronous handler. A <c>null</c> response or an
-    /// exception answers the call with <c>result: false</c> and the error text.
+    /// exception answers the call with <c>result: false</c> and an empty <c>values</c> object, and
+    /// logs the reason: rosbridge lets no error text through to the caller (it drops a string
+    /// <c>values</c> and ignores <c>result: false</c>), so its caller gets a response of defaults.
     /// </summary>
     /// <returns>The service name, which <see cref="UnadvertiseService"/> takes.</returns>
     public string AdvertiseService<TRequest, TResponse>(string service, Func<TRequest, CancellationToken, Task<TResponse?>> handler)
@@ -189,7 +191,7 @@ public sealed partial class RosSocket
         where TRequest : Message
         where TResponse : Message
     {
-        object? values;
+        object values;
         bool result;
         try
         {
@@ -198,20 +200,29 @@ public sealed partial class RosSocket
                 : args.Deserialize<TRequest>();
             // The queue runs one call at a time; waiting here keeps calls of one service in order.
             TResponse? response = handler(request, lifetime.Token).GetAwaiter().GetResult();
-            values = response ?? (object)$"service {service} refused the call";
             result = response is not null;
+            if (!result)
+            {
+                log.Warn($"Service {service} refused call {id}.");
+            }
+
+            values = response ?? (object)new EmptyMessage();
         }
 #pragma warning disable CA1031 // The caller must hear of any failure, as result: false.
         catch (Exception e)
 #pragma warning restore CA1031
         {
             log.Error($"Service {service} failed to answer call {id}.", e);
-            values = $"service {service} failed: {e.Message}";
+            values = new EmptyMessage();
             result = false;
         }
 
         try
         {
+            // rosbridge (ros1 and ros2 service_response.py) reads values whatever result says and
+            // drops an answer without an object there, leaving its ROS caller waiting for ever; it
+            // ignores result:false and gives the caller the response filled with defaults. An
+            // empty object is the one failure that ends the call; the reason stays in this log.
             _ = Send(new ServiceResponse { id = id, service = service, values = values, result = result }, track: false);
         }
         catch (RosConnectionException e)

@@ -170,8 +170,10 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     }
 
     /// <summary>
-    /// Ends the current goal as aborted; then <see cref="OnGoalAborted"/> runs. Before
-    /// <see cref="SetExecuting"/> this refuses the goal, and the client receives <paramref name="reason"/>.
+    /// Ends the current goal as aborted; then <see cref="OnGoalAborted"/> runs. After
+    /// <see cref="SetExecuting"/> the client receives <c>action.action_result.values</c> as the
+    /// partial result; before it this refuses the goal, which the client sees aborted without a
+    /// result. <paramref name="reason"/> is logged: rosbridge carries no text from an advertiser.
     /// </summary>
     protected void SetAborted(string reason = "")
     {

@@ -16,7 +16,8 @@ using RosSharp.RosBridgeClient.MessageTypes.Action;
 /// The execute delegate's outcome ends the goal: returning a result succeeds it — or, if a
 /// cancel was asked for meanwhile, cancels it with that result as the partial one; throwing
 /// <see cref="OperationCanceledException"/> after a cancel cancels it; any other exception aborts
-/// it. A goal already ended through the context keeps its end.
+/// it (status 6; the exception is logged, since rosbridge carries no error text from an
+/// advertiser). A goal already ended through the context keeps its end.
 /// </remarks>
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
@@ -39,7 +40,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     /// <param name="actionName">The action, for example <c>/fibonacci</c>.</param>
     /// <param name="execute">Does the work of one goal; see the remarks for how its outcome ends the goal.</param>
     /// <param name="actionType">The ROS 2 action type; by default derived from <typeparamref name="TGoal"/>'s name.</param>
-    /// <param name="validate">Returns <c>null</c> to accept a goal, or why it is refused (the client sees it aborted with that text).</param>
+    /// <param name="validate">Returns <c>null</c> to accept a goal, or why it is refused: the client sees it aborted (status 6) at once, and the reason is logged (rosbridge carries no text from an advertiser).</param>
     public ActionServer(
         RosSocket socket,
         string actionName,
@@ -161,7 +162,6 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
         if (refusal is not null)
         {
-            socket.LogSink.Info($"Rejected goal {received.GoalId} of {ActionName}: {refusal}");
             context.SetRejected(refusal);
             return;
         }

@@ -82,7 +82,11 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         return true;
     }
 
-    /// <summary>Refuses the goal before it is accepted; the client sees it aborted, with <paramref name="reason"/>.</summary>
+    /// <summary>
+    /// Refuses the goal before it is accepted. Through rosbridge that is aborting it: the ROS 2
+    /// goal was accepted before the bridge passed it on, so the client sees it aborted (status 6,
+    /// no result). <paramref name="reason"/> goes to the log; rosbridge has no field that carries it.
+    /// </summary>
     public bool SetRejected(string reason)
     {
         if (!Fire(GoalEvent.Reject))
@@ -90,8 +94,9 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             return false;
         }
 
-        // rosbridge refuses a goal with result false and the reason as the values.
-        Finish(ActionStatus.STATUS_ABORTED, reason ?? "the goal was rejected", succeeded: false);
+        socket.LogSink.Info($"Goal {GoalId} of {ActionName} refused: {reason ?? "no reason given"}");
+        // As roslibjs's setFailed: result false and no values, which rosbridge turns into an abort.
+        Finish(ActionStatus.STATUS_ABORTED, null, succeeded: false);
         return true;
     }
 
@@ -113,7 +118,11 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     public bool SetSucceeded(TResult result) =>
         Fire(GoalEvent.Succeed) && Finish(ActionStatus.STATUS_SUCCEEDED, result ?? new TResult(), succeeded: true);
 
-    /// <summary>Ends the goal as aborted; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
+    /// <summary>
+    /// Ends the goal as aborted (status 6). <paramref name="result"/>, a partial result, reaches
+    /// the client if given; <paramref name="reason"/> goes to the log, since rosbridge carries no
+    /// error text from an advertiser.
+    /// </summary>
     public bool SetAborted(TResult? result = null, string? reason = null)
     {
         if (!Fire(GoalEvent.Abort))
@@ -126,7 +135,11 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             socket.LogSink.Info($"Goal {GoalId} of {ActionName} aborted: {reason}");
         }
 
-        return Finish(ActionStatus.STATUS_ABORTED, result ?? new TResult(), succeeded: false);
+        // rosbridge (action_result.py) aborts a goal answered result:false and drops its values; a
+        // partial result travels only as result:true with status 6, which it also ends aborted.
+        return result is null
+            ? Finish(ActionStatus.STATUS_ABORTED, null, succeeded: false)
+            : Finish(ActionStatus.STATUS_ABORTED, result, succeeded: true);
     }
 
     /// <summary>Ends a canceling goal as canceled; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
@@ -199,7 +212,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         return false;
     }
 
-    private bool Finish(ActionStatus status, object values, bool succeeded)
+    private bool Finish(ActionStatus status, object? values, bool succeeded)
     {
         try
         {

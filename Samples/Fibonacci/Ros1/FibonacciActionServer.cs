@@ -35,7 +35,7 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
     /// <summary>The result sequence, <c>0,1,1,2,3</c>.</summary>
     public string GetResultSequenceString() => action != null ? string.Join(",", action.action_result.result.sequence) : "";
 
-    /// <summary>Whether the current goal's order can be computed: 1 to <see cref="FibonacciSequence.MaxOrder"/>.</summary>
+    /// <summary>Whether the current goal's order is accepted: 1 and above (above <see cref="FibonacciSequence.MaxOrder"/> it is aborted when its next term would overflow).</summary>
     protected bool IsGoalValid() => FibonacciSequence.Refusal(action.action_goal.goal.order) is null;
 
     /// <inheritdoc />
@@ -96,7 +96,13 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
             for (int i = 1; i < order; i++)
             {
                 await Task.Delay(StepDelay, canceled).ConfigureAwait(false);
-                FibonacciSequence.AddNext(sequence);
+                if (!FibonacciSequence.TryAddNext(sequence))
+                {
+                    // Orders above 46 run until here, so a cancel sent meanwhile still preempts them.
+                    SetAborted(new FibonacciResult { sequence = sequence.ToArray() }, "Fibonacci Action Server: " + FibonacciSequence.OrderTooLarge);
+                    return;
+                }
+
                 action.action_feedback.feedback.sequence = sequence.ToArray();
                 PublishFeedback();
                 log("Fibonacci Action Server: Publishing feedback: " + GetFeedbackSequenceString());

@@ -28,10 +28,13 @@ public sealed class FibonacciExecutor
         this.step = step;
     }
 
-    /// <summary>Refuses orders outside 1 to <see cref="FibonacciSequence.MaxOrder"/>, with the reason.</summary>
+    /// <summary>Refuses orders below 1, with the reason; larger orders run until their next term would overflow.</summary>
     public static string? Validate(FibonacciGoal goal) => FibonacciSequence.Refusal(goal?.order ?? 0);
 
-    /// <summary>Computes the sequence of the goal's order with feedback after each term; a cancel returns the partial sequence.</summary>
+    /// <summary>
+    /// Computes the sequence of the goal's order with feedback after each term; a cancel returns
+    /// the partial sequence. A term that would overflow <c>int32</c> aborts the goal with the terms so far.
+    /// </summary>
     public async Task<FibonacciResult> ExecuteAsync(GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult> goal)
     {
         if (goal is null)
@@ -55,7 +58,14 @@ public sealed class FibonacciExecutor
                 }
             }
 
-            FibonacciSequence.AddNext(sequence);
+            if (!FibonacciSequence.TryAddNext(sequence))
+            {
+                // Orders above 46 run until here, so a cancel sent meanwhile still cancels them.
+                var partial = new FibonacciResult { sequence = sequence.ToArray() };
+                goal.SetAborted(partial, FibonacciSequence.OrderTooLarge);
+                return partial;
+            }
+
             goal.PublishFeedback(new FibonacciFeedback { partial_sequence = sequence.ToArray() });
         }
 

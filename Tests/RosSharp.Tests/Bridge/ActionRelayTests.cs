@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.Bridge;
 
 using System;
+using System.Collections.Generic;
 using System.Diagnostics;
 using System.Linq;
 using System.Text.Json;
@@ -70,6 +71,9 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     [Fact]
     public async Task A_cancel_reaches_the_advertiser_while_the_goal_runs_and_the_goal_ends_canceled()
     {
+        // Better than the real ROS 2 bridge: it runs send_action_goal on the connection's only
+        // inbound thread (unless send_action_goals_in_new_thread), so a cancel sent on that
+        // connection is not even read until the goal has ended.
         string action = Names.Unique("/fibonacci");
         await using RosSocket advertiser = await BridgeClient.ConnectAsync(bridge.Uri);
         var canceled = new Inbox<string>();
@@ -102,6 +106,8 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     [Fact]
     public async Task A_goal_to_an_action_nobody_advertises_ends_at_once_with_result_false_and_status_0()
     {
+        // Better than the real ROS 2 bridge, which ignores wait_for_server failing and never
+        // answers; this answer is in its error shape (send_action_goal.py _failure).
         string action = Names.Unique("/nobody");
         await using RosSocket sender = await BridgeClient.ConnectAsync(bridge.Uri);
         var results = new Inbox<ActionResultReceived<FibonacciResult>>();
@@ -285,6 +291,63 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         Assert.False(result.GetProperty("result").GetBoolean());
         Assert.Contains(FibonacciType, result.Str("values"));
         Assert.Empty(await advertiser.CaughtUpAsync());
+    }
+
+    // What the real ROS 2 bridge's client sees (send_action_goal.py _success): every end that
+    // came through rclpy as result:true with a result object. action_result.py turns result:false
+    // into handle_abort (status 6, an empty result, the values ignored); for result:true any
+    // status but 4 and 5 ends in goal.abort(). rosbridge's empty result has every field at its
+    // default ({"sequence":[]}); this bridge knows no message definitions, so its empty result is {}.
+    [Theory]
+    [InlineData("""{"status":6,"result":false}""", 6, "{}")]
+    [InlineData("""{"values":{"sequence":[0,1]},"status":6,"result":false}""", 6, "{}")]
+    [InlineData("""{"values":{"sequence":[0,1]},"status":6,"result":true}""", 6, """{"sequence":[0,1]}""")]
+    [InlineData("""{"values":{"sequence":[0,1]},"status":2,"result":true}""", 6, """{"sequence":[0,1]}""")]
+    [InlineData("""{"values":{"sequence":[0,1,1]},"status":4,"result":true}""", 4, """{"sequence":[0,1,1]}""")]
+    [InlineData("""{"values":{"sequence":[0]},"status":5,"result":true}""", 5, """{"sequence":[0]}""")]
+    public async Task An_advertisers_end_reaches_the_client_as_rosbridge_delivers_it_result_true_with_a_result_object(string answer, int status, string values)
+    {
+        (string action, _, JsonElement result, List<JsonElement> toAdvertiser) = await AnswerRawGoalAsync(answer);
+
+        Assert.Equal($"{{\"op\":\"action_result\",\"id\":\"g\",\"action\":\"{action}\",\"values\":{values},\"status\":{status},\"result\":true}}", result.GetRawText());
+        Assert.Empty(toAdvertiser);
+    }
+
+    // The real ROS 2 bridge drops these without a word (basic_type_check raises; message["values"]
+    // raises without values), and the goal never ends for its client. Ours tells the advertiser
+    // which field was wrong and ends the goal for the client as an abort, in rosbridge's shape.
+    [Theory]
+    [InlineData("""{"values":"it broke","status":6,"result":false}""", "is a string (\"it broke\")")]
+    [InlineData("""{"values":[0,1],"status":4,"result":true}""", "is an array")]
+    [InlineData("""{"values":null,"status":4,"result":true}""", "is null")]
+    [InlineData("""{"status":4,"result":true}""", "is missing")]
+    public async Task An_answer_rosbridge_would_drop_is_refused_naming_values_and_the_goal_ends_aborted_for_the_client(string answer, string problem)
+    {
+        (string action, string bridgeId, JsonElement result, List<JsonElement> toAdvertiser) = await AnswerRawGoalAsync(answer);
+        JsonElement status = Assert.Single(toAdvertiser);
+
+        Assert.Equal($"{{\"op\":\"action_result\",\"id\":\"g\",\"action\":\"{action}\",\"values\":{{}},\"status\":6,\"result\":true}}", result.GetRawText());
+        Assert.Equal("status", status.Str("op"));
+        Assert.Equal("error", status.Str("level"));
+        Assert.Contains($"action_result: the field 'values' {problem}", status.Str("msg"), StringComparison.Ordinal);
+        Assert.Contains(bridgeId, status.Str("msg"), StringComparison.Ordinal);
+    }
+
+    /// <summary>
+    /// Relays a goal from a raw sender to a raw advertiser, which answers with the action_result
+    /// fields in <paramref name="answer"/> (a JSON object); returns what the sender received and
+    /// everything the bridge sent the advertiser in reply.
+    /// </summary>
+    private async Task<(string Action, string BridgeId, JsonElement Result, List<JsonElement> ToAdvertiser)> AnswerRawGoalAsync(string answer)
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RawClient advertiser = await AdvertiseRawAsync(action);
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+        string bridgeId = await SendRawGoalAsync(sender, advertiser, action, "g");
+
+        await advertiser.SendTextAsync($"{{\"op\":\"action_result\",\"id\":\"{bridgeId}\",\"action\":\"{action}\",{answer[1..]}");
+        JsonElement result = await sender.ExpectAsync("action_result");
+        return (action, bridgeId, result, await advertiser.CaughtUpAsync());
     }
 
     private async Task<RawClient> AdvertiseRawAsync(string action)

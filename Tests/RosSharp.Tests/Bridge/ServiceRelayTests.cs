@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.Bridge;
 
 using System;
+using System.Collections.Generic;
 using System.Diagnostics;
 using System.Text.Json;
 using System.Threading;
@@ -68,19 +69,53 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
-    public async Task A_refused_call_reaches_the_caller_as_a_service_error_with_the_providers_reason()
+    public async Task A_refused_call_reaches_the_caller_as_rosbridge_delivers_it_a_response_of_defaults()
     {
+        // rosbridge (ros1 and ros2 service_response.py) ignores result:false and answers the ROS
+        // caller with the provider's values; our provider sends {} (the only failure rosbridge
+        // does not drop), so the caller gets a response with every field at its default.
         string service = Names.Unique("/refusing");
         await using RosSocket provider = await BridgeClient.ConnectAsync(bridge.Uri);
         provider.AdvertiseService<AddTwoIntsRequest, AddTwoIntsResponse>(service, (_, _) => Task.FromResult<AddTwoIntsResponse?>(null));
         await provider.CaughtUpAsync();
         await using RosSocket caller = await BridgeClient.ConnectAsync(bridge.Uri);
 
-        var refused = await Assert.ThrowsAsync<RosServiceException>(() => Wait.ForAsync(
-            caller.CallServiceAsync<AddTwoIntsRequest, AddTwoIntsResponse>(service, new AddTwoIntsRequest()),
-            "the refusal"));
+        AddTwoIntsResponse response = await Wait.ForAsync(
+            caller.CallServiceAsync<AddTwoIntsRequest, AddTwoIntsResponse>(service, new AddTwoIntsRequest { a = 1, b = 2 }),
+            "the response");
 
-        Assert.Contains("refused", refused.Message);
+        Assert.Equal(0, response.sum);
+    }
+
+    [Fact]
+    public async Task A_providers_result_false_reaches_the_caller_as_result_true_with_its_values()
+    {
+        (string service, _, JsonElement answer, List<JsonElement> toProvider) = await AnswerRawCallAsync("""{"values":{"sum":3},"result":false}""");
+
+        Assert.Equal($"{{\"op\":\"service_response\",\"id\":\"c\",\"service\":\"{service}\",\"values\":{{\"sum\":3}},\"result\":true}}", answer.GetRawText());
+        Assert.Empty(toProvider);
+    }
+
+    // The real bridges drop these (basic_type_check raises for a non-dict values; message["values"]
+    // raises without one), and the ROS caller waits for ever: roslibjs's Service.advertise sends
+    // the second on a refusal, its advertiseAsync the first on a throw. Ours tells the provider
+    // which field was wrong and fails the call for the caller in rosbridge's error shape
+    // (call_service.py _failure: result false, the reason as values).
+    [Theory]
+    [InlineData("""{"values":"it broke","result":false}""", "is a string (\"it broke\")")]
+    [InlineData("""{"result":false}""", "is missing")]
+    [InlineData("""{"values":[3],"result":true}""", "is an array")]
+    public async Task A_response_rosbridge_would_drop_is_refused_naming_values_and_the_caller_gets_an_error(string answer, string problem)
+    {
+        (_, string callId, JsonElement failed, List<JsonElement> toProvider) = await AnswerRawCallAsync(answer);
+        JsonElement status = Assert.Single(toProvider);
+
+        Assert.Equal("c", failed.Str("id"));
+        Assert.False(failed.GetProperty("result").GetBoolean());
+        Assert.Contains($"the field 'values' {problem}", failed.Str("values"), StringComparison.Ordinal);
+        Assert.Equal("error", status.Str("level"));
+        Assert.Contains($"service_response: the field 'values' {problem}", status.Str("msg"), StringComparison.Ordinal);
+        Assert.Contains(callId, status.Str("msg"), StringComparison.Ordinal);
     }
 
     [Theory]
@@ -172,6 +207,24 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
         JsonElement status = Assert.Single(await rival.CaughtUpAsync());
         Assert.Equal("error", status.Str("level"));
         Assert.Contains(service, status.Str("msg"));
+    }
+
+    /// <summary>
+    /// Relays a call from a raw caller to a raw provider, which answers with the service_response
+    /// fields in <paramref name="answer"/> (a JSON object); returns what the caller received and
+    /// everything the bridge sent the provider in reply.
+    /// </summary>
+    private async Task<(string Service, string CallId, JsonElement Answer, List<JsonElement> ToProvider)> AnswerRawCallAsync(string answer)
+    {
+        string service = Names.Unique("/answering");
+        await using RawClient provider = await AdvertiseRawAsync(service, "example_interfaces/srv/AddTwoInts");
+        await using RawClient caller = await RawClient.ConnectAsync(bridge.Uri);
+        await caller.SendAsync(new { op = "call_service", id = "c", service, args = new { a = 1, b = 2 } });
+        string callId = (await provider.ExpectAsync("call_service")).Str("id")!;
+
+        await provider.SendTextAsync($"{{\"op\":\"service_response\",\"id\":\"{callId}\",\"service\":\"{service}\",{answer[1..]}");
+        JsonElement received = await caller.ExpectAsync("service_response");
+        return (service, callId, received, await provider.CaughtUpAsync());
     }
 
     private async Task<RawClient> AdvertiseRawAsync(string service, string type)

@@ -42,10 +42,11 @@ public sealed class BridgeSession : IAsyncDisposable
     /// <summary>An action or topic name no other test uses.</summary>
     public static string UniqueName(string stem) => $"/{stem}_{Interlocked.Increment(ref nextName)}_{Guid.NewGuid().ToString("N").Substring(0, 8)}";
 
-    public async Task<RosSocket> ConnectAsync(ISerializer? serializer = null, bool websocketSharp = false)
+    /// <summary>A socket to the bridge, connected; <paramref name="log"/>, if given, receives its log lines.</summary>
+    public async Task<RosSocket> ConnectAsync(ISerializer? serializer = null, bool websocketSharp = false, Log? log = null)
     {
         IProtocol protocol = websocketSharp ? new WebSocketSharpProtocol(Bridge.Uri) : new WebSocketNetProtocol(Bridge.Uri);
-        var socket = Own(new RosSocket(protocol, RosSocketOptions.Default with { Serializer = serializer ?? MicrosoftSerializer.Instance, AutoConnect = false }));
+        var socket = Own(new RosSocket(protocol, RosSocketOptions.Default with { Serializer = serializer ?? MicrosoftSerializer.Instance, AutoConnect = false, Log = log }));
         await socket.ConnectAsync().WaitAsync(TimeSpan.FromSeconds(10));
         return socket;
     }

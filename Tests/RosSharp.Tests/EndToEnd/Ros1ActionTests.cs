@@ -100,20 +100,33 @@ public class Ros1ActionTests
         Assert.Contains(result.Status, new[] { ActionStatus.PREEMPTED, ActionStatus.RECALLED });
     }
 
-    [Theory]
-    [InlineData(0, FibonacciSequence.OrderTooSmall)]
-    [InlineData(47, FibonacciSequence.OrderTooLarge)]
-    public async Task An_order_the_server_refuses_ends_rejected_with_the_reason(int order, string reason)
+    [Fact]
+    public async Task Order_0_is_refused_and_ends_rejected_with_the_reason()
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
         StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
         await using var client = await ConnectedClientAsync(session, name);
 
-        GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = order }).GetResultAsync(Limit);
+        GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 0 }).GetResultAsync(Limit);
 
         Assert.Equal(ActionStatus.REJECTED, result.Status);
-        Assert.Contains(reason, result.Text, StringComparison.Ordinal);
+        Assert.Contains(FibonacciSequence.OrderTooSmall, result.Text, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public async Task An_order_above_46_runs_until_its_next_term_would_overflow_and_ends_aborted_with_the_terms_so_far()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
+        await using var client = await ConnectedClientAsync(session, name);
+
+        GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 50 }).GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.ABORTED, result.Status);
+        Assert.Contains(FibonacciSequence.OrderTooLarge, result.Text, StringComparison.Ordinal);
+        Assert.Equal(FibonacciSequence.Of(FibonacciSequence.MaxOrder), result.Result!.sequence);
     }
 
     [Fact]

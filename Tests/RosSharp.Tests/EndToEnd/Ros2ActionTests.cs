@@ -106,25 +106,69 @@ public class Ros2ActionTests
     }
 
     [Theory]
-    [InlineData(0, FibonacciSequence.OrderTooSmall)]
-    [InlineData(47, FibonacciSequence.OrderTooLarge)]
-    public async Task An_order_the_server_refuses_ends_aborted_with_the_reason(int order, string reason)
+    [InlineData("reference")]
+    [InlineData("async")]
+    public async Task Order_0_is_refused_and_the_client_sees_it_aborted_within_a_second_with_the_reason_in_the_servers_log(string face)
+    {
+        // The server answers result:false and no values, which rosbridge turns into an abort: a
+        // string reason in values (as before) is dropped by rosbridge and its client waits for ever.
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        var serverLog = new ConcurrentQueue<string>();
+        await StartServerAsync(face, await session.ConnectAsync(log: serverLog.Enqueue), name, TimeSpan.Zero, serverLog);
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 0 });
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
+
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.False(result.Succeeded);
+        Assert.Contains("status 6", result.Error, StringComparison.Ordinal);
+        Assert.Contains(serverLog, line => line.Contains(FibonacciSequence.OrderTooSmall, StringComparison.Ordinal));
+    }
+
+    [Theory]
+    [InlineData("reference")]
+    [InlineData("async")]
+    public async Task An_order_above_46_runs_until_its_next_term_would_overflow_and_ends_aborted_with_the_terms_so_far(string face)
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.Zero);
+        var serverLog = new ConcurrentQueue<string>();
+        await StartServerAsync(face, await session.ConnectAsync(log: serverLog.Enqueue), name, TimeSpan.Zero, serverLog);
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
 
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order });
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 50 });
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
 
         Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
-        Assert.Contains(reason, result.Error, StringComparison.Ordinal);
+        Assert.Equal(FibonacciSequence.Of(FibonacciSequence.MaxOrder), result.Result!.sequence);
+        Assert.Contains(serverLog, line => line.Contains(FibonacciSequence.OrderTooLarge, StringComparison.Ordinal));
+    }
+
+    [Fact]
+    public async Task An_order_above_46_canceled_before_it_overflows_ends_canceled_as_in_the_reference_order_50_flow()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("fibonacci");
+        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 50 }, _ => firstFeedback.TrySetResult(true));
+        await firstFeedback.Task.WaitAsync(Limit);
+
+        await goal.CancelAsync();
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
+
+        Assert.Equal(ActionStatus.STATUS_CANCELED, result.Status);
+        Assert.True(result.Result!.sequence.Length < FibonacciSequence.MaxOrder + 1);
     }
 
     [Fact]
     public async Task A_goal_for_an_action_nobody_serves_fails_within_a_second()
     {
+        // The embedded bridge answers at once; the real ROS 2 bridge never answers such a goal,
+        // so against it only the client's own timeout ends it.
         await using var session = await BridgeSession.StartAsync();
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), BridgeSession.UniqueName("nobody"));
 
@@ -252,6 +296,22 @@ public class Ros2ActionTests
         }
 
         return terms.Take(length).ToArray();
+    }
+
+    /// <summary>Our Fibonacci server of either face: ROS#'s reference one, or the async face with <see cref="FibonacciExecutor"/>.</summary>
+    private static async Task StartServerAsync(string face, RosSocket socket, string name, TimeSpan step, ConcurrentQueue<string> log)
+    {
+        if (face == "reference")
+        {
+            var server = new FibonacciActionServer(name, socket, log.Enqueue) { StepDelay = step };
+            server.Initialize();
+            await socket.PingAsync();
+            return;
+        }
+
+        var engine = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            socket, name, new FibonacciExecutor(step).ExecuteAsync, validate: FibonacciExecutor.Validate);
+        await engine.StartAsync();
     }
 
     private static async Task<FibonacciActionServer> StartServerAsync(RosSocket socket, string name, TimeSpan step)

@@ -69,8 +69,10 @@ public class Ros2ActionInteropTests
     }
 
     [Fact]
-    public async Task Order_0_from_roslibjs_is_refused_and_roslibjs_reports_the_failure_with_the_reason()
+    public async Task Order_0_from_roslibjs_is_refused_and_roslibjs_reports_the_goal_aborted()
     {
+        // Our server aborts (result:false, no values); the bridge hands roslibjs what rosbridge
+        // would: status 6 with result:true and an empty result. The reason is in our server's log.
         await using var run = await InteropSession.StartAsync("fibonacci");
         ConcurrentQueue<string> serverLog = await StartFibonacciServerAsync(run, TimeSpan.Zero);
 
@@ -78,10 +80,10 @@ public class Ros2ActionInteropTests
 
         string? failure = events.OfKind("failed").Single().Str("message");
         Assert.Contains("Action was aborted", failure);
-        Assert.Contains(FibonacciSequence.OrderTooSmall, failure);
         Assert.Empty(events.OfKind("feedback"));
         Assert.Equal((int)ActionStatus.STATUS_ABORTED, events[^1].At("status").GetInt32());
-        Assert.False(events[^1].At("result").GetBoolean());
+        Assert.True(events[^1].At("result").GetBoolean());
+        Assert.Equal("{}", events[^1].At("values").GetRawText());
         Assert.Contains("Fibonacci Action Server: " + FibonacciSequence.OrderTooSmall, serverLog);
         run.AssertBridgeLoggedNoErrors();
     }
@@ -143,10 +145,13 @@ public class Ros2ActionInteropTests
         run.AssertBridgeLoggedNoErrors();
     }
 
+    // roslibjs's setSucceeded/setCanceled without a result send result:true and no values, which
+    // the real ROS 2 bridge drops (action_result.py reads message["values"]): the goal never ends.
+    // The embedded bridge refuses the answer to roslibjs and ends the goal aborted for our client.
     [Theory]
-    [InlineData("succeed", ActionStatus.STATUS_SUCCEEDED)]
-    [InlineData("cancel", ActionStatus.STATUS_CANCELED)]
-    public async Task A_roslibjs_server_ending_a_goal_without_a_result_reaches_our_client_with_the_status_and_no_error(string mode, ActionStatus status)
+    [InlineData("succeed")]
+    [InlineData("cancel")]
+    public async Task A_roslibjs_server_ending_a_goal_without_a_result_reaches_our_client_as_aborted(string mode)
     {
         await using var run = await InteropSession.StartAsync("fibonacci");
         NodePeer server = await StartRoslibjsServerAsync(run, mode, "--bare", "1");
@@ -156,9 +161,8 @@ public class Ros2ActionInteropTests
             ? await CancelAfterFirstFeedbackAsync(client, 3)
             : await (await client.SendGoalAsync(new FibonacciGoal { order = 3 })).GetResultAsync(Limit);
 
-        Assert.Equal(status, result.Status);
-        Assert.Null(result.Result);
-        Assert.Null(result.Error);
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.Contains("status 6", result.Error, StringComparison.Ordinal);
         await server.EndsWithAsync(mode == "cancel" ? "canceled" : "succeeded");
         run.AssertBridgeLoggedNoErrors();
     }

@@ -40,8 +40,10 @@ public class ServiceInteropTests
     }
 
     [Fact]
-    public async Task Roslibjs_hears_our_refusal_as_a_failure_with_the_reason()
+    public async Task Roslibjs_hears_our_refusal_as_rosbridge_delivers_it_a_response_of_defaults()
     {
+        // rosbridge ignores an advertiser's result:false and answers its caller with the values;
+        // our refusal sends {} (a text there would be dropped and the caller would wait for ever).
         await using var run = await InteropSession.StartAsync("echo");
         string service = run.Name;
         RosSocket socket = await run.ConnectAsync();
@@ -53,9 +55,9 @@ public class ServiceInteropTests
         await socket.PingAsync();
 
         NodePeer caller = await run.StartPeerAsync("service-caller.mjs", "--service", service, "--type", EchoRequest.RosMessageName, "--text", Payloads.Text);
-        JsonElement failed = await caller.EndsWithAsync("failed");
+        JsonElement response = await caller.EndsWithAsync("response");
 
-        Assert.Equal($"service {service} refused the call", failed.Str("message"));
+        Assert.Equal("{}", response.At("values").GetRawText());
         run.AssertBridgeLoggedNoErrors();
     }
 
@@ -76,10 +78,13 @@ public class ServiceInteropTests
         run.AssertBridgeLoggedNoErrors();
     }
 
+    // roslibjs's refusal (result:false, no values) and its advertiseAsync's throw (values: the
+    // error's text) are both answers the real rosbridge drops: its caller waits for ever. The
+    // embedded bridge fails the call instead, saying what was wrong (and the text, if any).
     [Theory]
-    [InlineData("refuse", "no reason given")]
-    [InlineData("throw", "Error: the roslibjs service refuses this request")]
-    public async Task A_roslibjs_service_that_refuses_fails_our_call_with_its_reason(string mode, string reason)
+    [InlineData("refuse", "the field 'values' is missing")]
+    [InlineData("throw", "the field 'values' is a string (\"Error: the roslibjs service refuses this request\")")]
+    public async Task A_roslibjs_service_that_refuses_fails_our_call_with_what_was_wrong(string mode, string reason)
     {
         await using var run = await InteropSession.StartAsync("echo");
         string service = run.Name;

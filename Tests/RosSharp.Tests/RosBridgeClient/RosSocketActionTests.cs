@@ -151,7 +151,7 @@ public class RosSocketActionTests : LoopbackSocketTest
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
-    public async Task A_goal_whose_args_do_not_fit_is_aborted_at_once_with_an_error_text(string transport, string serializer)
+    public async Task A_goal_whose_args_do_not_fit_is_aborted_at_once_with_result_false_and_no_values(string transport, string serializer)
     {
         await using LoopbackSession session = await StartAsync(transport, serializer);
         (LoopbackBridge bridge, RosSocket socket) = session;
@@ -163,10 +163,10 @@ public class RosSocketActionTests : LoopbackSocketTest
         await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "send_action_goal", id = "action_goal:bad:1", action, action_type = FibonacciType, args = new { order = "seven" }, feedback = true }));
         JsonElement refusal = await bridge.WaitForOpAsync("action_result");
 
+        // roslibjs's setFailed shape, which rosbridge's action_result.py turns into an abort; a
+        // string values (an error text) would fail its type check and leave the goal open for ever.
+        Assert.Equal("{\"op\":\"action_result\",\"id\":\"action_goal:bad:1\",\"action\":\"" + action + "\",\"status\":6,\"result\":false}", bridge.Received.Single(t => t.Contains("\"action_result\"", StringComparison.Ordinal)));
         Assert.Equal("action_goal:bad:1", refusal.GetProperty("id").GetString());
-        Assert.Equal(6, refusal.GetProperty("status").GetInt32());
-        Assert.False(refusal.GetProperty("result").GetBoolean());
-        Assert.Equal(JsonValueKind.String, refusal.GetProperty("values").ValueKind);
         Assert.Empty(goals);
     }
 }

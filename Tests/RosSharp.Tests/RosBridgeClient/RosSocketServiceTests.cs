@@ -129,10 +129,11 @@ public class RosSocketServiceTests : LoopbackSocketTest
         Assert.Equal(new[] { $"service_request:{service}:1", $"service_request:{service}:2", $"service_request:{service}:3" }, Array.ConvertAll(responses, r => r.GetProperty("id").GetString()));
         Assert.True(responses[0].GetProperty("result").GetBoolean());
         Assert.Equal("HÉLLO", responses[0].GetProperty("values").GetProperty("data").GetString());
-        Assert.False(responses[1].GetProperty("result").GetBoolean());
-        Assert.Equal(JsonValueKind.String, responses[1].GetProperty("values").ValueKind);
-        Assert.False(responses[2].GetProperty("result").GetBoolean());
-        Assert.Contains("the handler broke", responses[2].GetProperty("values").GetString(), StringComparison.Ordinal);
+        // A refusal and a throw leave exactly this: rosbridge (ros1 and ros2 service_response.py)
+        // drops an answer whose values are missing or not an object, and its caller waits for ever.
+        string[] frames = bridge.Received.Where(t => t.Contains("\"service_response\"", StringComparison.Ordinal)).ToArray();
+        Assert.Equal($"{{\"op\":\"service_response\",\"id\":\"service_request:{service}:2\",\"service\":\"{service}\",\"values\":{{}},\"result\":false}}", frames[1]);
+        Assert.Equal($"{{\"op\":\"service_response\",\"id\":\"service_request:{service}:3\",\"service\":\"{service}\",\"values\":{{}},\"result\":false}}", frames[2]);
     }
 
     /// <summary>A publish still goes out and a message still comes in.</summary>
