@@ -12,6 +12,6 @@ namespace RosSharp.RosBridgeClient.Actions;
 /// <c>false</c> when the goal was refused or failed, and then <paramref name="Error"/> says why.
 /// </param>
 /// <param name="Values">The result message, when there is one.</param>
-/// <param name="Error">The error text, when <paramref name="Result"/> is <c>false</c>.</param>
+/// <param name="Error">Why the goal did not succeed or cancel: the bridge's text, or a line saying none was given; <c>null</c> for status 4 and 5 with <paramref name="Result"/> <c>true</c>.</param>
 public sealed record ActionResultReceived<TResult>(string GoalId, int Status, bool Result, TResult? Values, string? Error)
     where TResult : class;

@@ -13,7 +13,10 @@ public sealed class ActionResultMessage
     /// <summary>The action.</summary>
     public string action { get; set; } = "";
 
-    /// <summary>The result, or an error text when <see cref="result"/> is false.</summary>
+    /// <summary>
+    /// The result object. From an advertiser it is an object or absent (rosbridge drops anything
+    /// else); from a bridge, an error text when it refused the goal (<see cref="result"/> false, status 0).
+    /// </summary>
     public object? values { get; set; }
 
     /// <summary>The terminal <c>action_msgs/GoalStatus</c> code.</summary>

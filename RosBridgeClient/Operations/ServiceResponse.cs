@@ -13,7 +13,10 @@ public sealed class ServiceResponse
     /// <summary>The service.</summary>
     public string service { get; set; } = "";
 
-    /// <summary>The response, or an error text when <see cref="result"/> is false.</summary>
+    /// <summary>
+    /// The response object. From a provider it must be an object, also with <see cref="result"/>
+    /// false (rosbridge drops anything else); from a bridge, an error text when the call failed.
+    /// </summary>
     public object? values { get; set; }
 
     /// <summary>Whether the call succeeded.</summary>
