@@ -293,6 +293,24 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         Assert.Empty(await advertiser.CaughtUpAsync());
     }
 
+    [Fact]
+    public async Task A_goal_our_advertiser_cannot_decode_ends_aborted_for_its_sender_at_once()
+    {
+        string action = Names.Unique("/fibonacci");
+        await using RosSocket advertiser = await BridgeClient.ConnectAsync(bridge.Uri);
+        var started = new Inbox<string>();
+        advertiser.AdvertiseAction<FibonacciGoal>(action, FibonacciType, goal => started.Add(goal.GoalId), _ => { });
+        await advertiser.CaughtUpAsync();
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+
+        await sender.SendAsync(new { op = "send_action_goal", id = "odd", action, action_type = FibonacciType, args = new { order = "seven" } });
+        JsonElement result = await sender.ExpectAsync("action_result", TimeSpan.FromSeconds(1));
+
+        // Our advertiser answered result:false without values, which the bridge ends as rosbridge does.
+        Assert.Equal($"{{\"op\":\"action_result\",\"id\":\"odd\",\"action\":\"{action}\",\"values\":{{}},\"status\":6,\"result\":true}}", result.GetRawText());
+        Assert.False(started.TryTake(out _));
+    }
+
     // What the real ROS 2 bridge's client sees (send_action_goal.py _success): every end that
     // came through rclpy as result:true with a result object. action_result.py turns result:false
     // into handle_abort (status 6, an empty result, the values ignored); for result:true any

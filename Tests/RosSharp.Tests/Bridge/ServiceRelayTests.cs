@@ -68,15 +68,19 @@ public class ServiceRelayTests : IClassFixture<BridgeFixture>
         Assert.Equal(4, secondAnswer.GetProperty("values").GetProperty("sum").GetInt32());
     }
 
-    [Fact]
-    public async Task A_refused_call_reaches_the_caller_as_rosbridge_delivers_it_a_response_of_defaults()
+    [Theory]
+    [InlineData("refuse")]
+    [InlineData("throw")]
+    public async Task A_refused_or_failed_call_reaches_the_caller_as_rosbridge_delivers_it_a_response_of_defaults(string mode)
     {
         // rosbridge (ros1 and ros2 service_response.py) ignores result:false and answers the ROS
         // caller with the provider's values; our provider sends {} (the only failure rosbridge
         // does not drop), so the caller gets a response with every field at its default.
         string service = Names.Unique("/refusing");
         await using RosSocket provider = await BridgeClient.ConnectAsync(bridge.Uri);
-        provider.AdvertiseService<AddTwoIntsRequest, AddTwoIntsResponse>(service, (_, _) => Task.FromResult<AddTwoIntsResponse?>(null));
+        provider.AdvertiseService<AddTwoIntsRequest, AddTwoIntsResponse>(service, (_, _) => mode == "throw"
+            ? throw new InvalidOperationException("the handler broke")
+            : Task.FromResult<AddTwoIntsResponse?>(null));
         await provider.CaughtUpAsync();
         await using RosSocket caller = await BridgeClient.ConnectAsync(bridge.Uri);
 

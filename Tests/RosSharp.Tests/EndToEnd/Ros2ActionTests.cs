@@ -147,6 +147,27 @@ public class Ros2ActionTests
     }
 
     [Fact]
+    public async Task A_handler_that_throws_ends_its_goal_aborted_at_the_client_within_a_second()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        string name = BridgeSession.UniqueName("throwing");
+        var serverLog = new ConcurrentQueue<string>();
+        RosSocket serverSocket = await session.ConnectAsync(log: serverLog.Enqueue);
+        await using var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            serverSocket, name, _ => throw new InvalidOperationException("the handler broke"));
+        await server.StartAsync();
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
+
+        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 });
+        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
+
+        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
+        Assert.Contains("status 6", result.Error, StringComparison.Ordinal);
+        Assert.Contains(serverLog, line => line.Contains("the handler broke", StringComparison.Ordinal));
+        Assert.Empty(session.BridgeErrors);
+    }
+
+    [Fact]
     public async Task An_order_above_46_canceled_before_it_overflows_ends_canceled_as_in_the_reference_order_50_flow()
     {
         await using var session = await BridgeSession.StartAsync();
