@@ -63,6 +63,9 @@ public class Ros2ActionTests
     [Fact]
     public async Task Cancel_in_the_middle_ends_canceled_with_the_partial_sequence()
     {
+        // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)
+        // runs send_action_goal on the connection's only inbound thread unless started with
+        // send_action_goals_in_new_thread:=true, and then reads the cancel only after the goal ended.
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
         await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
@@ -170,6 +173,9 @@ public class Ros2ActionTests
     [Fact]
     public async Task An_order_above_46_canceled_before_it_overflows_ends_canceled_as_in_the_reference_order_50_flow()
     {
+        // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)
+        // runs send_action_goal on the connection's only inbound thread unless started with
+        // send_action_goals_in_new_thread:=true, and then reads the cancel only after the goal ended.
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
         await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));

@@ -114,6 +114,9 @@ public class Ros2ActionInteropTests
     [Fact]
     public async Task Our_client_cancel_reaches_a_roslibjs_server_whose_setCanceled_ends_the_goal_canceled()
     {
+        // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)
+        // runs send_action_goal on the connection's only inbound thread unless started with
+        // send_action_goals_in_new_thread:=true, and then reads the cancel only after the goal ended.
         await using var run = await InteropSession.StartAsync("fibonacci");
         NodePeer server = await StartRoslibjsServerAsync(run, "cancel");
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);

@@ -36,6 +36,9 @@ public class RoslibjsPairTests
     [Fact]
     public async Task A_roslibjs_ROS_2_cancel_reaches_a_roslibjs_server_and_the_goal_ends_canceled()
     {
+        // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)
+        // runs send_action_goal on the connection's only inbound thread unless started with
+        // send_action_goals_in_new_thread:=true, and then reads the cancel only after the goal ended.
         await using var run = await InteropSession.StartAsync("fibonacci");
         NodePeer server = await run.StartReadyPeerAsync("ros2-action-server.mjs", "--action", run.Name, "--mode", "cancel");
 
