@@ -92,8 +92,8 @@ public sealed partial class RosSocket
     /// Offers a ROS 2 action through the bridge (<c>advertise_action</c>). Goals and cancels reach
     /// the callbacks in arrival order, one at a time, off the receive loop: return quickly from
     /// <paramref name="onGoal"/> and do the work elsewhere, or cancels wait behind it. A goal whose
-    /// <c>args</c> do not fit <typeparamref name="TGoal"/> is answered at once with status 6 and
-    /// <c>result: false</c>.
+    /// <c>args</c> do not fit <typeparamref name="TGoal"/> is answered at once with status 6,
+    /// <c>result: false</c> and no values (rosbridge's abort; the reason is logged).
     /// </summary>
     public void AdvertiseAction<TGoal>(string action, string actionType, Action<ActionGoalReceived<TGoal>> onGoal, Action<string> onCancel)
         where TGoal : class

@@ -19,7 +19,8 @@ public sealed partial class RosSocket
 
     /// <summary>
     /// Calls <paramref name="service"/> and returns its response. Fails with a
-    /// <see cref="RosServiceException"/> when the call is refused (<c>result: false</c>), a
+    /// <see cref="RosServiceException"/> when the bridge fails the call (<c>result: false</c>; a
+    /// provider's own refusal passes rosbridge as a response of defaults), a
     /// <see cref="RosTimeoutException"/> after <paramref name="timeout"/>
     /// (<see cref="RosSocketOptions.ServiceCallTimeout"/> unless given), and a
     /// <see cref="RosConnectionException"/> if the connection ends first.
