@@ -106,6 +106,7 @@ internal sealed class ActionRouter
                 throw new OperationRefusedException(StatusLevel.Warning, $"cancel_action_goal: no goal '{id}' of action {action} is under way on this connection.");
             }
 
+            goal.CancelRequested = true;
             goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = action });
         }
     }
@@ -147,6 +148,7 @@ internal sealed class ActionRouter
             Goal[] selected = goals.Values.Where(g => g.Action == action && request.Selects(g.Accepted)).ToArray();
             foreach (Goal goal in selected)
             {
+                goal.CancelRequested = true;
                 goal.Advertiser.Send(new ActionCancelRequest { id = goal.BridgeId, action = action });
             }
 
@@ -177,7 +179,8 @@ internal sealed class ActionRouter
     /// <summary>
     /// An advertiser's <c>action_result</c>, passed on as rosbridge's ROS 2 bridge delivers it:
     /// through rclpy, every end reaches the client as <c>result: true</c> with a result object —
-    /// status 4 or 5 as sent, any other status as 6 (its done callback aborts the goal), and
+    /// status 4 as sent, 5 if a cancel was asked for (rclpy refuses CANCELED from EXECUTING and
+    /// then aborts the goal), any other status as 6 (its done callback aborts the goal), and
     /// <c>result: false</c> as status 6 with an empty result (<c>handle_abort</c>; the values are
     /// ignored). An answer rosbridge drops for its types — <c>values</c> not an object, or missing
     /// with <c>result: true</c> — leaves its goal open there for ever; here the goal ends aborted
@@ -197,7 +200,7 @@ internal sealed class ActionRouter
             }
             else
             {
-                Deliver(goal, status is StatusSucceeded or StatusCanceled ? status : StatusAborted, values!);
+                Deliver(goal, status == StatusSucceeded || (status == StatusCanceled && goal.CancelRequested) ? status : StatusAborted, values!);
             }
 
             if (refusal is not null)
@@ -287,6 +290,9 @@ internal sealed class ActionRouter
         public BridgeConnection Advertiser { get; }
 
         public bool FeedbackWanted { get; }
+
+        /// <summary>Whether a cancel was relayed for the goal: only then may it end canceled, as in rclpy's state machine.</summary>
+        public bool CancelRequested { get; set; }
 
         /// <summary>When the bridge relayed the goal: its acceptance stamp for <c>_action/cancel_goal</c>.</summary>
         public DateTimeOffset Accepted { get; } = DateTimeOffset.UtcNow;

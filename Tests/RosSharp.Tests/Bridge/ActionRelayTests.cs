@@ -314,7 +314,8 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     // What the real ROS 2 bridge's client sees (send_action_goal.py _success): every end that
     // came through rclpy as result:true with a result object. action_result.py turns result:false
     // into handle_abort (status 6, an empty result, the values ignored); for result:true any
-    // status but 4 and 5 ends in goal.abort(). rosbridge's empty result has every field at its
+    // status but 4 and 5 ends in goal.abort(), and so does 5 when no cancel was asked for (rclpy
+    // refuses CANCELED from EXECUTING and aborts a goal left active). rosbridge's empty result has every field at its
     // default ({"sequence":[]}); this bridge knows no message definitions, so its empty result is {}.
     [Theory]
     [InlineData("""{"status":6,"result":false}""", 6, "{}")]
@@ -322,7 +323,7 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     [InlineData("""{"values":{"sequence":[0,1]},"status":6,"result":true}""", 6, """{"sequence":[0,1]}""")]
     [InlineData("""{"values":{"sequence":[0,1]},"status":2,"result":true}""", 6, """{"sequence":[0,1]}""")]
     [InlineData("""{"values":{"sequence":[0,1,1]},"status":4,"result":true}""", 4, """{"sequence":[0,1,1]}""")]
-    [InlineData("""{"values":{"sequence":[0]},"status":5,"result":true}""", 5, """{"sequence":[0]}""")]
+    [InlineData("""{"values":{"sequence":[0]},"status":5,"result":true}""", 6, """{"sequence":[0]}""")]
     public async Task An_advertisers_end_reaches_the_client_as_rosbridge_delivers_it_result_true_with_a_result_object(string answer, int status, string values)
     {
         (string action, _, JsonElement result, List<JsonElement> toAdvertiser) = await AnswerRawGoalAsync(answer);
