@@ -141,10 +141,15 @@ public sealed partial class RosSocket
     /// <param name="result">The result message, or <c>null</c> for none (only with <paramref name="succeeded"/> <c>false</c>: rosbridge requires values with <c>true</c>).</param>
     /// <param name="status">The terminal <c>action_msgs/GoalStatus</c> code.</param>
     /// <param name="succeeded">rosbridge's <c>result</c> flag: <c>true</c> when a result is delivered (also for canceled and aborted goals); <c>false</c> aborts the goal without one.</param>
-    /// <exception cref="ArgumentException"><paramref name="result"/> is a string (or another JSON scalar), which rosbridge would drop.</exception>
+    /// <exception cref="ArgumentException"><paramref name="result"/> is a string (or another JSON scalar), or <c>null</c> with <paramref name="succeeded"/> <c>true</c>: rosbridge would drop either.</exception>
     public void SendActionResult(string action, string goalId, object? result, int status, bool succeeded)
     {
         RequireObjectValues(result, nameof(result));
+        if (result is null && succeeded)
+        {
+            throw new ArgumentException("rosbridge requires a result object with result true (action_result.py reads values); it drops the answer otherwise, and the goal never ends. Pass the result, or false to abort without one.", nameof(result));
+        }
+
         _ = Send(new ActionResultMessage { id = goalId, action = action, values = result, status = status, result = succeeded }, track: false);
     }
 

@@ -98,13 +98,16 @@ public class AdvertiserAnswerFrameTests : LoopbackSocketTest
         server.Terminate();
     }
 
-    [Fact]
-    public async Task A_string_as_a_result_is_refused_before_anything_is_sent()
+    [Theory]
+    [InlineData("it broke", false)]
+    [InlineData(6, false)]
+    [InlineData(null, true)]
+    public async Task A_result_rosbridge_would_drop_is_refused_before_anything_is_sent(object? values, bool succeeded)
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
         await using RosSocket socket = await ConnectAsync("net", "microsoft", bridge, new ConcurrentQueue<string>());
 
-        ArgumentException refused = Assert.Throws<ArgumentException>(() => socket.SendActionResult("/any", "action_goal:any:1", "it broke", 6, false));
+        ArgumentException refused = Assert.Throws<ArgumentException>(() => socket.SendActionResult("/any", "action_goal:any:1", values, 6, succeeded));
         // Messages leave in order: once this feedback has arrived, anything sent before it has too.
         socket.SendActionFeedback("/any", "action_goal:any:1", new FibonacciFeedback());
         await bridge.WaitForOpAsync("action_feedback");
