@@ -58,6 +58,15 @@ internal sealed class ActionRouter
         }
     }
 
+    /// <summary>The actions clients advertise now, for rosapi's <c>/rosapi/action_servers</c>.</summary>
+    public string[] AdvertisedActions()
+    {
+        lock (gate)
+        {
+            return advertisers.Names.ToArray();
+        }
+    }
+
     public void SendGoal(BridgeConnection client, string action, string actionType, string? id, RawJson args, bool feedback)
     {
         lock (gate)

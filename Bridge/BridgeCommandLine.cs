@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c>.</summary>
 internal sealed record BridgeCommandLine
 {
     /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
@@ -16,6 +16,7 @@ internal sealed record BridgeCommandLine
     public const string Usage = """
         Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N]
                                [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
+                               [--no-rosapi]
 
         A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
         between its WebSocket clients.
@@ -28,6 +29,7 @@ internal sealed record BridgeCommandLine
                            (or set ROSSHARP_BRIDGE_AUTH_SECRET)
           --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
           --cert-password P  The certificate's password (or ROSSHARP_BRIDGE_CERT_PASSWORD)
+          --no-rosapi      Do not answer /rosapi/action_servers (as a bridge without rosapi)
           -h, --help       Show this help and exit
 
         Prints 'Listening on ws://HOST:PORT' (wss:// with --cert) once it accepts connections;
@@ -83,6 +85,12 @@ internal sealed record BridgeCommandLine
             if (name is "-h" or "--help")
             {
                 result = result with { ShowHelp = true };
+                continue;
+            }
+
+            if (arg == "--no-rosapi")
+            {
+                result = result with { Options = result.Options with { Rosapi = false } };
                 continue;
             }
 

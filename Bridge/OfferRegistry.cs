@@ -41,6 +41,9 @@ internal sealed class OfferRegistry
         offers.Remove(name);
     }
 
+    /// <summary>Every name offered now.</summary>
+    public IEnumerable<string> Names => offers.Keys;
+
     public bool TryGet(string name, [MaybeNullWhen(false)] out Offer offer) => offers.TryGetValue(name, out offer);
 
     public void RemoveAll(BridgeConnection client)

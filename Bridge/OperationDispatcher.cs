@@ -4,6 +4,7 @@ using System;
 using System.Net.WebSockets;
 using System.Text;
 using Microsoft.Extensions.Logging;
+using RosSharp.Bridge.Rosapi;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
@@ -17,11 +18,13 @@ internal sealed class OperationDispatcher
     private readonly TopicRouter topics;
     private readonly ServiceRouter services;
     private readonly ActionRouter actions;
+    private readonly ActionServersService? rosapi;
     private readonly AuthenticationCheck? authentication;
     private readonly ILogger logger;
 
-    public OperationDispatcher(ISerializer serializer, TopicRouter topics, ServiceRouter services, ActionRouter actions, AuthenticationCheck? authentication, ILogger logger)
+    public OperationDispatcher(ISerializer serializer, TopicRouter topics, ServiceRouter services, ActionRouter actions, ActionServersService? rosapi, AuthenticationCheck? authentication, ILogger logger)
     {
+        this.rosapi = rosapi;
         this.authentication = authentication;
         this.serializer = serializer;
         this.topics = topics;
@@ -145,8 +148,17 @@ internal sealed class OperationDispatcher
                 RequireNoCompression(fields);
                 string service = fields.RequireString("service");
                 RawJson args = fields.Arguments("args");
-                // A ROS graph offers each action's cancel service; a client's own service of that name comes first.
-                if (services.Offers(service) || !actions.CancelGoals(client, service, id, args))
+                // A ROS graph offers each action's cancel service, and rosapi its own services; a
+                // client's own service of that name comes first.
+                if (services.Offers(service))
+                {
+                    services.Call(client, service, id, args);
+                }
+                else if (rosapi is not null && ActionServersService.IsCalled(service))
+                {
+                    rosapi.Call(client, service, id);
+                }
+                else if (!actions.CancelGoals(client, service, id, args))
                 {
                     services.Call(client, service, id, args);
                 }

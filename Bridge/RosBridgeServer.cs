@@ -65,7 +65,15 @@ public sealed class RosBridgeServer : IAsyncDisposable
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
-        dispatcher = new OperationDispatcher(serializer, new TopicRouter(serializer), new ServiceRouter(), new ActionRouter(), authentication, logger);
+        var actions = new ActionRouter();
+        dispatcher = new OperationDispatcher(
+            serializer,
+            new TopicRouter(serializer),
+            new ServiceRouter(),
+            actions,
+            options.Rosapi ? new Rosapi.ActionServersService(actions) : null,
+            authentication,
+            logger);
     }
 
     /// <summary>The address clients connect to, with the port the operating system chose when <see cref="RosBridgeServerOptions.Port"/> was 0.</summary>

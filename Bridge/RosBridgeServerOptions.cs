@@ -69,6 +69,14 @@ public sealed record RosBridgeServerOptions
     /// <summary>The password of <see cref="CertificatePath"/>, if it has one.</summary>
     public string? CertificatePassword { get; init; }
 
+    /// <summary>
+    /// Whether the bridge answers <c>/rosapi/action_servers</c> as the rosapi node beside a real
+    /// rosbridge does, listing the actions its clients advertise (on unless set). Off, a call to
+    /// it is refused like a call to any service nobody offers — as on a real bridge started
+    /// without rosapi.
+    /// </summary>
+    public bool Rosapi { get; init; } = true;
+
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
@@ -83,7 +91,7 @@ public sealed record RosBridgeServerOptions
     {
         builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, MaxClients = {MaxClients}, ");
         builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueLength = {MaxSendQueueLength}, MaxSendQueueBytes = {MaxSendQueueBytes}, ");
-        builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}");
+        builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}, Rosapi = {(Rosapi ? "on" : "off")}");
         return true;
     }
 }
