@@ -123,6 +123,19 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         created.Start();
     }
 
+    /// <summary>
+    /// Not in ROS#: starts listening and waits up to <paramref name="timeout"/> for the server's
+    /// status array, as <see cref="ActionClient{TGoal, TFeedback, TResult}.WaitForServerAsync"/> does.
+    /// </summary>
+    /// <returns>Whether the server was heard from in time.</returns>
+    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
+    public System.Threading.Tasks.Task<bool> WaitForServerAsync(System.TimeSpan timeout, CancellationToken cancellationToken = default)
+    {
+        Initialize();
+        ActionClient<TGoal, TFeedback, TResult> client = Engine ?? throw new InvalidOperationException("The action client was terminated.");
+        return client.WaitForServerAsync(timeout, cancellationToken);
+    }
+
     /// <summary>Stops listening; a goal under way ends <see cref="GoalStatus.LOST"/>. The socket stays open.</summary>
     public void Terminate()
     {

@@ -124,11 +124,21 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         }
     }
 
-    /// <summary>Starts listening, then waits up to <paramref name="timeout"/> for the server's status.</summary>
+    /// <summary>
+    /// Starts listening and waits for the connection, then up to <paramref name="timeout"/> for
+    /// a status array on <c>&lt;action&gt;/status</c>, as actionlib's own client does.
+    /// </summary>
+    /// <remarks>
+    /// actionlib also checks that the server's node is connected to the goal, cancel, feedback
+    /// and result topics; through rosbridge those connections cannot be seen, so a status array
+    /// is the whole proof.
+    /// </remarks>
     /// <returns>Whether the server was heard from in time.</returns>
+    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
     public async Task<bool> WaitForServerAsync(TimeSpan timeout, CancellationToken cancellationToken = default)
     {
         Start();
+        await socket.ConnectAsync(cancellationToken).ConfigureAwait(false);
         Task heard;
         lock (gate)
         {

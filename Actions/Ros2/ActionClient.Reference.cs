@@ -91,6 +91,25 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         }
     }
 
+    /// <summary>
+    /// Not in ROS#: waits up to <paramref name="timeout"/> for rosapi to list the action, as
+    /// <see cref="ActionClient{TGoal, TFeedback, TResult}.WaitForServerAsync"/> does. The real
+    /// ROS 2 bridge never answers a goal to an action nobody serves.
+    /// </summary>
+    /// <returns>Whether rosapi listed the action in time.</returns>
+    /// <exception cref="RosapiUnavailableException">rosapi is not answering: whether a server is up cannot be known.</exception>
+    public System.Threading.Tasks.Task<bool> WaitForServerAsync(System.TimeSpan timeout, System.Threading.CancellationToken cancellationToken = default)
+    {
+        Initialize();
+        ActionClient<TGoal, TFeedback, TResult> client;
+        lock (gate)
+        {
+            client = engine!;
+        }
+
+        return client.WaitForServerAsync(timeout, cancellationToken);
+    }
+
     /// <summary>Stops following the latest goal (it is not canceled).</summary>
     public void Terminate()
     {

@@ -1,10 +1,14 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using System;
+using System.Diagnostics;
+using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Actions.Internal;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.MessageTypes.Rosapi;
+using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// A ROS 2 action client over rosbridge's action operations. Any number of goals may be under
@@ -26,6 +30,13 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
     where TFeedback : Message
     where TResult : Message
 {
+    // rosapi's service that lists the actions in the ROS graph.
+    private const string RosapiActionServers = "/rosapi/action_servers";
+
+    // How often rosapi is asked again while the action is not listed: each call is a graph query
+    // on rosapi's side and, on the real bridge, holds this connection's inbound thread meanwhile.
+    private static readonly TimeSpan PollInterval = TimeSpan.FromMilliseconds(200);
+
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
 
@@ -53,6 +64,79 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
 
     /// <summary>The ROS 2 action type sent with each goal.</summary>
     public string ActionType { get; }
+
+    /// <summary>
+    /// Waits for the connection, then up to <paramref name="timeout"/> for rosapi to list this
+    /// action in <c>/rosapi/action_servers</c>, asking again every 200 ms. Needed because the
+    /// real ROS 2 bridge never answers a goal to an action nobody serves.
+    /// </summary>
+    /// <remarks>
+    /// rosapi lists every action some node has open — a server, or only a client (rosbridge's
+    /// own, after a goal to a missing server; and an action once advertised through rosbridge
+    /// stays listed after it is withdrawn). So <c>false</c> means no server; <c>true</c> means
+    /// there probably is one: still bound the wait for a result.
+    /// </remarks>
+    /// <returns>Whether rosapi listed the action in time.</returns>
+    /// <exception cref="RosapiUnavailableException">
+    /// rosapi refused the call (no rosapi runs beside the bridge: the bridge answers that the
+    /// service does not exist) or did not answer within <paramref name="timeout"/>: whether a
+    /// server is up cannot be known.
+    /// </exception>
+    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="timeout"/> is negative.</exception>
+    public async Task<bool> WaitForServerAsync(TimeSpan timeout, CancellationToken cancellationToken = default)
+    {
+        if (timeout < TimeSpan.Zero)
+        {
+            throw new ArgumentOutOfRangeException(nameof(timeout), timeout, "The timeout must not be negative.");
+        }
+
+        await socket.ConnectAsync(cancellationToken).ConfigureAwait(false);
+        long deadline = Stopwatch.GetTimestamp() + (long)(timeout.TotalSeconds * Stopwatch.Frequency);
+        // rosapi names actions fully qualified; rosbridge resolves a relative name against the root.
+        string listed = ActionName.StartsWith("/", StringComparison.Ordinal) ? ActionName : "/" + ActionName;
+        bool rosapiAnswered = false;
+        while (true)
+        {
+            GetActionServersResponse response;
+            try
+            {
+                response = await socket.CallServiceAsync<GetActionServersRequest, GetActionServersResponse>(
+                    RosapiActionServers, new GetActionServersRequest(), Remaining(deadline), cancellationToken).ConfigureAwait(false);
+            }
+            catch (RosServiceException e)
+            {
+                throw new RosapiUnavailableException(ActionName, $"{RosapiActionServers} failed: {e.Error}", e);
+            }
+            catch (RosSerializationException e)
+            {
+                throw new RosapiUnavailableException(ActionName, $"the answer of {RosapiActionServers} is not a GetActionServers response: {e.Message}", e);
+            }
+            catch (RosTimeoutException e) when (!rosapiAnswered)
+            {
+                throw new RosapiUnavailableException(ActionName, $"{RosapiActionServers} did not answer within {timeout.TotalSeconds:0.###} s", e);
+            }
+            catch (RosTimeoutException)
+            {
+                // rosapi answered before, without the action; the last look ran out of time.
+                return false;
+            }
+
+            rosapiAnswered = true;
+            if ((response.action_servers ?? Array.Empty<string>()).Contains(listed, StringComparer.Ordinal))
+            {
+                return true;
+            }
+
+            TimeSpan left = Remaining(deadline);
+            if (left <= TimeSpan.Zero)
+            {
+                return false;
+            }
+
+            await Task.Delay(left < PollInterval ? left : PollInterval, cancellationToken).ConfigureAwait(false);
+        }
+    }
 
     /// <summary>Waits for the connection, then sends <paramref name="goal"/>.</summary>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
@@ -125,6 +209,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
     }
 
     private void Cancel(string goalId) => socket.CancelActionGoal(ActionName, goalId);
+
+    private static TimeSpan Remaining(long deadline) =>
+        TimeSpan.FromSeconds(Math.Max(0, deadline - Stopwatch.GetTimestamp()) / (double)Stopwatch.Frequency);
 
     private static GoalResult<TResult> ToResult(RosBridgeClient.Actions.ActionResultReceived<TResult> received)
     {

@@ -1,12 +1,13 @@
 // The Fibonacci action client: sends one goal to a rosbridge, prints the feedback and the result.
 // Exit codes: 0 the goal ended as asked (succeeded; canceled with --cancel-after), 1 it ended
-// otherwise, 2 usage error, unreachable bridge or timeout.
+// otherwise, 2 usage error, unreachable bridge, no action server, or timeout.
 using System;
 using System.CommandLine;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions.Ros2;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
 
@@ -23,7 +24,14 @@ var cancelAfter = new Option<TimeSpan?>("--cancel-after")
 };
 var timeout = new Option<TimeSpan?>("--timeout")
 {
-    Description = "give up when the goal has not ended after this long [default: 30s]",
+    Description = "give up when the goal has not ended this long after it was sent [default: 30s]",
+    CustomParser = DurationParser.Parse,
+};
+
+var serverTimeout = new Option<TimeSpan?>("--server-timeout")
+{
+    Description = "wait this long for the action server before sending the goal, 0 not to wait [default: 5s]; "
+        + "ROS 1 waits for its status, ROS 2 asks rosapi (/rosapi/action_servers), and without rosapi it cannot check and sends anyway",
     CustomParser = DurationParser.Parse,
 };
 
@@ -32,6 +40,7 @@ connection.AddTo(root);
 root.Options.Add(order);
 root.Options.Add(cancelAfter);
 root.Options.Add(timeout);
+root.Options.Add(serverTimeout);
 root.SetAction(async (parsed, stop) =>
 {
     bool verbose = parsed.GetValue(connection.Verbose);
@@ -61,6 +70,32 @@ root.SetAction(async (parsed, stop) =>
     IFibonacciActionClient client = parsed.GetValue(connection.Ros) == 1
         ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, output)
         : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, output);
+    // The real ROS 2 bridge never answers a goal to an action nobody serves: ask first.
+    TimeSpan serverWait = parsed.GetValue(serverTimeout) ?? TimeSpan.FromSeconds(5);
+    bool serverKnown = false;
+    if (serverWait > TimeSpan.Zero)
+    {
+        try
+        {
+            if (!await client.WaitForServerAsync(serverWait, stop))
+            {
+                Console.Error.WriteLine($"no action server {actionName} answered within {serverWait.TotalSeconds:0.###} s");
+                return ProgramRunner.UsageOrConnectionError;
+            }
+
+            serverKnown = true;
+        }
+        catch (RosapiUnavailableException e)
+        {
+            Console.Error.WriteLine($"warning: {e.Message}; sending the goal anyway");
+        }
+        catch (OperationCanceledException) when (stop.IsCancellationRequested)
+        {
+            Console.Error.WriteLine("Interrupted before the goal was sent.");
+            return 1;
+        }
+    }
+
     client.SendGoal(goalOrder);
     Task<FibonacciOutcome> outcome = client.Outcome;
 
@@ -90,7 +125,9 @@ root.SetAction(async (parsed, stop) =>
             return 1;
         }
 
-        Console.Error.WriteLine($"error: the goal did not end within {limit.TotalSeconds:0.###} s.");
+        Console.Error.WriteLine(serverKnown
+            ? $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone."
+            : $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone, or there may be none.");
         return ProgramRunner.UsageOrConnectionError;
     }
 

@@ -31,11 +31,12 @@ public sealed class BridgeSession : IAsyncDisposable
     /// <summary>The errors the bridge has logged; a bridge that met nothing unexpected logs none.</summary>
     public IReadOnlyCollection<string> BridgeErrors => log.Errors;
 
-    public static async Task<BridgeSession> StartAsync()
+    /// <param name="rosapi">Whether the bridge answers <c>/rosapi/action_servers</c>; off, it is a bridge without rosapi.</param>
+    public static async Task<BridgeSession> StartAsync(bool rosapi = true)
     {
         var log = new RecordingLoggerProvider();
         ILoggerFactory loggers = LoggerFactory.Create(logging => logging.AddProvider(log));
-        var bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, LoggerFactory = loggers }, CancellationToken.None);
+        var bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, LoggerFactory = loggers, Rosapi = rosapi }, CancellationToken.None);
         return new BridgeSession(bridge, log, loggers);
     }
 

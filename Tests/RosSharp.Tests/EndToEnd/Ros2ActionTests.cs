@@ -254,7 +254,8 @@ public class Ros2ActionTests
         return terms.Take(length).ToArray();
     }
 
-    private static async Task<FibonacciActionServer> StartServerAsync(RosSocket socket, string name, TimeSpan step)
+    /// <summary>Our reference-face Fibonacci server on <paramref name="socket"/>, advertised by the time it returns.</summary>
+    internal static async Task<FibonacciActionServer> StartServerAsync(RosSocket socket, string name, TimeSpan step)
     {
         var server = new FibonacciActionServer(name, socket, _ => { }) { StepDelay = step };
         server.Initialize();

@@ -180,9 +180,23 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
     public async Task Waiting_for_a_server_that_never_speaks_times_out_false()
     {
         var client = Client(await fixture.ConnectAsync(), RelayFixture.UniqueActionName("silent"));
+        var clock = Stopwatch.StartNew();
 
         Assert.False(await client.WaitForServerAsync(TimeSpan.FromMilliseconds(200)));
+        Assert.InRange(clock.Elapsed, TimeSpan.FromMilliseconds(190), TimeSpan.FromSeconds(3));
         Assert.False(client.IsServerConnected);
+    }
+
+    [Fact]
+    public async Task Waiting_for_a_running_server_is_true_once_its_status_arrives()
+    {
+        string name = RelayFixture.UniqueActionName("present");
+        var client = Client(await fixture.ConnectAsync(), name);
+        Task<bool> waiting = client.WaitForServerAsync(Bound);
+        Server(await fixture.ConnectAsync(), name, WaitForCancelAsync);
+
+        Assert.True(await waiting.Within("the wait for the server"));
+        Assert.True(client.IsServerConnected);
     }
 
     [Fact]
