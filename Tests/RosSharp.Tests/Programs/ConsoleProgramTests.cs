@@ -76,6 +76,58 @@ public class ConsoleProgramTests
     }
 
     [Theory]
+    [InlineData("1")]
+    [InlineData("2")]
+    public async Task With_no_action_server_the_client_says_so_in_one_line_and_exits_two(string ros)
+    {
+        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
+        string uri = await BridgeUriAsync(bridge);
+        string action = BridgeSession.UniqueName("fibonacci");
+
+        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "5", "--server-timeout", "500ms");
+
+        Assert.True(await client.ExitCodeAsync(Limit) == 2, client.AllText);
+        Assert.Equal($"no action server {action} answered within 0.5 s", Assert.Single(client.Errors));
+        Assert.DoesNotContain(client.Output, line => line.StartsWith("Frame ID", StringComparison.Ordinal));
+    }
+
+    [Theory]
+    [InlineData("1")]
+    [InlineData("2")]
+    public async Task A_goal_that_gets_no_result_ends_at_the_timeout_saying_the_server_may_be_gone(string ros)
+    {
+        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
+        string uri = await BridgeUriAsync(bridge);
+        string action = BridgeSession.UniqueName("fibonacci");
+        // A server too slow to finish before the client's timeout stands for one that went away.
+        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", ros, "--uri", uri, "--action", action, "--step", "60s");
+        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+
+        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "5", "--timeout", "1s");
+
+        Assert.True(await client.ExitCodeAsync(Limit) == 2, client.AllText);
+        Assert.Equal($"error: the goal did not end within 1 s; the action server {action} may be gone.", Assert.Single(client.Errors));
+    }
+
+    [Fact]
+    public async Task Without_rosapi_the_ROS_2_client_says_it_cannot_check_and_sends_the_goal_anyway()
+    {
+        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0", "--no-rosapi");
+        string uri = await BridgeUriAsync(bridge);
+        string action = BridgeSession.UniqueName("fibonacci");
+        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", "2", "--uri", uri, "--action", action, "--step", "0");
+        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+
+        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", "2", "--uri", uri, "--action", action, "--order", "5");
+
+        Assert.True(await client.ExitCodeAsync(Limit) == 0, client.AllText);
+        string warning = Assert.Single(client.Errors);
+        Assert.StartsWith($"warning: cannot know whether action {action} has a server: rosapi is not answering", warning, StringComparison.Ordinal);
+        Assert.EndsWith("; sending the goal anyway", warning, StringComparison.Ordinal);
+        Assert.Contains(client.Output, line => line.StartsWith("Status: ", StringComparison.Ordinal) && line.Contains("SUCCEEDED", StringComparison.Ordinal));
+    }
+
+    [Theory]
     [InlineData("Samples/FibonacciClient", "FibonacciClient", "--order", "5")]
     [InlineData("Samples/FibonacciServer", "FibonacciServer")]
     public async Task An_unreachable_bridge_is_one_clear_line_and_exit_code_two(string project, string program, params string[] extra)
@@ -93,6 +145,7 @@ public class ConsoleProgramTests
     [InlineData("--ros", "3", "--order", "5")]
     [InlineData("--order", "five")]
     [InlineData("--order", "5", "--timeout", "soon")]
+    [InlineData("--order", "5", "--server-timeout", "soon")]
     [InlineData("--order", "5", "--serializer", "xml")]
     public async Task Invalid_options_are_refused_with_exit_code_two(params string[] args)
     {
@@ -104,9 +157,11 @@ public class ConsoleProgramTests
 
     [Theory]
     [InlineData("Samples/FibonacciClient", "FibonacciClient", "--order")]
+    [InlineData("Samples/FibonacciClient", "FibonacciClient", "--server-timeout")]
     [InlineData("Samples/FibonacciServer", "FibonacciServer", "--step")]
     [InlineData("Samples/FibonacciDemo", "FibonacciDemo", "--order")]
     [InlineData("Bridge", "RosSharp.Bridge", "--port")]
+    [InlineData("Bridge", "RosSharp.Bridge", "--no-rosapi")]
     public async Task Help_describes_the_options(string project, string program, string option)
     {
         await using ProgramProcess process = ProgramProcess.Start(project, program, "--help");
