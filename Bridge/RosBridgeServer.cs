@@ -65,13 +65,14 @@ public sealed class RosBridgeServer : IAsyncDisposable
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
+        var topics = new TopicRouter(serializer);
         var actions = new ActionRouter();
         dispatcher = new OperationDispatcher(
             serializer,
-            new TopicRouter(serializer),
+            topics,
             new ServiceRouter(),
             actions,
-            options.Rosapi ? new Rosapi.ActionServersService(actions) : null,
+            options.Rosapi ? new Rosapi.ActionServersService(actions, topics) : null,
             authentication,
             logger);
     }

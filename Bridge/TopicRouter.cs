@@ -170,6 +170,15 @@ internal sealed class TopicRouter
         }
     }
 
+    /// <summary>The topics some client advertises or subscribes to now, for rosapi's view of the graph.</summary>
+    public string[] TopicNames()
+    {
+        lock (gate)
+        {
+            return topics.Keys.ToArray();
+        }
+    }
+
     public void Disconnected(BridgeConnection client)
     {
         lock (gate)

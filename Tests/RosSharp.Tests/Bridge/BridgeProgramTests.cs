@@ -70,6 +70,18 @@ public class BridgeProgramTests
     }
 
     [Fact]
+    public void The_command_line_turns_rosapi_off_only_when_asked()
+    {
+        BridgeCommandLine? plain = BridgeCommandLine.Parse(new[] { "--port", "0" }, out _);
+        BridgeCommandLine? withoutRosapi = BridgeCommandLine.Parse(new[] { "--no-rosapi", "--port", "0" }, out string? error);
+
+        Assert.Null(error);
+        Assert.True(plain!.Options.Rosapi);
+        Assert.False(withoutRosapi!.Options.Rosapi);
+        Assert.Equal(0, withoutRosapi.Options.Port);
+    }
+
+    [Fact]
     public void The_command_line_reads_limits_secret_and_certificate_and_takes_secrets_from_the_environment()
     {
         BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--cert", "bridge.pfx" }, out string? error, name => name switch

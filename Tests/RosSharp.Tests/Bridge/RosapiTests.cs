@@ -83,6 +83,30 @@ public class RosapiTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
+    public async Task A_ROS_1_action_is_listed_while_all_five_of_its_actionlib_topics_are_in_use()
+    {
+        string action = Names.Unique("/actionlib");
+        await using RawClient server = await RawClient.ConnectAsync(bridge.Uri);
+        // An actionlib server's side: it publishes status, feedback and result and listens to goal and cancel.
+        await server.SendAsync(new { op = "advertise", id = "status", topic = action + "/status", type = "actionlib_msgs/GoalStatusArray" });
+        await server.SendAsync(new { op = "advertise", topic = action + "/feedback", type = "actionlib_tutorials/FibonacciActionFeedback" });
+        await server.SendAsync(new { op = "advertise", topic = action + "/result", type = "actionlib_tutorials/FibonacciActionResult" });
+        await server.SendAsync(new { op = "subscribe", topic = action + "/goal", type = "actionlib_tutorials/FibonacciActionGoal" });
+        await server.CaughtUpAsync();
+        await using RawClient caller = await RawClient.ConnectAsync(bridge.Uri);
+        // Four of five is not an action to ROS 1 rosapi (proxy.py filter_action_servers).
+        Assert.DoesNotContain(action, ActionServers(await CallAsync(caller, "four")));
+
+        await server.SendAsync(new { op = "subscribe", topic = action + "/cancel", type = "actionlib_msgs/GoalID" });
+        await server.CaughtUpAsync();
+        Assert.Contains(action, ActionServers(await CallAsync(caller, "five")));
+
+        await server.SendAsync(new { op = "unadvertise", id = "status", topic = action + "/status" });
+        await server.CaughtUpAsync();
+        Assert.DoesNotContain(action, ActionServers(await CallAsync(caller, "status gone")));
+    }
+
+    [Fact]
     public async Task With_rosapi_off_a_call_is_refused_as_for_any_service_nobody_offers()
     {
         await using RosBridgeServer plain = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, Rosapi = false });
