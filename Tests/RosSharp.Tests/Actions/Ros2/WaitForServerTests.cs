@@ -2,6 +2,7 @@ namespace RosSharp.Tests.Actions.Ros2;
 
 using System;
 using System.Diagnostics;
+using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros2;
@@ -107,6 +108,19 @@ public class WaitForServerTests
 
         Assert.InRange(clock.Elapsed, TimeSpan.FromMilliseconds(390), TimeSpan.FromSeconds(3));
         Assert.Contains("did not answer within 0.4 s", unknown.Reason, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public async Task Waiting_stops_when_its_token_fires()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        var client = Client(await session.ConnectAsync(), BridgeSession.UniqueName("nobody"));
+        using var stop = new CancellationTokenSource(TimeSpan.FromMilliseconds(300));
+        var clock = Stopwatch.StartNew();
+
+        await Assert.ThrowsAnyAsync<OperationCanceledException>(() => client.WaitForServerAsync(Limit, stop.Token).WaitAsync(Limit));
+
+        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(5), $"stopped after {clock.Elapsed.TotalMilliseconds} ms");
     }
 
     [Fact]
