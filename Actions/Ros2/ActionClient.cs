@@ -37,6 +37,8 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
     // on rosapi's side and, on the real bridge, holds this connection's inbound thread meanwhile.
     private static readonly TimeSpan PollInterval = TimeSpan.FromMilliseconds(200);
 
+    private static readonly TimeSpan LongestCall = TimeSpan.FromMilliseconds(int.MaxValue);
+
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
 
@@ -83,16 +85,18 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
     /// server is up cannot be known.
     /// </exception>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="timeout"/> is negative.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="timeout"/> is negative (other than <see cref="Timeout.InfiniteTimeSpan"/>).</exception>
     public async Task<bool> WaitForServerAsync(TimeSpan timeout, CancellationToken cancellationToken = default)
     {
-        if (timeout < TimeSpan.Zero)
+        if (timeout < TimeSpan.Zero && timeout != Timeout.InfiniteTimeSpan)
         {
             throw new ArgumentOutOfRangeException(nameof(timeout), timeout, "The timeout must not be negative.");
         }
 
         await socket.ConnectAsync(cancellationToken).ConfigureAwait(false);
-        long deadline = Stopwatch.GetTimestamp() + (long)(timeout.TotalSeconds * Stopwatch.Frequency);
+        long deadline = timeout == Timeout.InfiniteTimeSpan || timeout > LongestCall
+            ? long.MaxValue
+            : Stopwatch.GetTimestamp() + (long)(timeout.TotalSeconds * Stopwatch.Frequency);
         // rosapi names actions fully qualified; rosbridge resolves a relative name against the root.
         string listed = ActionName.StartsWith("/", StringComparison.Ordinal) ? ActionName : "/" + ActionName;
         bool rosapiAnswered = false;
@@ -210,8 +214,12 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
 
     private void Cancel(string goalId) => socket.CancelActionGoal(ActionName, goalId);
 
+    // A service call's timeout becomes a CancelAfter, which takes at most int.MaxValue ms; a longer
+    // wait is as good as one without end.
     private static TimeSpan Remaining(long deadline) =>
-        TimeSpan.FromSeconds(Math.Max(0, deadline - Stopwatch.GetTimestamp()) / (double)Stopwatch.Frequency);
+        deadline == long.MaxValue
+            ? LongestCall
+            : TimeSpan.FromSeconds(Math.Max(0, deadline - Stopwatch.GetTimestamp()) / (double)Stopwatch.Frequency);
 
     private static GoalResult<TResult> ToResult(RosBridgeClient.Actions.ActionResultReceived<TResult> received)
     {

@@ -111,14 +111,14 @@ public class WaitForServerTests
     }
 
     [Fact]
-    public async Task Waiting_stops_when_its_token_fires()
+    public async Task Waiting_without_end_stops_when_its_token_fires()
     {
         await using var session = await BridgeSession.StartAsync();
         var client = Client(await session.ConnectAsync(), BridgeSession.UniqueName("nobody"));
         using var stop = new CancellationTokenSource(TimeSpan.FromMilliseconds(300));
         var clock = Stopwatch.StartNew();
 
-        await Assert.ThrowsAnyAsync<OperationCanceledException>(() => client.WaitForServerAsync(Limit, stop.Token).WaitAsync(Limit));
+        await Assert.ThrowsAnyAsync<OperationCanceledException>(() => client.WaitForServerAsync(Timeout.InfiniteTimeSpan, stop.Token).WaitAsync(Limit));
 
         Assert.True(clock.Elapsed < TimeSpan.FromSeconds(5), $"stopped after {clock.Elapsed.TotalMilliseconds} ms");
     }
