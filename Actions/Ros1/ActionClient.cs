@@ -134,7 +134,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     /// is the whole proof.
     /// </remarks>
     /// <returns>Whether the server was heard from in time.</returns>
-    /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
+    /// <exception cref="RosConnectionException">The connection cannot be opened, or closes while waiting.</exception>
     public async Task<bool> WaitForServerAsync(TimeSpan timeout, CancellationToken cancellationToken = default)
     {
         Start();
@@ -152,9 +152,15 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
         using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
         Task expired = Task.Delay(timeout, wait.Token);
-        Task first = await Task.WhenAny(heard, expired).ConfigureAwait(false);
+        Task first = await Task.WhenAny(heard, expired, socket.Completion).ConfigureAwait(false);
         wait.Cancel();
         cancellationToken.ThrowIfCancellationRequested();
+        if (first == socket.Completion)
+        {
+            // No server can be heard on a closed socket: say so now, not at the timeout.
+            throw new RosConnectionException(socket.Uri, socket.CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
+        }
+
         return first == heard;
     }
 

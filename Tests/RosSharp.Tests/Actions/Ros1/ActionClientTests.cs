@@ -188,6 +188,20 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
     }
 
     [Fact]
+    public async Task Waiting_ends_with_the_connection_error_when_the_socket_closes_meanwhile()
+    {
+        var socket = await fixture.ConnectAsync();
+        var client = Client(socket, RelayFixture.UniqueActionName("closing"));
+        Task<bool> waiting = client.WaitForServerAsync(Bound);
+        var clock = Stopwatch.StartNew();
+
+        await socket.CloseAsync();
+
+        await Assert.ThrowsAsync<RosSharp.RosBridgeClient.RosConnectionException>(() => waiting.Within("the wait to end"));
+        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(5), $"ended after {clock.Elapsed.TotalMilliseconds} ms, not when the socket closed");
+    }
+
+    [Fact]
     public async Task Waiting_for_a_running_server_is_true_once_its_status_arrives()
     {
         string name = RelayFixture.UniqueActionName("present");
