@@ -62,11 +62,14 @@ public class WaitForServerTests
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("fibonacci");
-        FibonacciActionServer server = await StartServerAsync(await session.ConnectAsync(), name);
+        RosSocket serverSocket = await session.ConnectAsync();
+        FibonacciActionServer server = await StartServerAsync(serverSocket, name);
         var client = Client(await session.ConnectAsync(), name);
         Assert.True(await client.WaitForServerAsync(Limit).WaitAsync(Limit));
 
         server.Terminate();
+        // The withdrawal travels on the server's connection: the client's call must not overtake it.
+        await serverSocket.PingAsync();
 
         // The embedded bridge drops a withdrawn action from the list at once. The real rosapi would
         // keep listing it (rosbridge never destroys the ActionServer it made), and so answer true.
