@@ -65,7 +65,16 @@ public sealed class RosBridgeServer : IAsyncDisposable
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
-        dispatcher = new OperationDispatcher(serializer, new TopicRouter(serializer), new ServiceRouter(), new ActionRouter(), authentication, logger);
+        var topics = new TopicRouter(serializer);
+        var actions = new ActionRouter();
+        dispatcher = new OperationDispatcher(
+            serializer,
+            topics,
+            new ServiceRouter(),
+            actions,
+            options.Rosapi ? new Rosapi.ActionServersService(actions, topics) : null,
+            authentication,
+            logger);
     }
 
     /// <summary>The address clients connect to, with the port the operating system chose when <see cref="RosBridgeServerOptions.Port"/> was 0.</summary>
