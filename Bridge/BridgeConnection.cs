@@ -6,6 +6,7 @@ using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
+using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
@@ -260,7 +261,10 @@ internal sealed class BridgeConnection
             {
                 while (outgoing.TryDequeue(out byte[] item))
                 {
-                    await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
+                    // The queue holds bytes without their kind; JSON text always starts with '{', the
+                    // CBOR frames of compressed subscriptions with a map byte (0xA0–0xBF), and they go binary as rosbridge sends them.
+                    WebSocketMessageType kind = CborToJson.IsCborMap(item) ? WebSocketMessageType.Binary : WebSocketMessageType.Text;
+                    await socket.SendAsync(item, kind, endOfMessage: true, abort.Token).ConfigureAwait(false);
                 }
             }
 

@@ -127,14 +127,14 @@ internal sealed class OperationDispatcher
             case "subscribe":
                 // fragment_size is accepted and ignored: this bridge sends every message whole.
                 fields.OptionalInteger("fragment_size", 1, int.MaxValue);
-                RequireNoCompression(fields);
                 topics.Subscribe(
                     client,
                     fields.RequireString("topic"),
                     id,
                     fields.OptionalString("type"),
                     (int)(fields.OptionalInteger("throttle_rate", 0, int.MaxValue) ?? 0),
-                    (int)(fields.OptionalInteger("queue_length", 0, int.MaxValue) ?? 0));
+                    (int)(fields.OptionalInteger("queue_length", 0, int.MaxValue) ?? 0),
+                    Compression.TopicCompressions.Parse(fields.OptionalString("compression")));
                 break;
             case "unsubscribe":
                 topics.Unsubscribe(client, fields.RequireString("topic"), id);

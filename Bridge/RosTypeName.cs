@@ -8,7 +8,8 @@ internal static class RosTypeName
     public static bool AreSame(string a, string b) =>
         string.Equals(Canonical(a), Canonical(b), StringComparison.Ordinal);
 
-    private static string Canonical(string type)
+    /// <summary>The short form <c>pkg/Name</c> of a type name, the key under which a type is looked up.</summary>
+    public static string Canonical(string type)
     {
         string[] parts = type.Trim().Split('/');
         return parts.Length == 3 && parts[1] is "msg" or "srv" or "action"

@@ -3,6 +3,7 @@ namespace RosSharp.Bridge;
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using RosSharp.Bridge.Compression;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
@@ -81,7 +82,7 @@ internal sealed class TopicRouter
 
     public void Publish(BridgeConnection client, string topic, RawJson msg)
     {
-        byte[] publish = serializer.Serialize(new Publication { topic = topic, msg = msg });
+        byte[] json = serializer.Serialize(new Publication { topic = topic, msg = msg });
         lock (gate)
         {
             if (!topics.TryGetValue(topic, out Topic? state))
@@ -89,6 +90,7 @@ internal sealed class TopicRouter
                 return; // Nobody advertises or subscribes: nothing to deliver or latch.
             }
 
+            var publish = new OutgoingPublish(topic, msg.Text, state.Type, json);
             if (state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements) && advertisements.ContainsValue(true))
             {
                 state.Latched[client] = publish;
@@ -111,7 +113,7 @@ internal sealed class TopicRouter
             || type.EndsWith("ActionGoal", StringComparison.Ordinal)
             || RosTypeName.AreSame(type, "actionlib_msgs/GoalID"));
 
-    public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength)
+    public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength, TopicCompression compression = TopicCompression.None)
     {
         lock (gate)
         {
@@ -123,6 +125,11 @@ internal sealed class TopicRouter
                     RequireType(state, topic, type, "subscribe");
                 }
 
+                if (compression == TopicCompression.CborRaw)
+                {
+                    RequireSerializable(topic, state.Type);
+                }
+
                 bool first = !state.Subscribers.TryGetValue(client, out TopicSubscriber? subscriber);
                 if (subscriber is null)
                 {
@@ -130,11 +137,11 @@ internal sealed class TopicRouter
                     state.Subscribers[client] = subscriber;
                 }
 
-                subscriber.Add(id, throttleRate, queueLength);
+                subscriber.Add(id, throttleRate, queueLength, compression);
                 if (first)
                 {
                     // A new subscriber hears each latching publisher's last message, as in ROS.
-                    foreach (byte[] latched in state.Latched.Values)
+                    foreach (OutgoingPublish latched in state.Latched.Values)
                     {
                         subscriber.Deliver(latched);
                     }
@@ -198,6 +205,21 @@ internal sealed class TopicRouter
         state.Type ??= type;
     }
 
+    // cbor-raw sends the ROS-serialized message, which the bridge can make only for types whose
+    // layout it knows; anything else is refused up front rather than sent wrong.
+    private static void RequireSerializable(string topic, string? type)
+    {
+        if (type is null)
+        {
+            throw new OperationRefusedException($"subscribe: cbor-raw on {topic} needs the topic's type; name it in 'type'.");
+        }
+
+        if (!Ros1Serializer.Knows(type))
+        {
+            throw new OperationRefusedException($"subscribe: cbor-raw is not available for {type} on {topic}: this bridge knows the serialized layout only of std_msgs/String, std_msgs/Bool, the numeric std_msgs types and std_msgs/Empty (ROS 1 names).");
+        }
+    }
+
     private Topic Open(string topic)
     {
         if (!topics.TryGetValue(topic, out Topic? state))
@@ -226,7 +248,7 @@ internal sealed class TopicRouter
         public Dictionary<BridgeConnection, Dictionary<string, bool>> Publishers { get; } = new();
 
         /// <summary>The last message of each client that advertised the topic with <c>latch</c>.</summary>
-        public Dictionary<BridgeConnection, byte[]> Latched { get; } = new();
+        public Dictionary<BridgeConnection, OutgoingPublish> Latched { get; } = new();
 
         public Dictionary<BridgeConnection, TopicSubscriber> Subscribers { get; } = new();
     }

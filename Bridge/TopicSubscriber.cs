@@ -3,17 +3,19 @@ namespace RosSharp.Bridge;
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using RosSharp.Bridge.Compression;
 
 /// <summary>
 /// Everything one client subscribed to on one topic. However many <c>subscribe</c>s a client
 /// makes to a topic, it gets each message once, as rosbridge does; like rosbridge, the client's
-/// subscriptions share the smallest <c>throttle_rate</c> and the largest <c>queue_length</c>.
+/// subscriptions share the smallest <c>throttle_rate</c> and the largest <c>queue_length</c>,
+/// and the strongest <c>compression</c> (see <see cref="TopicCompression"/>).
 /// </summary>
 /// <remarks>Used only under <see cref="TopicRouter"/>'s lock.</remarks>
 internal sealed class TopicSubscriber : IDisposable
 {
     // A subscribe without an id is kept under the empty key, as rosbridge keeps it under None.
-    private readonly Dictionary<string, (int ThrottleRate, int QueueLength)> subscriptions = new(StringComparer.Ordinal);
+    private readonly Dictionary<string, (int ThrottleRate, int QueueLength, TopicCompression Compression)> subscriptions = new(StringComparer.Ordinal);
     private MessageThrottle? throttle;
 
     public TopicSubscriber(BridgeConnection client)
@@ -25,9 +27,12 @@ internal sealed class TopicSubscriber : IDisposable
 
     public bool IsEmpty => subscriptions.Count == 0;
 
-    public void Add(string? id, int throttleRate, int queueLength)
+    /// <summary>The compression every message to this client on this topic gets.</summary>
+    public TopicCompression Compression { get; private set; }
+
+    public void Add(string? id, int throttleRate, int queueLength, TopicCompression compression)
     {
-        subscriptions[id ?? ""] = (throttleRate, queueLength);
+        subscriptions[id ?? ""] = (throttleRate, queueLength, compression);
         Reconfigure();
     }
 
@@ -50,8 +55,17 @@ internal sealed class TopicSubscriber : IDisposable
     }
 
     /// <summary>Sends one publish; <paramref name="mayDrop"/> <c>false</c> keeps it even when the client lags (see <see cref="TopicRouter"/>).</summary>
-    public void Deliver(byte[] publish, bool mayDrop = true)
+    public void Deliver(OutgoingPublish message, bool mayDrop = true)
     {
+        byte[]? publish = message.For(Compression, out string? error);
+        if (publish is null)
+        {
+            // Never a frame the client would misread: it learns why instead (cbor-raw of a message
+            // that does not fit its type's layout).
+            Client.SendStatus(StatusLevel.Error, "publish: cannot send this message as cbor-raw: " + error + ".", null);
+            return;
+        }
+
         if (!mayDrop)
         {
             Client.SendKept(publish);
@@ -76,6 +90,7 @@ internal sealed class TopicSubscriber : IDisposable
     {
         int rate = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.ThrottleRate);
         int queue = subscriptions.Count == 0 ? 0 : subscriptions.Values.Max(s => s.QueueLength);
+        Compression = subscriptions.Count == 0 ? TopicCompression.None : subscriptions.Values.Max(s => s.Compression);
         if (throttle is not null && throttle.ThrottleRate == rate && throttle.QueueLength == queue)
         {
             return;

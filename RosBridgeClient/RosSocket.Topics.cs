@@ -91,7 +91,13 @@ public sealed partial class RosSocket
     /// <param name="throttle_rate">The least time between two messages, in milliseconds (0: no limit).</param>
     /// <param name="queue_length">How many messages the bridge buffers for a throttled subscription.</param>
     /// <param name="fragment_size">The largest message the bridge should send whole.</param>
-    /// <param name="compression">Only <c>none</c> is supported.</param>
+    /// <param name="compression">
+    /// How the bridge encodes the messages: <c>none</c> (JSON text), <c>png</c> (the JSON packed
+    /// into a PNG), <c>cbor</c> (a binary CBOR frame; <c>uint8[]</c> and numeric arrays travel as
+    /// raw bytes, the cheapest form for images and point clouds) or <c>cbor-raw</c> (the
+    /// ROS-serialized bytes; then <typeparamref name="T"/> must be <see cref="SerializedMessage"/>).
+    /// The handler gets the same message whichever of the first three is used.
+    /// </param>
     /// <param name="queue">
     /// The queue the handler runs on; by default one of its own. Subscriptions that share a queue
     /// see their messages in the order they arrived on the connection, across topics — actionlib's
@@ -108,14 +114,25 @@ public sealed partial class RosSocket
             throw new ArgumentNullException(nameof(handler));
         }
 
-        if (compression != "none")
+        compression ??= "none";
+        if (!IsCompression(compression))
         {
-            throw new NotSupportedException($"Compression '{compression}' is not supported; use \"none\".");
+            throw new NotSupportedException($"Compression '{compression}' is not one rosbridge knows; use none, png, cbor or cbor-raw.");
+        }
+
+        bool raw = compression == "cbor-raw";
+        if (raw != (typeof(T) == typeof(SerializedMessage)))
+        {
+            throw new ArgumentException(
+                raw
+                    ? $"With compression cbor-raw the bridge sends the serialized bytes, not a {typeof(T).Name}; subscribe with SerializedMessage."
+                    : "A SerializedMessage comes only with compression cbor-raw.",
+                nameof(compression));
         }
 
         string id = NextId("subscribe", topic);
         queue ??= new SerialQueue(log, $"subscription {id}");
-        var subscriber = new TopicSubscriber(id, topic, payload => queue.Post(() =>
+        var subscriber = new TopicSubscriber(id, topic, raw, payload => queue.Post(() =>
         {
             // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
             if (subscribersById.ContainsKey(id))
@@ -123,12 +140,18 @@ public sealed partial class RosSocket
                 handler(payload.Deserialize<T>());
             }
         }));
-        subscribersById[id] = subscriber;
         lock (topicLock)
         {
-            subscribersByTopic[topic] = subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? existing)
-                ? existing.Append(subscriber).ToArray()
-                : new[] { subscriber };
+            TopicSubscriber[]? existing = subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? found) ? found : null;
+            if (existing is not null && existing.Any(s => s.Raw != raw))
+            {
+                // rosbridge applies the strongest compression among one client's subscriptions to a
+                // topic to all of them, so raw bytes and decoded messages cannot both be had.
+                throw new InvalidOperationException($"{topic} already has subscriptions {(raw ? "without" : "with")} cbor-raw on this socket; rosbridge would send all of them the same form.");
+            }
+
+            subscribersById[id] = subscriber;
+            subscribersByTopic[topic] = existing is null ? new[] { subscriber } : existing.Append(subscriber).ToArray();
         }
 
         Announce(
@@ -221,12 +244,16 @@ public sealed partial class RosSocket
     {
         private readonly Action<MessagePayload> deliver;
 
-        public TopicSubscriber(string id, string topic, Action<MessagePayload> deliver)
+        public TopicSubscriber(string id, string topic, bool raw, Action<MessagePayload> deliver)
         {
             Id = id;
             Topic = topic;
+            Raw = raw;
             this.deliver = deliver;
         }
+
+        /// <summary>Whether this subscription asked for cbor-raw.</summary>
+        public bool Raw { get; }
 
         public string Id { get; }
 

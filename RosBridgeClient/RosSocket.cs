@@ -605,7 +605,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                     return;
                 }
 
-                Receive(message);
+                ReceiveFrame(message);
             }
         }
         catch (OperationCanceledException)
@@ -685,6 +685,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 break;
             case "fragment":
                 OnFragment(message);
+                break;
+            case "png":
+                OnPng(message);
                 break;
             case "status":
                 OnStatus(message);

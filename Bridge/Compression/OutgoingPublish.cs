@@ -1,0 +1,65 @@
+namespace RosSharp.Bridge.Compression;
+
+using System;
+using System.Text.Json;
+
+/// <summary>
+/// One relayed <c>publish</c> and its encodings, each made at most once however many subscribers
+/// want it (as rosbridge's <c>OutgoingMessage</c> caches them). Used under
+/// <see cref="TopicRouter"/>'s lock, which is what makes the lazy caching safe.
+/// </summary>
+internal sealed class OutgoingPublish
+{
+    private readonly string topic;
+    private readonly string msg;
+    private readonly string? type;
+    private byte[]? png;
+    private byte[]? cbor;
+    private byte[]? raw;
+    private string? rawError;
+
+    public OutgoingPublish(string topic, string msg, string? type, byte[] json)
+    {
+        this.topic = topic;
+        this.msg = msg;
+        this.type = type;
+        Json = json;
+    }
+
+    /// <summary>The publish as JSON text, as every uncompressed subscriber gets it.</summary>
+    public byte[] Json { get; }
+
+    /// <summary>The frame for <paramref name="compression"/>, or <c>null</c> with <paramref name="error"/> when cbor-raw cannot serialize this message.</summary>
+    public byte[]? For(TopicCompression compression, out string? error)
+    {
+        error = null;
+        switch (compression)
+        {
+            case TopicCompression.Png:
+                return png ??= PngWriter.Message(Json);
+            case TopicCompression.Cbor:
+                if (cbor is null)
+                {
+                    using JsonDocument document = JsonDocument.Parse(msg);
+                    cbor = JsonToCbor.Publish(topic, document.RootElement, type);
+                }
+
+                return cbor;
+            case TopicCompression.CborRaw:
+                if (raw is null && rawError is null)
+                {
+                    using JsonDocument document = JsonDocument.Parse(msg);
+                    byte[]? serialized = Ros1Serializer.Serialize(type ?? "", document.RootElement, out rawError);
+                    if (serialized is not null)
+                    {
+                        raw = JsonToCbor.RawPublish(topic, serialized, DateTimeOffset.UtcNow);
+                    }
+                }
+
+                error = rawError;
+                return raw;
+            default:
+                return Json;
+        }
+    }
+}
