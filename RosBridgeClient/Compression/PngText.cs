@@ -187,7 +187,8 @@ internal static class PngText
         return pixels;
     }
 
-    private static int Paeth(int a, int b, int c)
+    /// <summary>PNG's Paeth predictor of a byte from its left, upper and upper-left neighbours.</summary>
+    internal static int Paeth(int a, int b, int c)
     {
         int p = a + b - c;
         int pa = Math.Abs(p - a);

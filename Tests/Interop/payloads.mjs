@@ -48,6 +48,10 @@ export function describeImage(message) {
   } else if (Array.isArray(data)) {
     form = 'array';
     bytes = Buffer.from(data);
+  } else if (data instanceof Uint8Array) {
+    // A CBOR byte string (compression cbor), as roslibjs's CBOR decoder hands it over.
+    form = 'bytes';
+    bytes = Buffer.from(data);
   } else {
     form = typeof data;
     bytes = Buffer.alloc(0);

@@ -1,5 +1,5 @@
 // A roslibjs subscriber (Topic.subscribe): reports the messages it receives, then exits.
-//   node topic-subscriber.mjs --url ws://… --topic /chatter --type std_msgs/String [--count 1] [--image 1]
+//   node topic-subscriber.mjs --url ws://… --topic /chatter --type std_msgs/String [--count 1] [--image 1] [--compression none|png|cbor]
 // Events: ready (the subscription made its round trip), message {…the message; with --image 1
 // its data is described by form (base64 or array), length and SHA-256 instead of listed}.
 import { Topic } from 'roslib';
@@ -7,9 +7,9 @@ import { connect, emit, finish, readOptions, roundTrip, run } from './peer.mjs';
 import { describeImage } from './payloads.mjs';
 
 run(async () => {
-  const options = readOptions({ topic: undefined, type: undefined, count: 1, image: 0 });
+  const options = readOptions({ topic: undefined, type: undefined, count: 1, image: 0, compression: 'none' });
   const ros = await connect(options.url);
-  const topic = new Topic({ ros, name: options.topic, messageType: options.type });
+  const topic = new Topic({ ros, name: options.topic, messageType: options.type, compression: options.compression });
   let received = 0;
   topic.subscribe(async (message) => {
     emit('message', options.image ? describeImage(message) : message);

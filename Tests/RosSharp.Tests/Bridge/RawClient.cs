@@ -45,6 +45,28 @@ internal sealed class RawClient : IAsyncDisposable
         return message ?? throw new InvalidOperationException("The bridge closed the connection.");
     }
 
+    /// <summary>The next frame as it came, text or binary, unparsed (compressed subscriptions send binary CBOR).</summary>
+    public async Task<(WebSocketMessageType Type, byte[] Bytes)> ReceiveFrameAsync(TimeSpan? timeout = null)
+    {
+        using var cts = new CancellationTokenSource(timeout ?? Wait.Default);
+        using var message = new MemoryStream();
+        var buffer = new byte[16 * 1024];
+        while (true)
+        {
+            WebSocketReceiveResult result = await socket.ReceiveAsync(buffer, cts.Token);
+            if (result.MessageType == WebSocketMessageType.Close)
+            {
+                throw new InvalidOperationException("The bridge closed the connection.");
+            }
+
+            message.Write(buffer, 0, result.Count);
+            if (result.EndOfMessage)
+            {
+                return (result.MessageType, message.ToArray());
+            }
+        }
+    }
+
     /// <summary>The next message, which must be of <paramref name="op"/>.</summary>
     public async Task<JsonElement> ExpectAsync(string op, TimeSpan? timeout = null)
     {

@@ -1,0 +1,223 @@
+namespace RosSharp.Tests.Bridge;
+
+using System;
+using System.Buffers.Binary;
+using System.Formats.Cbor;
+using System.Linq;
+using System.Net.WebSockets;
+using System.Text;
+using System.Text.Json;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.Tests.Support;
+using Xunit;
+using Xunit.Abstractions;
+using Sensor = RosSharp.RosBridgeClient.MessageTypes.Sensor;
+using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
+
+/// <summary>
+/// Subscriptions with <c>compression</c> through the embedded bridge: our RosSocket, on both
+/// transports and with both serializers, gets the same messages as without compression, and the
+/// bridge sends them in the real rosbridge's shapes (binary CBOR frames, op <c>png</c>).
+/// </summary>
+public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
+{
+    private static readonly TimeSpan Generous = TimeSpan.FromSeconds(30);
+    private readonly BridgeFixture bridge;
+    private readonly ITestOutputHelper output;
+
+    public CompressedSubscriptionTests(BridgeFixture bridge, ITestOutputHelper output)
+    {
+        this.bridge = bridge;
+        this.output = output;
+    }
+
+    public static TheoryData<string, string, string> Cases
+    {
+        get
+        {
+            var data = new TheoryData<string, string, string>();
+            foreach (string transport in TestTransports.Names)
+            {
+                foreach (string serializer in SerializerCases.Names)
+                {
+                    foreach (string compression in new[] { "png", "cbor" })
+                    {
+                        data.Add(transport, serializer, compression);
+                    }
+                }
+            }
+
+            return data;
+        }
+    }
+
+    [Theory]
+    [MemberData(nameof(Cases))]
+    public async Task A_compressed_subscriber_gets_the_same_texts_and_images_as_a_plain_one(string transport, string serializer, string compression)
+    {
+        string texts = Names.Unique("/texts");
+        string images = Names.Unique("/images");
+        await using RosSocket subscriber = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using RosSocket plain = await BridgeClient.ConnectAsync(bridge.Uri);
+        var compressedTexts = new Inbox<string>();
+        var plainTexts = new Inbox<string>();
+        var compressedImages = new Inbox<Sensor.Image>();
+        var plainImages = new Inbox<Sensor.Image>();
+        subscriber.Subscribe<Std.String>(texts, m => compressedTexts.Add(m.data), compression: compression);
+        subscriber.Subscribe<Sensor.Image>(images, m => compressedImages.Add(m), compression: compression);
+        plain.Subscribe<Std.String>(texts, m => plainTexts.Add(m.data));
+        plain.Subscribe<Sensor.Image>(images, m => plainImages.Add(m));
+        await subscriber.CaughtUpAsync();
+        await plain.CaughtUpAsync();
+
+        string[] sent = { "hello", "héllo wörld ✓ 日本語 \"q\" \\ \n", "", new string('x', 70_000) };
+        string textId = plain.Advertise<Std.String>(texts);
+        foreach (string text in sent)
+        {
+            await plain.PublishAsync(textId, new Std.String { data = text });
+        }
+
+        byte[] pixels = Payloads(300_000);
+        var image = new Sensor.Image { width = 600, height = 500, encoding = "mono8", step = 600, data = pixels, header = { frame_id = "cam", seq = 4, stamp = { secs = 1_700_000_000, nsecs = 7 } } };
+        await plain.PublishAsync(plain.Advertise<Sensor.Image>(images), image);
+
+        Assert.Equal(sent, await compressedTexts.TakeAsync(sent.Length, Generous));
+        Assert.Equal(sent, await plainTexts.TakeAsync(sent.Length, Generous));
+        Sensor.Image expected = await plainImages.NextAsync(Generous);
+        Sensor.Image actual = await compressedImages.NextAsync(Generous);
+        Assert.Equal(pixels, expected.data);
+        Assert.Equal(JsonSerializer.Serialize(expected), JsonSerializer.Serialize(actual));
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task A_cbor_raw_subscriber_gets_the_ROS_1_serialized_bytes_of_a_string(string transport, string serializer)
+    {
+        string topic = Names.Unique("/raw");
+        await using RosSocket subscriber = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using RosSocket publisher = await BridgeClient.ConnectAsync(bridge.Uri);
+        var inbox = new Inbox<SerializedMessage>();
+        subscriber.Subscribe<SerializedMessage>(topic, Std.String.RosMessageName, inbox.Add, compression: "cbor-raw");
+        await subscriber.CaughtUpAsync();
+        long before = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
+
+        string id = publisher.Advertise<Std.String>(topic);
+        await publisher.PublishAsync(id, new Std.String { data = "héllo" });
+        SerializedMessage raw = await inbox.NextAsync(Generous);
+
+        byte[] utf8 = Encoding.UTF8.GetBytes("héllo");
+        Assert.Equal(BitConverter.GetBytes(utf8.Length).Concat(utf8), raw.bytes);
+        Assert.InRange(raw.secs, before, DateTimeOffset.UtcNow.ToUnixTimeSeconds());
+        Assert.InRange(raw.nsecs, 0, 999_999_999);
+    }
+
+    [Fact]
+    public async Task Cbor_raw_for_a_type_the_bridge_cannot_serialize_is_refused_with_a_status_naming_it()
+    {
+        string topic = Names.Unique("/raw_image");
+        await using RosSocket subscriber = await BridgeClient.ConnectAsync(bridge.Uri);
+        var statuses = new Inbox<RosStatusMessage>();
+        subscriber.StatusReceived += (_, status) => statuses.Add(status);
+        var inbox = new Inbox<SerializedMessage>();
+        subscriber.Subscribe<SerializedMessage>(topic, Sensor.Image.RosMessageName, inbox.Add, compression: "cbor-raw");
+
+        RosStatusMessage refusal = await statuses.NextAsync();
+
+        Assert.Equal("error", refusal.Level);
+        Assert.Contains("sensor_msgs/Image", refusal.Text);
+        Assert.Contains("cbor-raw", refusal.Text);
+        await using RosSocket publisher = await BridgeClient.ConnectAsync(bridge.Uri);
+        await publisher.PublishAsync(publisher.Advertise<Sensor.Image>(topic), new Sensor.Image { data = new byte[] { 1, 2 } });
+        await subscriber.CaughtUpAsync();
+        Assert.False(inbox.TryTake(out _));
+    }
+
+    [Fact]
+    public async Task Cbor_goes_out_as_one_binary_frame_with_byte_strings_and_typed_arrays_as_rosbridge_sends_it()
+    {
+        string images = Names.Unique("/wire_image");
+        string floats = Names.Unique("/wire_floats");
+        await using RawClient raw = await RawClient.ConnectAsync(bridge.Uri);
+        await raw.SendAsync(new { op = "subscribe", id = "s1", topic = images, type = "sensor_msgs/Image", compression = "cbor" });
+        await raw.SendAsync(new { op = "subscribe", id = "s2", topic = floats, type = "std_msgs/Float32MultiArray", compression = "cbor" });
+        await raw.CaughtUpAsync();
+        await using RosSocket publisher = await BridgeClient.ConnectAsync(bridge.Uri);
+        await publisher.PublishAsync(publisher.Advertise<Sensor.Image>(images), new Sensor.Image { width = 2, height = 1, step = 2, encoding = "mono8", data = new byte[] { 7, 250 } });
+        await using RawClient floatPublisher = await RawClient.ConnectAsync(bridge.Uri);
+        await floatPublisher.SendAsync(new { op = "advertise", topic = floats, type = "std_msgs/Float32MultiArray" });
+        await floatPublisher.SendAsync(new { op = "publish", topic = floats, msg = new { layout = new { dim = Array.Empty<object>(), data_offset = 0 }, data = new double?[] { 1.5, -2, null } } });
+
+        (WebSocketMessageType imageKind, byte[] imageFrame) = await raw.ReceiveFrameAsync();
+        (WebSocketMessageType floatKind, byte[] floatFrame) = await raw.ReceiveFrameAsync();
+
+        Assert.Equal(WebSocketMessageType.Binary, imageKind);
+        var image = new CborReader(imageFrame);
+        Assert.Equal(3, image.ReadStartMap());
+        Assert.Equal(("op", "publish"), (image.ReadTextString(), image.ReadTextString()));
+        Assert.Equal(("topic", images), (image.ReadTextString(), image.ReadTextString()));
+        Assert.Equal("msg", image.ReadTextString());
+        image.ReadStartMap();
+        byte[]? data = null;
+        while (image.PeekState() != CborReaderState.EndMap)
+        {
+            string field = image.ReadTextString();
+            if (field == "data")
+            {
+                data = image.ReadByteString();
+            }
+            else if (field == "width")
+            {
+                Assert.Equal(2u, image.ReadUInt32());
+            }
+            else
+            {
+                image.SkipValue();
+            }
+        }
+
+        Assert.Equal(new byte[] { 7, 250 }, data);
+
+        Assert.Equal(WebSocketMessageType.Binary, floatKind);
+        var array = new CborReader(floatFrame);
+        array.ReadStartMap();
+        array.SkipValue(); // op
+        array.SkipValue();
+        array.SkipValue(); // topic
+        array.SkipValue();
+        array.ReadTextString();
+        array.ReadStartMap();
+        Assert.Equal("layout", array.ReadTextString());
+        array.SkipValue();
+        Assert.Equal("data", array.ReadTextString());
+        Assert.Equal((CborTag)85, array.ReadTag());
+        byte[] packed = array.ReadByteString();
+        Assert.Equal(12, packed.Length);
+        Assert.Equal(1.5f, BinaryPrimitives.ReadSingleLittleEndian(packed));
+        Assert.Equal(-2f, BinaryPrimitives.ReadSingleLittleEndian(packed.AsSpan(4)));
+        Assert.True(float.IsNaN(BinaryPrimitives.ReadSingleLittleEndian(packed.AsSpan(8))));
+    }
+
+    [Fact]
+    public async Task Png_goes_out_as_op_png_whose_pixels_are_the_publish_padded_with_newlines()
+    {
+        string topic = Names.Unique("/wire_png");
+        await using RawClient raw = await RawClient.ConnectAsync(bridge.Uri);
+        await raw.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String", compression = "png" });
+        await raw.CaughtUpAsync();
+        await using RosSocket publisher = await BridgeClient.ConnectAsync(bridge.Uri);
+        await publisher.PublishAsync(publisher.Advertise<Std.String>(topic), new Std.String { data = "abc" });
+
+        JsonElement png = await raw.ExpectAsync("png");
+        byte[] file = Convert.FromBase64String(png.Str("data")!);
+        byte[] pixels = RosSharp.RosBridgeClient.Compression.PngText.Decode(png.Str("data")!, 1 << 20);
+
+        string json = $$$"""{"op":"publish","topic":"{{{topic}}}","msg":{"data":"abc"}}""";
+        Assert.Equal(json, Encoding.UTF8.GetString(pixels));
+        int width = (int)Math.Floor(Math.Sqrt(json.Length / 3.0));
+        Assert.Equal(width, BinaryPrimitives.ReadInt32BigEndian(file.AsSpan(16)));
+        Assert.Equal((int)Math.Ceiling(json.Length / 3.0 / width), BinaryPrimitives.ReadInt32BigEndian(file.AsSpan(20)));
+    }
+
+    private static byte[] Payloads(int length) => Enumerable.Range(0, length).Select(i => (byte)((i * 2654435761L) >> 24)).ToArray();
+}
