@@ -15,7 +15,7 @@ using RosSharp.Benchmarks.Micro;
 
 /// <summary>
 /// <c>micro</c>: BenchmarkDotNet serializer benchmarks. <c>e2e [--quick] [--output file]</c>: the
-/// end-to-end table. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// </summary>
 public static class Program
 {
@@ -33,10 +33,16 @@ public static class Program
                 return 0;
             case "e2e":
                 return await EndToEndAsync(quick, OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "latest.md"));
+            case "compression":
+                // One row alone, printed, not written to results/latest.md.
+                var clock = Stopwatch.StartNew();
+                ResultTable rows = await EndToEndRun.CompressionOnlyAsync(quick ? Workload.Quick : Workload.Full);
+                Console.WriteLine(rows.ToMarkdown("dotnet run -c Release --project Benchmarks -- compression" + (quick ? " --quick" : ""), clock.Elapsed));
+                return 0;
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | leak [--quick]");
                 return 2;
         }
     }

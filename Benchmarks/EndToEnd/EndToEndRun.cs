@@ -39,6 +39,8 @@ public static class EndToEndRun
             table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge));
         }
 
+        table.Add(await CompressionRowAsync(work, relayLarge));
+
         // Where the time goes: the same sockets through the raw forwarder, without the bridge.
         Progress("ours, client only");
         double clientSmall = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow, clientOnly: true);
@@ -77,6 +79,31 @@ public static class EndToEndRun
             ReportFailures("ROS 1", ros1);
         }
 
+        return table;
+    }
+
+    /// <summary>
+    /// A 1 MiB image to a subscriber asking for cbor (the bridge sends the pixels as a CBOR byte
+    /// string instead of base64 JSON) beside the same subscriber on JSON, measured one after the other.
+    /// </summary>
+    public static async Task<ResultRow> CompressionRowAsync(Workload work, double relayLarge)
+    {
+        Progress("ours, cbor vs JSON");
+        double json = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+        double cbor = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, compression: "cbor");
+        return new ResultRow(
+            "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON",
+            Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
+            cbor / relayLarge);
+    }
+
+    /// <summary>Only the compression row and the relay limit it is measured against (<c>Benchmarks compression</c>).</summary>
+    public static async Task<ResultTable> CompressionOnlyAsync(Workload work)
+    {
+        var table = new ResultTable();
+        double relayLarge = await RelayThroughput.MessagesPerSecondAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+        table.Add(new ResultRow("relay limit, 1 MB frames", MBps(relayLarge), 1));
+        table.Add(await CompressionRowAsync(work, relayLarge));
         return table;
     }
 

@@ -14,11 +14,11 @@ public static class RosSocketThroughput
 {
     /// <summary>Messages per second of a <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
     public static Task<double> StringsPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false) =>
-        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window, clientOnly);
+        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window, clientOnly, "none");
 
-    /// <summary>Messages per second of a <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data.</summary>
-    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false) =>
-        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window, clientOnly);
+    /// <summary>Messages per second of a <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data, subscribed with <paramref name="compression"/>.</summary>
+    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false, string compression = "none") =>
+        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window, clientOnly, compression);
 
     /// <summary>Connects a socket to <paramref name="uri"/> with <paramref name="serializer"/>.</summary>
     public static async Task<RosSocket> ConnectAsync(Uri uri, ISerializer serializer)
@@ -32,7 +32,8 @@ public static class RosSocketThroughput
     /// Through the <see cref="FrameForwarder"/> instead of the bridge: what the two sockets cost
     /// without the bridge's parse and re-serialization, to tell the two apart.
     /// </param>
-    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window, bool clientOnly)
+    /// <param name="compression">The subscriber's <c>compression</c>; the publisher always sends JSON, as to a real bridge.</param>
+    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window, bool clientOnly, string compression)
         where T : Message
     {
         await using RosBridgeServer? bridge = clientOnly ? null : await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
@@ -42,7 +43,7 @@ public static class RosSocketThroughput
         await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
         const string topic = "/bench";
         var meter = new FlowMeter();
-        subscriber.Subscribe<T>(topic, _ => meter.Received());
+        subscriber.Subscribe<T>(topic, _ => meter.Received(), compression: compression);
         string id = publisher.Advertise<T>(topic);
         if (bridge is not null)
         {
