@@ -60,9 +60,8 @@ internal sealed class TopicSubscriber : IDisposable
         byte[]? publish = message.For(Compression, out string? error);
         if (publish is null)
         {
-            // Never a frame the client would misread: it learns why instead (cbor-raw of a message
-            // that does not fit its type's layout).
-            Client.SendStatus(StatusLevel.Error, "publish: cannot send this message as cbor-raw: " + error + ".", null);
+            // Never a frame the client would misread: it learns why instead.
+            Client.SendStatus(StatusLevel.Error, $"publish: cannot send this message with compression {Compression.Name()}: {error}.", null);
             return;
         }
 

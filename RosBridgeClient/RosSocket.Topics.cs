@@ -76,6 +76,10 @@ public sealed partial class RosSocket
     /// order, on its own queue, never on the receive loop; if it throws, the error is logged and
     /// delivery goes on.
     /// </summary>
+    /// <remarks>
+    /// <paramref name="compression"/> is as for the overload that names the type; for <c>cbor-raw</c>
+    /// use that overload, since <see cref="SerializedMessage"/> stands for any type.
+    /// </remarks>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
     public string Subscribe<T>(string topic, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 1, int fragment_size = int.MaxValue, string compression = "none")
         where T : Message =>

@@ -31,7 +31,7 @@ public sealed record RosSocketOptions
     /// <summary>How long a service call waits for its response unless the call says otherwise.</summary>
     public TimeSpan ServiceCallTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
-    /// <summary>The largest message, in characters, that may be reassembled from <c>fragment</c>s.</summary>
+    /// <summary>The largest message, in characters, that may be reassembled from <c>fragment</c>s or unpacked from a <c>png</c> message.</summary>
     public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
 
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>

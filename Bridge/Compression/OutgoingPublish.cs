@@ -17,6 +17,7 @@ internal sealed class OutgoingPublish
     private byte[]? cbor;
     private byte[]? raw;
     private string? rawError;
+    private string? cborError;
 
     public OutgoingPublish(string topic, string msg, string? type, byte[] json)
     {
@@ -29,7 +30,7 @@ internal sealed class OutgoingPublish
     /// <summary>The publish as JSON text, as every uncompressed subscriber gets it.</summary>
     public byte[] Json { get; }
 
-    /// <summary>The frame for <paramref name="compression"/>, or <c>null</c> with <paramref name="error"/> when cbor-raw cannot serialize this message.</summary>
+    /// <summary>The frame for <paramref name="compression"/>, or <c>null</c> with <paramref name="error"/> when this message has no such form (cbor-raw of a message that does not fit its type).</summary>
     public byte[]? For(TopicCompression compression, out string? error)
     {
         error = null;
@@ -38,17 +39,26 @@ internal sealed class OutgoingPublish
             case TopicCompression.Png:
                 return png ??= PngWriter.Message(Json);
             case TopicCompression.Cbor:
-                if (cbor is null)
+                if (cbor is null && cborError is null)
                 {
-                    using JsonDocument document = JsonDocument.Parse(msg);
-                    cbor = JsonToCbor.Publish(topic, document.RootElement, type);
+                    try
+                    {
+                        using JsonDocument document = JsonDocument.Parse(msg, new JsonDocumentOptions { MaxDepth = 256 });
+                        cbor = JsonToCbor.Publish(topic, document.RootElement, type);
+                    }
+                    catch (JsonException e)
+                    {
+                        // Only a message nested past any ROS type's depth gets here; it goes nowhere rather than wrong.
+                        cborError = e.Message;
+                    }
                 }
 
+                error = cborError;
                 return cbor;
             case TopicCompression.CborRaw:
                 if (raw is null && rawError is null)
                 {
-                    using JsonDocument document = JsonDocument.Parse(msg);
+                    using JsonDocument document = JsonDocument.Parse(msg, new JsonDocumentOptions { MaxDepth = 256 });
                     byte[]? serialized = Ros1Serializer.Serialize(type ?? "", document.RootElement, out rawError);
                     if (serialized is not null)
                     {

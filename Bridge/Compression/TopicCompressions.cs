@@ -13,4 +13,13 @@ internal static class TopicCompressions
         "cbor-raw" => TopicCompression.CborRaw,
         _ => throw new OperationRefusedException($"subscribe: compression '{name}' is unknown; use none, png, cbor or cbor-raw."),
     };
+
+    /// <summary>The wire name of <paramref name="compression"/>.</summary>
+    public static string Name(this TopicCompression compression) => compression switch
+    {
+        TopicCompression.Png => "png",
+        TopicCompression.Cbor => "cbor",
+        TopicCompression.CborRaw => "cbor-raw",
+        _ => "none",
+    };
 }

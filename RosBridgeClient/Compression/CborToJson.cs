@@ -17,8 +17,8 @@ using System.Text.Json;
 /// </summary>
 internal static class CborToJson
 {
-    // As deep as System.Text.Json reads by default: deeper nesting is refused, not recursed into.
-    private const int MaxDepth = 64;
+    // As deep as the serializers read JSON: deeper nesting is refused, not recursed into.
+    private const int MaxDepth = 256;
 
     /// <summary>
     /// Whether <paramref name="frame"/> is a CBOR map rather than JSON text. rosbridge's text is a

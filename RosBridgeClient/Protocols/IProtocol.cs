@@ -5,7 +5,8 @@ using System.Threading;
 using System.Threading.Tasks;
 
 /// <summary>
-/// A message transport to a rosbridge server: whole UTF-8 text messages in both directions.
+/// A message transport to a rosbridge server: whole messages in both directions, UTF-8 JSON text
+/// out, JSON text or binary CBOR in.
 /// A <see cref="RosSocket"/> calls <see cref="SendAsync"/> from one writer at a time and
 /// <see cref="ReceiveAsync"/> from one reader at a time, so implementations need not lock.
 /// </summary>
@@ -28,7 +29,12 @@ public interface IProtocol : IAsyncDisposable
     /// <summary>Sends one text message (UTF-8 JSON), in as many frames as it takes.</summary>
     Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken);
 
-    /// <summary>Receives the next whole text message, or <c>null</c> once the connection has closed.</summary>
+    /// <summary>
+    /// Receives the next whole message, text or binary, or <c>null</c> once the connection has
+    /// closed. Binary frames must be handed over too: rosbridge sends subscriptions with
+    /// <c>compression</c> <c>cbor</c> or <c>cbor-raw</c> as binary CBOR frames, which
+    /// <see cref="RosSocket"/> tells from JSON text by their first byte.
+    /// </summary>
     Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken);
 
     /// <summary>Closes the connection politely, waiting at most until <paramref name="cancellationToken"/> fires.</summary>

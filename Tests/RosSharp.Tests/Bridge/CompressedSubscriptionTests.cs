@@ -134,6 +134,44 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
+    public async Task A_message_that_does_not_fit_its_type_reaches_a_cbor_raw_subscriber_as_a_status_error_not_as_bytes()
+    {
+        string topic = Names.Unique("/raw_misfit");
+        await using RosSocket subscriber = await BridgeClient.ConnectAsync(bridge.Uri);
+        var statuses = new Inbox<RosStatusMessage>();
+        subscriber.StatusReceived += (_, status) => statuses.Add(status);
+        var inbox = new Inbox<SerializedMessage>();
+        subscriber.Subscribe<SerializedMessage>(topic, Std.String.RosMessageName, inbox.Add, compression: "cbor-raw");
+        await subscriber.CaughtUpAsync();
+        await using RawClient publisher = await RawClient.ConnectAsync(bridge.Uri);
+        await publisher.SendAsync(new { op = "advertise", topic, type = "std_msgs/String" });
+        await publisher.SendAsync(new { op = "publish", topic, msg = new { data = 5 } });
+        await publisher.SendAsync(new { op = "publish", topic, msg = new { data = "fits" } });
+
+        RosStatusMessage refusal = await statuses.NextAsync();
+        SerializedMessage fitting = await inbox.NextAsync();
+
+        Assert.Equal("error", refusal.Level);
+        Assert.Contains("cbor-raw", refusal.Text);
+        Assert.Contains("std_msgs/String", refusal.Text);
+        Assert.Equal(new byte[] { 4, 0, 0, 0, (byte)'f', (byte)'i', (byte)'t', (byte)'s' }, fitting.bytes);
+        Assert.False(inbox.TryTake(out _));
+    }
+
+    [Fact]
+    public async Task The_client_refuses_compressions_and_types_that_cannot_work_before_sending_anything()
+    {
+        string topic = Names.Unique("/refused");
+        await using RosSocket socket = await BridgeClient.ConnectAsync(bridge.Uri);
+
+        Assert.Throws<NotSupportedException>(() => socket.Subscribe<Std.String>(topic, _ => { }, compression: "gzip"));
+        Assert.Throws<ArgumentException>(() => socket.Subscribe<Std.String>(topic, _ => { }, compression: "cbor-raw"));
+        Assert.Throws<ArgumentException>(() => socket.Subscribe<SerializedMessage>(topic, Std.String.RosMessageName, _ => { }, compression: "cbor"));
+        socket.Subscribe<Std.String>(topic, _ => { }, compression: "cbor");
+        Assert.Throws<InvalidOperationException>(() => socket.Subscribe<SerializedMessage>(topic, Std.String.RosMessageName, _ => { }, compression: "cbor-raw"));
+    }
+
+    [Fact]
     public async Task Cbor_goes_out_as_one_binary_frame_with_byte_strings_and_typed_arrays_as_rosbridge_sends_it()
     {
         string images = Names.Unique("/wire_image");

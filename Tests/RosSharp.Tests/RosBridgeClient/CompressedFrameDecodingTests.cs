@@ -158,7 +158,7 @@ public class CompressedFrameDecodingTests
         Assert.Throws<FormatException>(() => CborToJson.Convert(Map(x => Tagged(x, "v", 78, new byte[3])))); // not whole int32s
         Assert.Throws<FormatException>(() => CborToJson.Convert(Map(x => Tagged(x, "v", 76, new byte[2])))); // reserved
         Assert.Throws<FormatException>(() => CborToJson.Convert(Map(x => Tagged(x, "v", 83, new byte[16])))); // float128
-        Assert.Throws<FormatException>(() => CborToJson.Convert(Concat(new byte[] { 0xA1, 0x61, (byte)'k' }, Enumerable.Repeat((byte)0x81, 200).Append((byte)0x00).ToArray()))); // nested 200 deep
+        Assert.Throws<FormatException>(() => CborToJson.Convert(Concat(new byte[] { 0xA1, 0x61, (byte)'k' }, Enumerable.Repeat((byte)0x81, 300).Append((byte)0x00).ToArray()))); // nested 300 deep
     }
 
     [Theory]
