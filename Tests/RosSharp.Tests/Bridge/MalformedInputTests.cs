@@ -34,7 +34,7 @@ public class MalformedInputTests : IClassFixture<BridgeFixture>
         new object?[] { "{\"op\":\"action_result\",\"id\":\"m10\",\"action\":\"{name}\",\"status\":\"done\",\"result\":true}", "'status' is a string", "m10" },
         new object?[] { "{\"op\":\"set_level\",\"id\":\"m11\",\"level\":\"loud\"}", "'loud'", "m11" },
         new object?[] { "{\"op\":\"subscribe\",\"id\":\"m12\",\"topic\":\"{name}\",\"throttle_rate\":-5}", "'throttle_rate'", "m12" },
-        new object?[] { "{\"op\":\"subscribe\",\"id\":\"m13\",\"topic\":\"{name}\",\"compression\":\"png\"}", "'png'", "m13" },
+        new object?[] { "{\"op\":\"subscribe\",\"id\":\"m13\",\"topic\":\"{name}\",\"compression\":\"gzip\"}", "'gzip'", "m13" },
         new object?[] { "{\"op\":\"cancel_action_goal\",\"action\":\"{name}\"}", "'id' is missing", null },
         new object?[] { "{\"op\":\"publish\",\"id\":7,\"topic\":\"{name}\",\"msg\":{}}", "'id' is a number", null },
         new object?[] { "{\"op\":\"fragment\",\"id\":\"m14\",\"data\":\"x\",\"num\":5,\"total\":2}", "num 5", "m14" },
