@@ -11,7 +11,6 @@ using System.Text.Json;
 internal sealed class OutgoingPublish
 {
     private readonly string topic;
-    private readonly string msg;
     private readonly string? type;
     private byte[]? png;
     private byte[]? cbor;
@@ -19,10 +18,9 @@ internal sealed class OutgoingPublish
     private string? rawError;
     private string? cborError;
 
-    public OutgoingPublish(string topic, string msg, string? type, byte[] json)
+    public OutgoingPublish(string topic, string? type, byte[] json)
     {
         this.topic = topic;
-        this.msg = msg;
         this.type = type;
         Json = json;
     }
@@ -43,8 +41,8 @@ internal sealed class OutgoingPublish
                 {
                     try
                     {
-                        using JsonDocument document = JsonDocument.Parse(msg, new JsonDocumentOptions { MaxDepth = 256 });
-                        cbor = JsonToCbor.Publish(topic, document.RootElement, type);
+                        using JsonDocument document = Parse();
+                        cbor = JsonToCbor.Publish(topic, document.RootElement.GetProperty("msg"), type);
                     }
                     catch (JsonException e)
                     {
@@ -58,8 +56,8 @@ internal sealed class OutgoingPublish
             case TopicCompression.CborRaw:
                 if (raw is null && rawError is null)
                 {
-                    using JsonDocument document = JsonDocument.Parse(msg, new JsonDocumentOptions { MaxDepth = 256 });
-                    byte[]? serialized = Ros1Serializer.Serialize(type ?? "", document.RootElement, out rawError);
+                    using JsonDocument document = Parse();
+                    byte[]? serialized = Ros1Serializer.Serialize(type ?? "", document.RootElement.GetProperty("msg"), out rawError);
                     if (serialized is not null)
                     {
                         raw = JsonToCbor.RawPublish(topic, serialized, DateTimeOffset.UtcNow);
@@ -72,4 +70,7 @@ internal sealed class OutgoingPublish
                 return Json;
         }
     }
+
+    // The JSON envelope is already UTF-8, so parsing it costs no transcoding of the message text.
+    private JsonDocument Parse() => JsonDocument.Parse(Json, new JsonDocumentOptions { MaxDepth = 256 });
 }

@@ -126,6 +126,9 @@ internal static class CborToJson
                 writer.WriteStringValue(reader.ReadTextString());
                 break;
             case CborReaderState.ByteString:
+                // Without a copy: an image's pixels go straight from the frame into base64.
+                writer.WriteBase64StringValue(reader.ReadDefiniteLengthByteString().Span);
+                break;
             case CborReaderState.StartIndefiniteLengthByteString:
                 writer.WriteBase64StringValue(reader.ReadByteString());
                 break;

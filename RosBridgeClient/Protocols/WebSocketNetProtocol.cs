@@ -104,6 +104,8 @@ public sealed class WebSocketNetProtocol : IProtocol
                     return null;
                 }
 
+                // Text and binary alike: binary frames are the CBOR of compressed subscriptions.
+
                 if (result.EndOfMessage && message is null)
                 {
                     // The common case: the whole message in one read, copied once.

@@ -69,6 +69,7 @@ public sealed class WebSocketSharpProtocol : IProtocol
         };
         socket.OnMessage += (_, e) =>
         {
+            // Binary frames too: they are the CBOR of compressed subscriptions.
             if (e.IsText || e.IsBinary)
             {
                 inbox.Writer.TryWrite(e.RawData);
