@@ -84,15 +84,27 @@ public static class EndToEndRun
 
     /// <summary>
     /// A 1 MiB image to a subscriber asking for cbor (the bridge sends the pixels as a CBOR byte
-    /// string instead of base64 JSON) beside the same subscriber on JSON, measured one after the other.
+    /// string instead of base64 JSON) beside the same subscriber on JSON: three rounds of each,
+    /// alternating, and the median of each, so a burst of load on a shared machine skews neither.
     /// </summary>
     public static async Task<ResultRow> CompressionRowAsync(Workload work, double relayLarge)
     {
         Progress("ours, cbor vs JSON");
-        double json = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
-        double cbor = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, compression: "cbor");
+        const int Rounds = 3;
+        var jsonRates = new double[Rounds];
+        var cborRates = new double[Rounds];
+        for (int round = 0; round < Rounds; round++)
+        {
+            jsonRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+            cborRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, compression: "cbor");
+        }
+
+        Array.Sort(jsonRates);
+        Array.Sort(cborRates);
+        double json = jsonRates[Rounds / 2];
+        double cbor = cborRates[Rounds / 2];
         return new ResultRow(
-            "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON",
+            "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON (medians of 3)",
             Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
             cbor / relayLarge);
     }
