@@ -8,6 +8,7 @@ using System.IO.Compression;
 using System.Linq;
 using System.Text;
 using System.Text.Json;
+using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.Tests.Support;
 using Xunit;
@@ -20,6 +21,45 @@ using Sensor = RosSharp.RosBridgeClient.MessageTypes.Sensor;
 /// </summary>
 public class CompressedFrameDecodingTests
 {
+    // Made by rosbridge's own encoders (ros2 branch): pngcompression.encode with Pillow 9.4, which
+    // filters rows adaptively (Sub and Up here), and util/cbor.py's dumps on the dictionaries
+    // subscribe.publish and cbor_conversion.extract_cbor_values build (typed arrays as Tag 85 and 78).
+    private const string RosbridgePng = "iVBORw0KGgoAAAANSUhEUgAAAAkAAAAKCAIAAADpZ+PpAAAA5ElEQVR4nGOsVsr/ynB6A4NZqMOfL4J/du7cweDh7/f1y6aLe5mW8375YW8V4sy09tSWnb+4Xb9J/WPf/OWHoP0LKaZ/n1m/iOzZw3Dcy8H/H9dLPr5vbrsDOJh37Ld/xhTky83219KESWcLy3/3lcIfPxjusvvMI/DFh8+P6evGTzx/eZgZd7v9Z9kZxCAYvN/jhcCOPa5n//5j4mAQese2++Q/MZ6/n3jWfVr53x9uDhO6QUjmMKEbhGQOY4qOwt8vQXzBH5i/MX39s4eT030D43+GT7tCWCKY0A2CmsPEKTEJAG45fiXKP7N/AAAAAElFTkSuQmCC";
+    private const string RosbridgePngText = "eyJvcCI6ICJwdWJsaXNoIiwgInRvcGljIjogIi9jaGF0dGVyIiwgIm1zZyI6IHsiZGF0YSI6ICJoXHUwMGU5bGxvIHdcdTAwZjZybGQsIGEgcm9zYnJpZGdlIHBuZyBvZiBhIHRleHQgbG9uZyBlbm91Z2ggZm9yIHJvd3MgaFx1MDBlOWxsbyB3XHUwMGY2cmxkLCBhIHJvc2JyaWRnZSBwbmcgb2YgYSB0ZXh0IGxvbmcgZW5vdWdoIGZvciByb3dzIGhcdTAwZTlsbG8gd1x1MDBmNnJsZCwgYSByb3NicmlkZ2UgcG5nIG9mIGEgdGV4dCBsb25nIGVub3VnaCBmb3Igcm93cyAifX0=";
+    private const string RosbridgeCbor = "o2JvcGdwdWJsaXNoZXRvcGljZy9jYW1lcmFjbXNnq2ZoZWFkZXKiZXN0YW1womNzZWMaZVPxAGduYW5vc2VjBWhmcmFtZV9pZGNjYW1maGVpZ2h0CmV3aWR0aBgeaGVuY29kaW5nZW1vbm84bGlzX2JpZ2VuZGlhbgBkc3RlcBgeZGRhdGFZASwABw4VHCMqMTg/Rk1UW2JpcHd+hYyTmqGor7a9xMvS2eDn7vX8AwoRGB8mLTQ7QklQV15lbHN6gYiPlp2kq7K5wMfO1dzj6vH4/wYNFBsiKTA3PkVMU1phaG92fYSLkpmgp661vMPK0djf5u30+wIJEBceJSwzOkFIT1ZdZGtyeYCHjpWco6qxuL/GzdTb4unw9/4FDBMaISgvNj1ES1JZYGdudXyDipGYn6attLvCydDX3uXs8/oBCA8WHSQrMjlAR05VXGNqcXh/ho2Um6KpsLe+xczT2uHo7/b9BAsSGSAnLjU8Q0pRWF9mbXR7gomQl56lrLO6wcjP1t3k6/L5AAcOFRwjKjE4P0ZNVFtiaXB3foWMk5qhqK+2vcTL0tng5+71/AMKERgfJi1mcmFuZ2Vz2FVMAADAPwAAAMAAAMB/ZmNvdW50c9hOSPn///////9/ZWZsYWdzgvX0ZXNjYWxl+z/QAAAAAAAA";
+    private const string RosbridgeCborRaw = "o2JvcGdwdWJsaXNoZXRvcGljZC9yYXdjbXNno2RzZWNzGmVT8QBlbnNlY3MYKmVieXRlc0YCAAAAaGk=";
+
+    [Fact]
+    public void A_png_made_by_rosbridges_encoder_unpacks_to_the_text_it_packed()
+    {
+        byte[] text = PngText.Decode(RosbridgePng, 1 << 20);
+
+        Assert.Equal(Encoding.UTF8.GetString(Convert.FromBase64String(RosbridgePngText)), Encoding.UTF8.GetString(text));
+    }
+
+    [Fact]
+    public void A_cbor_frame_made_by_rosbridges_encoder_reads_as_the_JSON_rosbridge_would_send()
+    {
+        string json = Encoding.UTF8.GetString(CborToJson.Convert(Convert.FromBase64String(RosbridgeCbor)));
+
+        string pixels = Convert.ToBase64String(Enumerable.Range(0, 300).Select(i => (byte)(i * 7)).ToArray());
+        Assert.Equal(
+            """{"op":"publish","topic":"/camera","msg":{"header":{"stamp":{"sec":1700000000,"nanosec":5},"frame_id":"cam"},"height":10,"width":30,"encoding":"mono8","is_bigendian":0,"step":30,"data":"PIXELS","ranges":[1.5,-2,null],"counts":[-7,2147483647],"flags":[true,false],"scale":0.25}}""".Replace("PIXELS", pixels, StringComparison.Ordinal),
+            json);
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public void A_cbor_raw_frame_made_by_rosbridges_encoder_reads_as_a_serialized_message(string serializer)
+    {
+        var envelope = SerializerCases.ByName(serializer).Parse(CborToJson.Convert(Convert.FromBase64String(RosbridgeCborRaw)));
+        SerializedMessage raw = envelope.GetPayload("msg")!.Deserialize<SerializedMessage>();
+
+        Assert.Equal(("publish", "/raw"), (envelope.Op, envelope.GetString("topic")));
+        Assert.Equal(new byte[] { 2, 0, 0, 0, (byte)'h', (byte)'i' }, raw.bytes);
+        Assert.Equal((1_700_000_000L, 42L), (raw.secs, raw.nsecs));
+    }
+
     [Theory]
     [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
     public void A_cbor_image_publish_with_its_data_as_a_byte_string_reads_as_the_image(string serializer)
