@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.Interop;
 
 using System;
+using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
@@ -67,6 +68,25 @@ public class CompressionInteropTests
         Assert.Equal("mono8", received.Str("encoding"));
         Assert.Equal(Payloads.FrameId, received.At("header").Str("frame_id"));
         Assert.Equal(1_700_000_000, received.At("header", "stamp", ros1 ? "secs" : "sec").GetInt32());
+        run.AssertBridgeLoggedNoErrors();
+    }
+
+    [Fact]
+    public async Task Roslibjs_subscribing_with_cbor_raw_gets_the_ROS_1_serialized_bytes_of_the_text_we_publish()
+    {
+        await using var run = await InteropSession.StartAsync("chatter");
+        string topic = run.Name;
+        NodePeer subscriber = await run.StartReadyPeerAsync("topic-subscriber.mjs", "--topic", topic, "--type", "std_msgs/String", "--compression", "cbor-raw");
+        RosSocket socket = await run.ConnectAsync();
+        long before = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
+
+        await socket.PublishAsync(socket.Advertise(topic, "std_msgs/String"), new Ros2String { data = Payloads.Text });
+        JsonElement received = await subscriber.EndsWithAsync("message");
+
+        byte[] utf8 = System.Text.Encoding.UTF8.GetBytes(Payloads.Text);
+        Assert.Equal("bytes", received.Str("bytes_form"));
+        Assert.Equal(Convert.ToBase64String(BitConverter.GetBytes(utf8.Length).Concat(utf8).ToArray()), received.Str("bytes"));
+        Assert.InRange(received.At("secs").GetInt64(), before, DateTimeOffset.UtcNow.ToUnixTimeSeconds());
         run.AssertBridgeLoggedNoErrors();
     }
 }
