@@ -620,7 +620,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                     return;
                 }
 
-                Receive(message);
+                ReceiveFrame(message);
             }
         }
         catch (OperationCanceledException)
@@ -700,6 +700,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 break;
             case "fragment":
                 OnFragment(message);
+                break;
+            case "png":
+                OnPng(message);
                 break;
             case "status":
                 OnStatus(message);

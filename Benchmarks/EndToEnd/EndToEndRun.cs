@@ -39,6 +39,8 @@ public static class EndToEndRun
             table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge));
         }
 
+        table.Add(await CompressionRowAsync(work, relayLarge));
+
         // Where the time goes: the same sockets through the raw forwarder, without the bridge.
         Progress("ours, client only");
         double clientSmall = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow, clientOnly: true);
@@ -77,6 +79,43 @@ public static class EndToEndRun
             ReportFailures("ROS 1", ros1);
         }
 
+        return table;
+    }
+
+    /// <summary>
+    /// A 1 MiB image to a subscriber asking for cbor (the bridge sends the pixels as a CBOR byte
+    /// string instead of base64 JSON) beside the same subscriber on JSON: three rounds of each,
+    /// alternating, and the median of each, so a burst of load on a shared machine skews neither.
+    /// </summary>
+    public static async Task<ResultRow> CompressionRowAsync(Workload work, double relayLarge)
+    {
+        Progress("ours, cbor vs JSON");
+        const int Rounds = 3;
+        var jsonRates = new double[Rounds];
+        var cborRates = new double[Rounds];
+        for (int round = 0; round < Rounds; round++)
+        {
+            jsonRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+            cborRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, compression: "cbor");
+        }
+
+        Array.Sort(jsonRates);
+        Array.Sort(cborRates);
+        double json = jsonRates[Rounds / 2];
+        double cbor = cborRates[Rounds / 2];
+        return new ResultRow(
+            "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON (medians of 3)",
+            Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
+            cbor / relayLarge);
+    }
+
+    /// <summary>Only the compression row and the relay limit it is measured against (<c>Benchmarks compression</c>).</summary>
+    public static async Task<ResultTable> CompressionOnlyAsync(Workload work)
+    {
+        var table = new ResultTable();
+        double relayLarge = await RelayThroughput.MessagesPerSecondAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+        table.Add(new ResultRow("relay limit, 1 MB frames", MBps(relayLarge), 1));
+        table.Add(await CompressionRowAsync(work, relayLarge));
         return table;
     }
 
