@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--auth-secret S] [--cert FILE [--cert-password P]] [--help]</c>.</summary>
 internal sealed record BridgeCommandLine
 {
     /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
@@ -14,7 +14,7 @@ internal sealed record BridgeCommandLine
     public const string CertificatePasswordVariable = "ROSSHARP_BRIDGE_CERT_PASSWORD";
 
     public const string Usage = """
-        Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N]
+        Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N]
                                [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
 
         A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
@@ -24,6 +24,8 @@ internal sealed record BridgeCommandLine
           --host ADDRESS   IP address or 'localhost' to listen on (default 127.0.0.1)
           --port N         TCP port, 0 to let the system choose (default 9090)
           --max-clients N  Clients served at once; the next is refused (default 256)
+          --fragment-size N  Send messages longer than N characters as 'fragment's
+                           of N, as rosbridge's --max_message_size (default 10000000)
           --auth-secret S  Require rosauth 'auth' first, checked with secret S
                            (or set ROSSHARP_BRIDGE_AUTH_SECRET)
           --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
@@ -40,6 +42,7 @@ internal sealed record BridgeCommandLine
         ["--host"] = (options, value) => options with { Host = value },
         ["--port"] = (options, value) => Number(value, 0, 65535) is { } port ? options with { Port = port } : null,
         ["--max-clients"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxClients = max } : null,
+        ["--fragment-size"] = (options, value) => Number(value, 1, int.MaxValue) is { } size ? options with { FragmentSize = size } : null,
         ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
         ["--cert"] = (options, value) => options with { CertificatePath = value },
         ["--cert-password"] = (options, value) => options with { CertificatePassword = value },

@@ -36,6 +36,9 @@ internal sealed class BridgeConnection
     private StatusLevel statusLevel = StatusLevel.Error;
     private int authenticated;
 
+    // 0 when messages go whole; set by the read loop, read by the writer.
+    private int fragmentSize;
+
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
 
@@ -49,7 +52,8 @@ internal sealed class BridgeConnection
         this.logger = logger;
         maxMessageSize = options.MaxMessageSize;
         outgoing = new SendQueue(options.MaxSendQueueLength, options.MaxSendQueueBytes);
-        Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
+        Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
+        fragmentSize = options.FragmentSize ?? 0;
     }
 
     /// <summary>The bridge's number for this client, for logs.</summary>
@@ -66,6 +70,17 @@ internal sealed class BridgeConnection
     {
         get => Volatile.Read(ref statusLevel);
         set => Volatile.Write(ref statusLevel, value);
+    }
+
+    /// <summary>
+    /// The longest message, in characters, this client gets whole; longer ones go as
+    /// <c>fragment</c>s of this size. <c>null</c> sends everything whole. rosbridge keeps one such
+    /// value per connection, set by a <c>fragment_size</c> in any message the client sends.
+    /// </summary>
+    public int? FragmentSize
+    {
+        get => Volatile.Read(ref fragmentSize) is int size and > 0 ? size : null;
+        set => Volatile.Write(ref fragmentSize, value ?? 0);
     }
 
     /// <summary>Whether the client has passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</summary>
@@ -260,7 +275,7 @@ internal sealed class BridgeConnection
             {
                 while (outgoing.TryDequeue(out byte[] item))
                 {
-                    await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
+                    await SendWholeOrInFragmentsAsync(item).ConfigureAwait(false);
                 }
             }
 
@@ -277,6 +292,20 @@ internal sealed class BridgeConnection
         {
             // The socket is gone or being cut off; the read loop learns it and reports why.
             TryCancel();
+        }
+    }
+
+    private async Task SendWholeOrInFragmentsAsync(byte[] item)
+    {
+        if (FragmentSize is not int size || FragmentWriter.Split(item, size) is not { } fragments)
+        {
+            await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
+            return;
+        }
+
+        foreach (byte[] fragment in fragments)
+        {
+            await socket.SendAsync(fragment, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
         }
     }
 

@@ -13,6 +13,14 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </summary>
 internal sealed class OperationDispatcher
 {
+    // The ops Route carries out; a message with any other op is refused before its fields count.
+    private static readonly System.Collections.Generic.HashSet<string> KnownOps = new(StringComparer.Ordinal)
+    {
+        "advertise", "unadvertise", "publish", "subscribe", "unsubscribe", "call_service", "advertise_service",
+        "unadvertise_service", "service_response", "advertise_action", "unadvertise_action", "send_action_goal",
+        "cancel_action_goal", "action_feedback", "action_result", "fragment", "set_level", "auth",
+    };
+
     private readonly ISerializer serializer;
     private readonly TopicRouter topics;
     private readonly ServiceRouter services;
@@ -69,6 +77,11 @@ internal sealed class OperationDispatcher
 
             var fields = new OperationReader(message, op);
             fields.OptionalString("id");
+            if (KnownOps.Contains(op))
+            {
+                ApplyFragmentSize(client, message, fields);
+            }
+
             Route(client, op, id, fields);
         }
         catch (OperationRefusedException e)
@@ -110,6 +123,27 @@ internal sealed class OperationDispatcher
         }
     }
 
+    /// <summary>
+    /// rosbridge's protocol.py takes a <c>fragment_size</c> from any message of a known op, before
+    /// the op runs, as the connection's fragment size from then on (a <c>null</c> one turns
+    /// fragmenting off). It takes any value; one that is not a positive integer breaks every later
+    /// send to that client there, so here it is refused instead and changes nothing.
+    /// </summary>
+    private static void ApplyFragmentSize(BridgeConnection client, IncomingMessage message, OperationReader fields)
+    {
+        switch (message.KindOf("fragment_size"))
+        {
+            case FieldKind.Missing:
+                return;
+            case FieldKind.Null:
+                client.FragmentSize = null;
+                return;
+            default:
+                client.FragmentSize = (int)fields.RequireInteger("fragment_size", 1, int.MaxValue);
+                return;
+        }
+    }
+
     private void Route(BridgeConnection client, string op, string? id, OperationReader fields)
     {
         switch (op)
@@ -125,8 +159,6 @@ internal sealed class OperationDispatcher
                 topics.Publish(client, fields.RequireString("topic"), fields.RequireJson("msg"));
                 break;
             case "subscribe":
-                // fragment_size is accepted and ignored: this bridge sends every message whole.
-                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
                 RequireNoCompression(fields);
                 topics.Subscribe(
                     client,
@@ -140,7 +172,6 @@ internal sealed class OperationDispatcher
                 topics.Unsubscribe(client, fields.RequireString("topic"), id);
                 break;
             case "call_service":
-                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
                 fields.OptionalNumber("timeout");
                 RequireNoCompression(fields);
                 string service = fields.RequireString("service");
@@ -168,7 +199,6 @@ internal sealed class OperationDispatcher
                 actions.Unadvertise(client, fields.RequireString("action"));
                 break;
             case "send_action_goal":
-                fields.OptionalInteger("fragment_size", 1, int.MaxValue);
                 RequireNoCompression(fields);
                 actions.SendGoal(
                     client,

@@ -99,6 +99,11 @@ public sealed class RosBridgeServer : IAsyncDisposable
             throw new ArgumentException("MaxMessageSize must be at least 1 byte.", nameof(options));
         }
 
+        if (options.FragmentSize is < 1)
+        {
+            throw new ArgumentException("FragmentSize must be at least 1 character, or null.", nameof(options));
+        }
+
         if (options.MaxClients < 1 || options.MaxSendQueueLength < 1 || options.MaxSendQueueBytes < 1)
         {
             throw new ArgumentException("MaxClients, MaxSendQueueLength and MaxSendQueueBytes must each be at least 1.", nameof(options));

@@ -69,6 +69,16 @@ public sealed record RosBridgeServerOptions
     /// <summary>The password of <see cref="CertificatePath"/>, if it has one.</summary>
     public string? CertificatePassword { get; init; }
 
+    /// <summary>
+    /// The longest message, in characters of its JSON text, a client gets in one piece; a longer
+    /// one goes out as <c>fragment</c> operations of this many characters, as rosbridge_server's
+    /// <c>max_message_size</c> does (10,000,000 by default on ROS 2; unset on ROS 1, where nothing
+    /// is fragmented unless asked). A client's <c>fragment_size</c>, in any message it sends,
+    /// replaces this for its connection from then on, and a <c>null</c> one turns fragmenting off,
+    /// as in rosbridge. <c>null</c> here: whole, unless a client asks.
+    /// </summary>
+    public int? FragmentSize { get; init; } = 10_000_000;
+
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
@@ -81,7 +91,7 @@ public sealed record RosBridgeServerOptions
     // The generated ToString would print the secret and the certificate password into any log line that shows the options.
     private bool PrintMembers(System.Text.StringBuilder builder)
     {
-        builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, MaxClients = {MaxClients}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, FragmentSize = {FragmentSize}, MaxClients = {MaxClients}, ");
         builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueLength = {MaxSendQueueLength}, MaxSendQueueBytes = {MaxSendQueueBytes}, ");
         builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}");
         return true;

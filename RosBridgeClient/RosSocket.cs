@@ -67,9 +67,14 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         this.protocol = protocol ?? throw new ArgumentNullException(nameof(protocol));
         this.options = options ?? throw new ArgumentNullException(nameof(options));
         serializer = options.Serializer ?? throw new ArgumentException("Options name no serializer.", nameof(options));
+        if (options.FragmentSize is < 1)
+        {
+            throw new ArgumentException($"FragmentSize must be at least 1 character, not {options.FragmentSize}.", nameof(options));
+        }
+
         log = new LogSink(options.Logger, options.Log);
         events = new SerialQueue(log, "RosSocket events");
-        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
+        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.Warn(text));
         if (options.AutoConnect)
         {
             _ = ConnectAsync(CancellationToken.None).ContinueWith(
@@ -542,7 +547,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 // goals find their advertisements and subscriptions in place on the new bridge.
                 foreach (Announcement announcement in announcements.Values.OrderBy(a => a.Order).ToArray())
                 {
-                    await protocol.SendAsync(announcement.Bytes, token).ConfigureAwait(false);
+                    await SendWholeOrInFragmentsAsync(announcement.Bytes, token).ConfigureAwait(false);
                 }
             }
 
@@ -559,7 +564,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
                     try
                     {
-                        await protocol.SendAsync(item.Bytes, token).ConfigureAwait(false);
+                        await SendWholeOrInFragmentsAsync(item.Bytes, token).ConfigureAwait(false);
                         item.Sent?.TrySetResult(true);
                     }
                     catch (Exception e)
@@ -580,6 +585,37 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             log.Error($"Sending to {Uri} failed; the connection is lost.", e);
             OnConnectionBroken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
+        }
+    }
+
+    /// <summary>
+    /// Writes one message, as <c>fragment</c> operations when its JSON text is longer than
+    /// <see cref="RosSocketOptions.FragmentSize"/>. rosbridge's defragmentation.py joins a
+    /// series in arrival order and keys it by id across all its clients, so the slices go out in
+    /// order, back to back on this one writer, under an id no other socket uses.
+    /// </summary>
+    private async Task SendWholeOrInFragmentsAsync(byte[] json, CancellationToken token)
+    {
+        // A character takes at least one byte, so a message that short in bytes is short enough.
+        if (options.FragmentSize is not int size || json.Length <= size)
+        {
+            await protocol.SendAsync(json, token).ConfigureAwait(false);
+            return;
+        }
+
+        string text = Encoding.UTF8.GetString(json);
+        if (text.Length <= size)
+        {
+            await protocol.SendAsync(json, token).ConfigureAwait(false);
+            return;
+        }
+
+        List<string> slices = FragmentSlicer.Slice(text, size);
+        string id = $"fragment:{Guid.NewGuid():N}";
+        for (int num = 0; num < slices.Count; num++)
+        {
+            byte[] fragment = serializer.Serialize(new FragmentMessage { id = id, data = slices[num], num = num, total = slices.Count });
+            await protocol.SendAsync(fragment, token).ConfigureAwait(false);
         }
     }
 
@@ -700,20 +736,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private void OnFragment(IncomingMessage message)
     {
-        string? id = message.Id;
-        string? data = message.GetString("data");
-        long? num = message.GetInt64("num");
-        long? total = message.GetInt64("total");
-        if (id is null || data is null || num is null || total is null)
+        if (FragmentFields.Read(message, out string? problem) is not { } fragment)
         {
-            log.Warn("Skipped a fragment without a string 'id' and 'data' and integer 'num' and 'total'.");
+            log.Warn($"Skipped a fragment: {problem}.");
             return;
         }
 
         string? whole;
         try
         {
-            whole = fragments.Add(id, num.Value, total.Value, data);
+            whole = fragments.Add(fragment.Id, fragment.Num, fragment.Total, fragment.Data);
         }
         catch (FormatException e)
         {

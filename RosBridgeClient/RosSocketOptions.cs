@@ -31,8 +31,20 @@ public sealed record RosSocketOptions
     /// <summary>How long a service call waits for its response unless the call says otherwise.</summary>
     public TimeSpan ServiceCallTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
-    /// <summary>The largest message, in characters, that may be reassembled from <c>fragment</c>s.</summary>
+    /// <summary>
+    /// The largest message, in characters, that may be reassembled from <c>fragment</c>s; it
+    /// bounds the characters buffered over all unfinished series together.
+    /// </summary>
     public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
+
+    /// <summary>
+    /// The longest message, in characters of its JSON text, sent in one WebSocket frame; a longer
+    /// one goes out as <c>fragment</c> operations of at most this many characters each, which
+    /// rosbridge reassembles. 1,000,000 unless set: rosbridge_server's Tornado refuses frames over
+    /// 10 MiB and closes the connection, and a million characters stay under that even as UTF-8.
+    /// <c>null</c> sends every message whole.
+    /// </summary>
+    public int? FragmentSize { get; init; } = 1_000_000;
 
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);

@@ -72,7 +72,7 @@ public class BridgeProgramTests
     [Fact]
     public void The_command_line_reads_limits_secret_and_certificate_and_takes_secrets_from_the_environment()
     {
-        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--cert", "bridge.pfx" }, out string? error, name => name switch
+        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--fragment-size", "4096", "--cert", "bridge.pfx" }, out string? error, name => name switch
         {
             BridgeCommandLine.SecretVariable => "from the environment",
             BridgeCommandLine.CertificatePasswordVariable => "pfx password",
@@ -82,6 +82,7 @@ public class BridgeProgramTests
 
         Assert.Null(error);
         Assert.Equal(3, parsed!.Options.MaxClients);
+        Assert.Equal(4096, parsed.Options.FragmentSize);
         Assert.Equal("bridge.pfx", parsed.Options.CertificatePath);
         Assert.Equal("from the environment", parsed.Options.AuthenticationSecret);
         Assert.Equal("pfx password", parsed.Options.CertificatePassword);
@@ -90,6 +91,8 @@ public class BridgeProgramTests
         Assert.DoesNotContain("from the environment", parsed.Options.ToString());
         Assert.Null(BridgeCommandLine.Parse(new[] { "--max-clients", "0" }, out string? refused));
         Assert.Contains("--max-clients", refused);
+        Assert.Null(BridgeCommandLine.Parse(new[] { "--fragment-size", "0" }, out string? noSize));
+        Assert.Contains("--fragment-size", noSize);
     }
 
     private static string[] CommandLine(string[] args) =>

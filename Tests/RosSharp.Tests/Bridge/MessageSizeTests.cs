@@ -31,28 +31,6 @@ public class MessageSizeTests
     }
 
     [Fact]
-    public async Task Fragments_sent_out_of_order_are_reassembled_into_one_operation()
-    {
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
-        string topic = Names.Unique("/fragmented");
-        await using RosSocket listener = await BridgeClient.ConnectAsync(bridge.Uri);
-        var received = new Inbox<string>();
-        listener.Subscribe<Std.String>(topic, m => received.Add(m.data));
-        await listener.CaughtUpAsync();
-        await using RawClient talker = await RawClient.ConnectAsync(bridge.Uri);
-        string whole = JsonSerializer.Serialize(new { op = "publish", topic, msg = new { data = "put back together" } });
-        List<string> slices = Enumerable.Range(0, 3).Select(i => whole.Substring(i * whole.Length / 3, ((i + 1) * whole.Length / 3) - (i * whole.Length / 3))).ToList();
-
-        foreach (int num in new[] { 2, 0, 1 })
-        {
-            await talker.SendAsync(new { op = "fragment", id = "f1", data = slices[num], num, total = 3 });
-        }
-
-        Assert.Equal("put back together", await received.NextAsync());
-        Assert.Empty(await talker.CaughtUpAsync());
-    }
-
-    [Fact]
     public async Task A_fragment_series_over_the_size_limit_is_refused_with_a_status()
     {
         await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxMessageSize = Limit });

@@ -69,18 +69,109 @@ public class FragmentAssemblerTests
     }
 
     [Fact]
-    public void A_series_whose_total_changes_is_refused_and_dropped()
+    public void A_new_total_under_an_open_id_starts_a_new_series_and_the_old_one_is_dropped_with_a_reason()
+    {
+        var drops = new List<string>();
+        FragmentAssembler assembler = Create(dropped: drops.Add);
+        assembler.Add("0", 0, 3, "a");
+        assembler.Add("0", 1, 3, "b");
+
+        Assert.Null(assembler.Add("0", 0, 2, "x"));
+        Assert.Equal("xy", assembler.Add("0", 1, 2, "y"));
+        Assert.Equal("Dropped the fragment series '0' with 2 of 3 slices: a new series of 2 slices began under its id.", Assert.Single(drops));
+        Assert.Equal(0, assembler.OpenSeries);
+        Assert.Equal(0, assembler.BufferedChars);
+    }
+
+    [Fact]
+    public void A_second_first_slice_under_an_open_id_starts_a_new_series()
     {
         FragmentAssembler assembler = Create();
-        assembler.Add("series", 0, 3, "a");
-        assembler.Add("series", 1, 3, "b");
+        assembler.Add("0", 0, 3, "a");
+        assembler.Add("0", 1, 3, "b");
 
-        var error = Assert.Throws<FormatException>(() => assembler.Add("series", 2, 4, "c"));
+        Assert.Null(assembler.Add("0", 0, 3, "x"));
+        Assert.Null(assembler.Add("0", 1, 3, "y"));
+        Assert.Equal("xyz", assembler.Add("0", 2, 3, "z"));
+    }
 
-        Assert.Contains("series", error.Message, StringComparison.Ordinal);
+    [Fact]
+    public void The_rest_of_a_series_refused_for_its_size_is_swallowed_so_the_next_series_of_its_id_is_whole()
+    {
+        FragmentAssembler assembler = Create(maxChars: 10);
+        Assert.Null(assembler.Add("0", 0, 4, "1234"));
+        Assert.Null(assembler.Add("0", 1, 4, "5678"));
+        Assert.Throws<FormatException>(() => assembler.Add("0", 2, 4, "9abc"));
+
+        Assert.Null(assembler.Add("0", 3, 4, "defg"));
         Assert.Equal(0, assembler.OpenSeries);
-        // The slices before the change are gone: the last slice alone does not complete anything.
-        Assert.Null(assembler.Add("series", 2, 3, "c"));
+        Assert.Null(assembler.Add("0", 0, 2, "AB"));
+        Assert.Equal("ABCD", assembler.Add("0", 1, 2, "CD"));
+    }
+
+    [Fact]
+    public void The_size_bound_covers_all_open_series_together_and_drops_the_oldest_to_make_room()
+    {
+        var drops = new List<string>();
+        FragmentAssembler assembler = Create(maxChars: 10, dropped: drops.Add);
+        assembler.Add("old", 0, 2, "1234");
+        now += TimeSpan.FromSeconds(1);
+        assembler.Add("new", 0, 2, "5678");
+
+        Assert.Null(assembler.Add("newest", 0, 2, "abcd"));
+
+        Assert.Equal(8, assembler.BufferedChars);
+        Assert.Contains("'old'", Assert.Single(drops), StringComparison.Ordinal);
+        Assert.Contains("maximum message size", drops[0], StringComparison.Ordinal);
+        Assert.Equal("5678ef", assembler.Add("new", 1, 2, "ef"));
+        Assert.Null(assembler.Add("old", 1, 2, "x"));
+    }
+
+    [Fact]
+    public void Empty_slices_count_against_the_size_bound()
+    {
+        var drops = new List<string>();
+        FragmentAssembler assembler = Create(maxChars: 5, dropped: drops.Add);
+        for (int num = 0; num < 3; num++)
+        {
+            Assert.Null(assembler.Add("first", num, 5, ""));
+        }
+
+        now += TimeSpan.FromSeconds(1);
+        for (int num = 0; num < 3; num++)
+        {
+            Assert.Null(assembler.Add("second", num, 5, ""));
+        }
+
+        Assert.Equal(3, assembler.BufferedChars);
+        Assert.Contains("'first' with 3 of 5 slices", Assert.Single(drops), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void An_expired_series_is_reported_as_dropped()
+    {
+        var drops = new List<string>();
+        FragmentAssembler assembler = Create(maxAge: TimeSpan.FromSeconds(30), dropped: drops.Add);
+        assembler.Add("slow", 0, 3, "a");
+        now += TimeSpan.FromSeconds(31);
+
+        assembler.Add("other", 0, 2, "b");
+
+        Assert.Equal("Dropped the fragment series 'slow' with 1 of 3 slices: it was still incomplete after 30 s.", Assert.Single(drops));
+    }
+
+    [Fact]
+    public void In_arrival_order_a_slice_out_of_turn_is_refused_and_its_series_dropped()
+    {
+        FragmentAssembler assembler = Create(inArrivalOrder: true);
+        Assert.Null(assembler.Add("s", 0, 3, "a"));
+
+        var error = Assert.Throws<FormatException>(() => assembler.Add("s", 2, 3, "c"));
+
+        Assert.Contains("slice 2 where slice 1 was due", error.Message, StringComparison.Ordinal);
+        Assert.Equal(0, assembler.OpenSeries);
+        Assert.Null(assembler.Add("t", 0, 2, "a"));
+        Assert.Equal("ab", assembler.Add("t", 1, 2, "b"));
     }
 
     [Theory]
@@ -178,6 +269,6 @@ public class FragmentAssemblerTests
             ? new[] { items }
             : items.SelectMany(first => Permutations(items.Where(i => i != first).ToArray()).Select(rest => rest.Prepend(first).ToArray()));
 
-    private FragmentAssembler Create(long maxChars = 1_000_000, TimeSpan? maxAge = null) =>
-        new(maxChars, maxAge ?? TimeSpan.FromSeconds(30), () => now);
+    private FragmentAssembler Create(long maxChars = 1_000_000, TimeSpan? maxAge = null, Action<string>? dropped = null, bool inArrivalOrder = false) =>
+        new(maxChars, maxAge ?? TimeSpan.FromSeconds(30), () => now, dropped, inArrivalOrder);
 }

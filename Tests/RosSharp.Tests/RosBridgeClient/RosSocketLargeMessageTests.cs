@@ -25,7 +25,8 @@ public class RosSocketLargeMessageTests : LoopbackSocketTest
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_5_MB_message_arrives_whole_in_both_directions(string transport, string serializer)
     {
-        await using LoopbackSession session = await StartAsync(transport, serializer);
+        // Whole, not as fragments (RealBridgeFragmentTests covers those): the point is one 5 MB frame each way.
+        await using LoopbackSession session = await StartAsync(transport, serializer, options => options with { FragmentSize = null });
         (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/big");
         string big = LargeText(5 * 1024 * 1024);

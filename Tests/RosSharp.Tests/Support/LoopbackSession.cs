@@ -19,13 +19,13 @@ public sealed class LoopbackSession : System.IAsyncDisposable
     /// <summary>The client, connected.</summary>
     public RosSocket Socket { get; }
 
-    /// <summary>Starts a bridge and connects a socket on <paramref name="transport"/> with <paramref name="serializer"/> to it.</summary>
-    public static async Task<LoopbackSession> StartAsync(string transport, string serializer, ITestOutputHelper? output)
+    /// <summary>Starts a bridge and connects a socket on <paramref name="transport"/> with <paramref name="serializer"/> (and options <paramref name="adjust"/> changes) to it.</summary>
+    public static async Task<LoopbackSession> StartAsync(string transport, string serializer, ITestOutputHelper? output, System.Func<RosSocketOptions, RosSocketOptions>? adjust = null)
     {
         LoopbackBridge bridge = await LoopbackBridge.StartAsync().ConfigureAwait(false);
         try
         {
-            return new LoopbackSession(bridge, await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output).ConfigureAwait(false));
+            return new LoopbackSession(bridge, await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output, adjust).ConfigureAwait(false));
         }
         catch
         {

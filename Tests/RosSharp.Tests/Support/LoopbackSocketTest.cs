@@ -2,6 +2,7 @@ namespace RosSharp.Tests.Support;
 
 using System;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
 using Xunit.Abstractions;
 
 /// <summary>What every test of a socket against a <see cref="LoopbackBridge"/> shares: its output, its time bound, a session.</summary>
@@ -19,6 +20,7 @@ public abstract class LoopbackSocketTest
     /// <summary>The test's output.</summary>
     protected ITestOutputHelper Output { get; }
 
-    /// <summary>A bridge and a socket on <paramref name="transport"/> with <paramref name="serializer"/>, connected.</summary>
-    protected Task<LoopbackSession> StartAsync(string transport, string serializer = "microsoft") => LoopbackSession.StartAsync(transport, serializer, Output);
+    /// <summary>A bridge and a socket on <paramref name="transport"/> with <paramref name="serializer"/> (and options <paramref name="adjust"/> changes), connected.</summary>
+    protected Task<LoopbackSession> StartAsync(string transport, string serializer = "microsoft", Func<RosSocketOptions, RosSocketOptions>? adjust = null) =>
+        LoopbackSession.StartAsync(transport, serializer, Output, adjust);
 }
