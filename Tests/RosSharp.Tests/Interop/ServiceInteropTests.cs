@@ -40,6 +40,30 @@ public class ServiceInteropTests
     }
 
     [Fact]
+    public async Task Roslibjs_that_set_a_fragment_size_puts_our_long_answer_back_together_from_fragments()
+    {
+        await using var run = await InteropSession.StartAsync("echo");
+        string service = run.Name;
+        RosSocket socket = await run.ConnectAsync();
+        socket.AdvertiseService<EchoRequest, EchoResponse>(service, (EchoRequest request, out EchoResponse response) =>
+        {
+            response = new EchoResponse { text = request.text, utf8_bytes = Encoding.UTF8.GetByteCount(request.text) };
+            return true;
+        });
+        await socket.PingAsync();
+        string text = string.Concat(System.Linq.Enumerable.Repeat(Payloads.Text, 100));
+
+        // The reply carries roslibjs's call id, so its fragments do too; a publish would carry the
+        // id 0, which roslibjs 2.1.0 skips (it drops fragments with a falsy id), with rosbridge_server as here.
+        NodePeer caller = await run.StartPeerAsync("service-caller.mjs", "--service", service, "--type", EchoRequest.RosMessageName, "--text", text, "--fragment-size", "256");
+        JsonElement response = await caller.EndsWithAsync("response");
+
+        Assert.Equal(text, response.At("values").Str("text"));
+        Assert.True(response.At("fragments").GetInt32() >= text.Length / 256, "roslibjs was handed too few fragments");
+        run.AssertBridgeLoggedNoErrors();
+    }
+
+    [Fact]
     public async Task Roslibjs_hears_our_refusal_as_a_failure_with_the_reason()
     {
         await using var run = await InteropSession.StartAsync("echo");
