@@ -47,7 +47,16 @@ public sealed class MicrosoftSerializer : ISerializer
         }
         catch (JsonException e)
         {
-            throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
+            // Only what fails to parse is scanned for Python's bare NaN and Infinity.
+            byte[] rewritten = NonFiniteLiterals.Replace(utf8Json.Span) ?? throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
+            try
+            {
+                document = JsonDocument.Parse(rewritten, new JsonDocumentOptions { MaxDepth = 256 });
+            }
+            catch (JsonException)
+            {
+                throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
+            }
         }
 
         if (document.RootElement.ValueKind != JsonValueKind.Object)
@@ -64,6 +73,10 @@ public sealed class MicrosoftSerializer : ISerializer
         try
         {
             return JsonSerializer.Deserialize<T>(utf8Json.Span, Options)!;
+        }
+        catch (JsonException) when (NonFiniteLiterals.Replace(utf8Json.Span) is { } rewritten)
+        {
+            return Deserialize<T>(rewritten);
         }
         catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException or OverflowException)
         {

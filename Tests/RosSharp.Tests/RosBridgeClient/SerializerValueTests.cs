@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
 using System;
+using System.Linq;
 using System.Text;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Serializers;
@@ -126,6 +127,30 @@ public class SerializerValueTests
         Assert.True(double.IsNaN(read.ds[0]));
         Assert.Equal(2, read.ds[1]);
         Assert.True(float.IsNaN(read.fs[0]));
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public void Pythons_bare_NaN_and_Infinity_are_read_as_NaN_and_infinities_and_left_alone_in_strings(string serializer)
+    {
+        // rosbridge on ROS 2 writes a fixed-size float array (numpy) through json.dumps as is.
+        const string Envelope = """{"op": "publish", "topic": "/NaN \"Infinity\" -Infinity", "msg": {"d": NaN, "f": Infinity, "maybe_d": -Infinity, "ds": [NaN, -Infinity, Infinity, 2.5], "fs": [-Infinity]}}""";
+        ISerializer format = SerializerCases.ByName(serializer);
+
+        IncomingMessage message = format.Parse(Encoding.UTF8.GetBytes(Envelope));
+        Numbers read = message.GetPayload("msg")!.Deserialize<Numbers>();
+        Numbers direct = Read<Numbers>(format, Envelope[(Envelope.IndexOf("\"msg\": ", StringComparison.Ordinal) + 7)..^1]);
+
+        Assert.Equal("/NaN \"Infinity\" -Infinity", message.GetString("topic"));
+        foreach (Numbers numbers in new[] { read, direct })
+        {
+            Assert.True(double.IsNaN(numbers.d));
+            Assert.Equal(float.PositiveInfinity, numbers.f);
+            Assert.Equal(double.NegativeInfinity, numbers.maybe_d);
+            Assert.True(double.IsNaN(numbers.ds[0]));
+            Assert.Equal(new[] { double.NegativeInfinity, double.PositiveInfinity, 2.5 }, numbers.ds.Skip(1));
+            Assert.Equal(new[] { float.NegativeInfinity }, numbers.fs);
+        }
     }
 
     [Theory]
