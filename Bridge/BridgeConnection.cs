@@ -38,6 +38,7 @@ internal sealed class BridgeConnection
 
     // 0 when messages go whole; set by the read loop, read by the writer.
     private int fragmentSize;
+    private long fragmentedMessages;
 
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
@@ -88,6 +89,9 @@ internal sealed class BridgeConnection
 
     /// <summary>How many topic messages this client lost because it did not keep up.</summary>
     public long DroppedMessages => outgoing.Dropped;
+
+    /// <summary>How many messages went to this client as <c>fragment</c> series.</summary>
+    public long FragmentedMessages => Interlocked.Read(ref fragmentedMessages);
 
     /// <summary>How many messages wait in this client's send queue now.</summary>
     public int QueuedMessages => outgoing.Count;
@@ -303,6 +307,7 @@ internal sealed class BridgeConnection
             return;
         }
 
+        Interlocked.Increment(ref fragmentedMessages);
         foreach (byte[] fragment in fragments)
         {
             await socket.SendAsync(fragment, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);

@@ -6,4 +6,5 @@ namespace RosSharp.Bridge;
 /// <param name="QueuedMessages">How many messages wait in its send queue.</param>
 /// <param name="DroppedMessages">How many topic messages it lost so far because it did not keep up.</param>
 /// <param name="IsAuthenticated">Whether it passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</param>
-public sealed record RosBridgeConnectionStatistics(long Number, string Remote, int QueuedMessages, long DroppedMessages, bool IsAuthenticated);
+/// <param name="FragmentedMessages">How many messages it was sent as <c>fragment</c> series (see <see cref="RosBridgeServerOptions.FragmentSize"/>).</param>
+public sealed record RosBridgeConnectionStatistics(long Number, string Remote, int QueuedMessages, long DroppedMessages, bool IsAuthenticated, long FragmentedMessages);

@@ -78,7 +78,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
     public IReadOnlyList<RosBridgeConnectionStatistics> GetConnectionStatistics() => running.Values
         .Select(entry => entry.Client)
         .OrderBy(client => client.Number)
-        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated))
+        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated, client.FragmentedMessages))
         .ToList();
 
     /// <summary>Starts a bridge and returns once it accepts connections.</summary>

@@ -158,6 +158,28 @@ public class FragmentTests
     }
 
     [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task Subscribe_with_a_fragment_size_of_100_gets_a_5000_character_message_and_every_reply_after_it(string serializer)
+    {
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        string topic = Names.Unique("/subscribed_small");
+        await using RosSocket listener = await BridgeClient.ConnectAsync(bridge.Uri, serializer == "newtonsoft" ? SerializerEnum.Newtonsoft_JSON : SerializerEnum.Microsoft);
+        var received = new Inbox<string>();
+        listener.Subscribe<Std.String>(topic, m => received.Add(m.data), fragment_size: 100);
+        // The probe's reply now comes in fragments too: fragment_size holds for the whole connection.
+        await listener.CaughtUpAsync();
+        await using RosSocket talker = await BridgeClient.ConnectAsync(bridge.Uri);
+        string advertisement = talker.Advertise<Std.String>(topic);
+        string text = new('x', 5000);
+
+        await Wait.ForAsync(talker.PublishAsync(advertisement, new Std.String { data = text }), "a publish");
+
+        Assert.Equal(text, await received.NextAsync());
+        // Two series reached the listener, the probe's reply and the publish; none reached the talker.
+        Assert.Equal(new long[] { 2, 0 }, bridge.GetConnectionStatistics().Select(c => c.FragmentedMessages));
+    }
+
+    [Theory]
     [InlineData(3.0, "3.0")]
     [InlineData(50.99, "50.99")]
     [InlineData(1.0, "1.0")]
