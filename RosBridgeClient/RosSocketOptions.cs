@@ -40,11 +40,12 @@ public sealed record RosSocketOptions
     /// <summary>
     /// The longest message, in characters of its JSON text, sent in one WebSocket frame; a longer
     /// one goes out as <c>fragment</c> operations of at most this many characters each, which
-    /// rosbridge reassembles. 1,000,000 unless set: rosbridge_server's Tornado refuses frames over
-    /// 10 MiB and closes the connection, and a million characters stay under that even as UTF-8.
+    /// rosbridge reassembles. 3,000,000 unless set: rosbridge_server's Tornado refuses messages
+    /// over 10 MiB and closes the connection, and 3,000,000 characters stay under that even when
+    /// each takes 3 bytes of UTF-8 (a slice's JSON escaping adds no more than that).
     /// <c>null</c> sends every message whole.
     /// </summary>
-    public int? FragmentSize { get; init; } = 1_000_000;
+    public int? FragmentSize { get; init; } = 3_000_000;
 
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);

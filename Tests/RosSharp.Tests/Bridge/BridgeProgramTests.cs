@@ -22,6 +22,7 @@ public class BridgeProgramTests
         Assert.Equal(0, exit);
         Assert.Contains("--host", output);
         Assert.Contains("--port", output);
+        Assert.Contains("--fragment-size", output);
     }
 
     [Theory]
