@@ -4,7 +4,7 @@ using System;
 using System.Buffers;
 using System.Collections.Generic;
 using System.Globalization;
-using System.Text;
+using System.Linq;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 using RosSharp.RosBridgeClient.Internal;
@@ -24,22 +24,15 @@ internal static class FragmentWriter
     /// <summary>The fragments of <paramref name="json"/>, or <c>null</c> when it is no longer than <paramref name="size"/> characters and goes whole.</summary>
     public static List<byte[]>? Split(byte[] json, int size)
     {
-        // A character takes at least one byte, so a message that short in bytes is short enough.
-        if (json.Length <= size)
-        {
-            return null;
-        }
-
-        string text = Encoding.UTF8.GetString(json);
-        if (text.Length <= size)
+        if (FragmentSlicer.SliceIfLonger(json, size) is not { } slices)
         {
             return null;
         }
 
         byte[] id = TopLevelId(json);
-        List<string> slices = FragmentSlicer.Slice(text, size);
-        long expected = (text.Length + (long)size - 1) / size;
-        double total = slices.Count == expected ? ((text.Length - 1) / (double)size) + 1 : slices.Count;
+        long length = slices.Sum(slice => (long)slice.Length);
+        long expected = (length + size - 1) / size;
+        double total = slices.Count == expected ? ((length - 1) / (double)size) + 1 : slices.Count;
         string totalText = PythonFloat(total);
         var fragments = new List<byte[]>(slices.Count);
         var buffer = new ArrayBufferWriter<byte>();

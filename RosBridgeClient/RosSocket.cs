@@ -596,21 +596,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// </summary>
     private async Task SendWholeOrInFragmentsAsync(byte[] json, CancellationToken token)
     {
-        // A character takes at least one byte, so a message that short in bytes is short enough.
-        if (options.FragmentSize is not int size || json.Length <= size)
+        if (options.FragmentSize is not int size || FragmentSlicer.SliceIfLonger(json, size) is not { } slices)
         {
             await protocol.SendAsync(json, token).ConfigureAwait(false);
             return;
         }
 
-        string text = Encoding.UTF8.GetString(json);
-        if (text.Length <= size)
-        {
-            await protocol.SendAsync(json, token).ConfigureAwait(false);
-            return;
-        }
-
-        List<string> slices = FragmentSlicer.Slice(text, size);
         string id = $"fragment:{Guid.NewGuid():N}";
         for (int num = 0; num < slices.Count; num++)
         {

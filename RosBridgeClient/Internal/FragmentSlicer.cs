@@ -11,6 +11,23 @@ using System.Collections.Generic;
 /// </summary>
 internal static class FragmentSlicer
 {
+    /// <summary>
+    /// The slices of the JSON text <paramref name="utf8Json"/> when it is longer than
+    /// <paramref name="size"/> characters, as rosbridge's protocol.py decides; else <c>null</c>:
+    /// it goes whole.
+    /// </summary>
+    public static List<string>? SliceIfLonger(byte[] utf8Json, int size)
+    {
+        // A character takes at least one byte, so a message that short in bytes is short enough.
+        if (utf8Json.Length <= size)
+        {
+            return null;
+        }
+
+        string text = System.Text.Encoding.UTF8.GetString(utf8Json);
+        return text.Length <= size ? null : Slice(text, size);
+    }
+
     /// <summary>The slices of <paramref name="text"/>, in order; <paramref name="size"/> is at least 1.</summary>
     public static List<string> Slice(string text, int size)
     {
