@@ -37,6 +37,10 @@ internal sealed class BridgeConnection
     private StatusLevel statusLevel = StatusLevel.Error;
     private int authenticated;
 
+    // 0 when messages go whole; set by the read loop, read by the writer.
+    private int fragmentSize;
+    private long fragmentedMessages;
+
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
 
@@ -50,7 +54,8 @@ internal sealed class BridgeConnection
         this.logger = logger;
         maxMessageSize = options.MaxMessageSize;
         outgoing = new SendQueue(options.MaxSendQueueLength, options.MaxSendQueueBytes);
-        Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout);
+        Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
+        fragmentSize = options.FragmentSize ?? 0;
     }
 
     /// <summary>The bridge's number for this client, for logs.</summary>
@@ -69,11 +74,25 @@ internal sealed class BridgeConnection
         set => Volatile.Write(ref statusLevel, value);
     }
 
+    /// <summary>
+    /// The longest message, in characters, this client gets whole; longer ones go as
+    /// <c>fragment</c>s of this size. <c>null</c> sends everything whole. rosbridge keeps one such
+    /// value per connection, set by a <c>fragment_size</c> in any message the client sends.
+    /// </summary>
+    public int? FragmentSize
+    {
+        get => Volatile.Read(ref fragmentSize) is int size and > 0 ? size : null;
+        set => Volatile.Write(ref fragmentSize, value ?? 0);
+    }
+
     /// <summary>Whether the client has passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</summary>
     public bool IsAuthenticated => Volatile.Read(ref authenticated) != 0;
 
     /// <summary>How many topic messages this client lost because it did not keep up.</summary>
     public long DroppedMessages => outgoing.Dropped;
+
+    /// <summary>How many messages went to this client as <c>fragment</c> series.</summary>
+    public long FragmentedMessages => Interlocked.Read(ref fragmentedMessages);
 
     /// <summary>How many messages wait in this client's send queue now.</summary>
     public int QueuedMessages => outgoing.Count;
@@ -261,10 +280,7 @@ internal sealed class BridgeConnection
             {
                 while (outgoing.TryDequeue(out byte[] item))
                 {
-                    // The queue holds bytes without their kind; JSON text always starts with '{', the
-                    // CBOR frames of compressed subscriptions with a map byte (0xA0–0xBF), and they go binary as rosbridge sends them.
-                    WebSocketMessageType kind = CborToJson.IsCborMap(item) ? WebSocketMessageType.Binary : WebSocketMessageType.Text;
-                    await socket.SendAsync(item, kind, endOfMessage: true, abort.Token).ConfigureAwait(false);
+                    await SendWholeOrInFragmentsAsync(item).ConfigureAwait(false);
                 }
             }
 
@@ -281,6 +297,30 @@ internal sealed class BridgeConnection
         {
             // The socket is gone or being cut off; the read loop learns it and reports why.
             TryCancel();
+        }
+    }
+
+    private async Task SendWholeOrInFragmentsAsync(byte[] item)
+    {
+        // The queue holds bytes without their kind; JSON text always starts with '{', the CBOR
+        // frames of compressed subscriptions with a map byte (0xA0–0xBF). CBOR goes binary and
+        // whole, as rosbridge sends it: a fragment carries a slice of JSON text.
+        if (CborToJson.IsCborMap(item))
+        {
+            await socket.SendAsync(item, WebSocketMessageType.Binary, endOfMessage: true, abort.Token).ConfigureAwait(false);
+            return;
+        }
+
+        if (FragmentSize is not int size || FragmentWriter.Split(item, size) is not { } fragments)
+        {
+            await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
+            return;
+        }
+
+        Interlocked.Increment(ref fragmentedMessages);
+        foreach (byte[] fragment in fragments)
+        {
+            await socket.SendAsync(fragment, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
         }
     }
 

@@ -87,7 +87,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
     public IReadOnlyList<RosBridgeConnectionStatistics> GetConnectionStatistics() => running.Values
         .Select(entry => entry.Client)
         .OrderBy(client => client.Number)
-        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated))
+        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated, client.FragmentedMessages))
         .ToList();
 
     /// <summary>Starts a bridge and returns once it accepts connections.</summary>
@@ -106,6 +106,11 @@ public sealed class RosBridgeServer : IAsyncDisposable
         if (options.MaxMessageSize < 1)
         {
             throw new ArgumentException("MaxMessageSize must be at least 1 byte.", nameof(options));
+        }
+
+        if (options.FragmentSize is < 1)
+        {
+            throw new ArgumentException("FragmentSize must be at least 1 character, or null.", nameof(options));
         }
 
         if (options.MaxClients < 1 || options.MaxSendQueueLength < 1 || options.MaxSendQueueBytes < 1)
