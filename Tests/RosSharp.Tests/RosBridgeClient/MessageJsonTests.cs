@@ -51,6 +51,8 @@ public class MessageJsonTests
         [typeof(M.Ros2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
         [typeof(M.Ros2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
         [typeof(M.Ros2.Std.String)] = """{"data":§}""",
+        [typeof(M.Rosapi.GetActionServersRequest)] = """{}""",
+        [typeof(M.Rosapi.GetActionServersResponse)] = """{"action_servers":[§,"","/a/b"]}""",
         [typeof(M.Sensor.Image)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
         [typeof(M.Std.Duration)] = """{"secs":-2147483648,"nsecs":-2147483648}""",
         [typeof(M.Std.Header)] = """{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§}""",
@@ -132,7 +134,12 @@ public class MessageJsonTests
         Assert.IsType(type, direct);
         Assert.Equal(json, Write(writer, direct));
         Assert.Equal(json, Write(writer, fromPayload));
-        Assert.NotEqual(Write(writer, Activator.CreateInstance(type)!), Write(writer, direct));
+        // A message with fields reads back the sample, not its defaults; one without fields (a
+        // request that takes no arguments) has nothing to tell apart.
+        if (type.GetProperties().Length > 0)
+        {
+            Assert.NotEqual(Write(writer, Activator.CreateInstance(type)!), Write(writer, direct));
+        }
     }
 
     internal static object Deserialize(ISerializer serializer, Type type, string json)

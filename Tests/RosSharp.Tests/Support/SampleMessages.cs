@@ -55,6 +55,7 @@ public static class SampleMessages
         _ when type == typeof(double) => 1e20,
         _ when type == typeof(byte[]) => Bytes.ToArray(),
         _ when type == typeof(int[]) => new[] { int.MinValue, -1, 0, int.MaxValue },
+        _ when type == typeof(string[]) => new[] { Text, "", "/a/b" },
         _ when type == typeof(double[]) => new[] { 0.1, -1e20, 0 },
         _ when type.IsArray && typeof(Message).IsAssignableFrom(type.GetElementType()) => SampleArray(type.GetElementType()!),
         _ when typeof(Message).IsAssignableFrom(type) => Create(type),
