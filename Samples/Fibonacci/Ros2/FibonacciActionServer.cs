@@ -60,7 +60,9 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
         // A fresh token per goal, made before the worker starts: a cancel can never slip past it.
         goalCanceled = new CancellationTokenSource();
         CancellationToken token = goalCanceled.Token;
-        _ = Task.Run(() => ExecuteFibonacciGoal(token));
+        string goalId = CurrentGoalId!;
+        int order = action.action_goal.args.order;
+        _ = Task.Run(() => ExecuteFibonacciGoal(goalId, order, token));
     }
 
     /// <inheritdoc />
@@ -79,17 +81,27 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
     /// <inheritdoc />
     protected override void OnGoalCanceled() => log("Fibonacci Action Server: Canceled.");
 
-    /// <summary>Computes the sequence term by term, with feedback after each, until done or canceled.</summary>
-    private async Task ExecuteFibonacciGoal(CancellationToken canceled)
+    /// <summary>
+    /// Computes the sequence term by term, with feedback after each, until done or canceled. A
+    /// goal can also end without this worker (aborted when the connection drops): then the server
+    /// has moved on, perhaps to the next goal, and this worker stops without touching it.
+    /// </summary>
+    private async Task ExecuteFibonacciGoal(string goalId, int order, CancellationToken canceled)
     {
+        bool StillMine() => CurrentGoalId == goalId;
         try
         {
             List<int> sequence = FibonacciSequence.Start();
             action.action_feedback.values.partial_sequence = sequence.ToArray();
             PublishFeedback();
-            for (int i = 1; i < action.action_goal.args.order; i++)
+            for (int i = 1; i < order; i++)
             {
                 await Task.Delay(StepDelay, canceled).ConfigureAwait(false);
+                if (!StillMine())
+                {
+                    return;
+                }
+
                 if (!FibonacciSequence.TryAddNext(sequence))
                 {
                     // Orders above 46 run until here, so a cancel sent meanwhile still cancels them.
@@ -104,17 +116,24 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
                 log("Fibonacci Action Server: Publishing feedback: " + GetFeedbackSequenceString());
             }
 
-            action.action_result.values.sequence = sequence.ToArray();
-            SetSucceeded();
-            log("Final result: " + GetResultSequenceString());
+            if (StillMine())
+            {
+                action.action_result.values.sequence = sequence.ToArray();
+                SetSucceeded();
+                log("Final result: " + GetResultSequenceString());
+            }
         }
-        catch (OperationCanceledException)
+        catch (OperationCanceledException) when (StillMine())
         {
             action.action_result.values.sequence = action.action_feedback.values.partial_sequence;
             if (GetStatus() != ActionStatus.STATUS_ABORTED)
             {
                 SetCanceled();
             }
+        }
+        catch (OperationCanceledException)
+        {
+            // Canceled after its goal had already ended otherwise: nothing is left to end.
         }
     }
 }
