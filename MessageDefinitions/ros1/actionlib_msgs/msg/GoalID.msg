@@ -1,0 +1,3 @@
+time stamp
+
+string id

@@ -1,0 +1,3 @@
+Header header
+
+Pose[] poses

@@ -1,0 +1,3 @@
+Pose pose
+
+float64[36] covariance

@@ -1,0 +1,2 @@
+Header header
+Vector3 vector

@@ -1,0 +1,5 @@
+Header header
+
+string tracked_frame
+
+CartesianTrajectoryPoint[] points

@@ -1,0 +1,3 @@
+CartesianPoint point
+
+duration time_from_start

@@ -1,0 +1,5 @@
+RobotState state
+
+ObjectColor[] highlight_links
+
+bool hide

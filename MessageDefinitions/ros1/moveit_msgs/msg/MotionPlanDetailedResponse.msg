@@ -1,0 +1,11 @@
+RobotState trajectory_start
+
+string group_name
+
+RobotTrajectory[] trajectory
+
+string[] description
+
+float64[] processing_time
+
+MoveItErrorCodes error_code

@@ -1,0 +1,3 @@
+MotionPlanRequest req
+
+float64 blend_radius

@@ -1,0 +1,3 @@
+string id
+
+std_msgs/ColorRGBA color

@@ -1,0 +1,5 @@
+string name
+
+string pipeline_id
+
+string[] planner_ids

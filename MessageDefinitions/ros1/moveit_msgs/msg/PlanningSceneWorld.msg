@@ -1,0 +1,3 @@
+CollisionObject[] collision_objects
+
+octomap_msgs/OctomapWithPose octomap

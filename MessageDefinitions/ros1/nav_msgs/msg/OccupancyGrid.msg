@@ -1,0 +1,5 @@
+Header header
+
+MapMetaData info
+
+int8[] data

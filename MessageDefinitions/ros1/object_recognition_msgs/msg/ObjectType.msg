@@ -1,0 +1,3 @@
+string key
+
+string db

@@ -1,0 +1,3 @@
+Header header
+
+object_recognition_msgs/Table[] tables

@@ -1,0 +1,5 @@
+ Header header
+
+ float64 fluid_pressure
+
+ float64 variance

@@ -1,0 +1,5 @@
+ Header header
+
+ float64 illuminance
+
+ float64 variance

@@ -1,0 +1,3 @@
+Header header
+float32[] axes
+int32[] buttons

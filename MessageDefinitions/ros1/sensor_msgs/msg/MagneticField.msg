@@ -1,0 +1,5 @@
+ Header header
+
+ geometry_msgs/Vector3 magnetic_field
+
+ float64[9] magnetic_field_covariance

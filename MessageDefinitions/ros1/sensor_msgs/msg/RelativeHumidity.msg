@@ -1,0 +1,5 @@
+ Header header
+
+ float64 relative_humidity
+
+ float64 variance

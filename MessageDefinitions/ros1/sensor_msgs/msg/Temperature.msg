@@ -1,0 +1,5 @@
+ Header header
+
+ float64 temperature
+
+ float64 variance

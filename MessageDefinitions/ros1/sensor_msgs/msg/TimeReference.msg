@@ -1,0 +1,4 @@
+Header header
+
+time   time_ref
+string source

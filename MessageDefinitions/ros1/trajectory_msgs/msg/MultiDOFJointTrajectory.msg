@@ -1,0 +1,4 @@
+Header header
+
+string[] joint_names
+MultiDOFJointTrajectoryPoint[] points

@@ -1,0 +1,13 @@
+Header header
+
+geometry_msgs/Pose pose
+
+string name
+
+string description
+
+float32 scale
+
+MenuEntry[] menu_entries
+
+InteractiveMarkerControl[] controls

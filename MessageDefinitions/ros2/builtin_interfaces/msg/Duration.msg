@@ -1,0 +1,3 @@
+int32 sec
+
+uint32 nanosec

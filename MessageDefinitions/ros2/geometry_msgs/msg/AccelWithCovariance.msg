@@ -1,0 +1,3 @@
+Accel accel
+
+float64[36] covariance

@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+string child_frame_id
+
+Transform transform

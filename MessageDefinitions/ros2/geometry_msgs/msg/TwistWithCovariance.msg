@@ -1,0 +1,3 @@
+Twist twist
+
+float64[36] covariance

@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+string tracked_frame
+
+CartesianTrajectoryPoint[] points

@@ -1,0 +1,3 @@
+CartesianPoint point
+
+builtin_interfaces/Duration time_from_start

@@ -1,0 +1,5 @@
+string model_id
+
+RobotTrajectory[] trajectory
+
+RobotState trajectory_start

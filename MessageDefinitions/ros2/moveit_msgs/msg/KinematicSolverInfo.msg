@@ -1,0 +1,5 @@
+string[] joint_names
+
+moveit_msgs/JointLimits[] limits
+
+string[] link_names

@@ -1,0 +1,3 @@
+string link_name
+
+float64 padding

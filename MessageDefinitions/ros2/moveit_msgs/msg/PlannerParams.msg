@@ -1,0 +1,5 @@
+string[] keys
+
+string[] values
+
+string[] descriptions

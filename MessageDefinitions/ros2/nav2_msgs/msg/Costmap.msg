@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+CostmapMetaData metadata
+
+uint8[] data

@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+MapMetaData info
+
+int8[] data

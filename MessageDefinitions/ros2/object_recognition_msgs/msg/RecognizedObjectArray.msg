@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+object_recognition_msgs/RecognizedObject[] objects
+
+float32[] cooccurrence

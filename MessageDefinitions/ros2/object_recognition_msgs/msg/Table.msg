@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+geometry_msgs/Pose pose
+
+geometry_msgs/Point[] convex_hull

@@ -1,0 +1,3 @@
+std_msgs/Header header
+
+object_recognition_msgs/Table[] tables

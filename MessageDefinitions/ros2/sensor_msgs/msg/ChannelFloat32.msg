@@ -1,0 +1,3 @@
+string name
+
+float32[] values

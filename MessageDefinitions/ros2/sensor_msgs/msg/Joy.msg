@@ -1,0 +1,5 @@
+std_msgs/Header header
+
+float32[] axes
+
+int32[] buttons

@@ -1,0 +1,3 @@
+MeshTriangle[] triangles
+
+geometry_msgs/Point[] vertices

@@ -1,0 +1,4 @@
+std_msgs/Header header
+
+string[] joint_names
+MultiDOFJointTrajectoryPoint[] points
