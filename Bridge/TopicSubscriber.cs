@@ -8,7 +8,8 @@ using RosSharp.Bridge.Compression;
 /// <summary>
 /// Everything one client subscribed to on one topic. However many <c>subscribe</c>s a client
 /// makes to a topic, it gets each message once, as rosbridge does; like rosbridge, the client's
-/// subscriptions share the smallest <c>throttle_rate</c> and the largest <c>queue_length</c>,
+/// subscriptions share the smallest <c>throttle_rate</c> and the smallest <c>queue_length</c>
+/// (rosbridge_library's subscribe.py takes the minimum of both),
 /// and the strongest <c>compression</c> (see <see cref="TopicCompression"/>).
 /// </summary>
 /// <remarks>Used only under <see cref="TopicRouter"/>'s lock.</remarks>
@@ -88,7 +89,7 @@ internal sealed class TopicSubscriber : IDisposable
     private void Reconfigure()
     {
         int rate = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.ThrottleRate);
-        int queue = subscriptions.Count == 0 ? 0 : subscriptions.Values.Max(s => s.QueueLength);
+        int queue = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.QueueLength);
         Compression = subscriptions.Count == 0 ? TopicCompression.None : subscriptions.Values.Max(s => s.Compression);
         if (throttle is not null && throttle.ThrottleRate == rate && throttle.QueueLength == queue)
         {

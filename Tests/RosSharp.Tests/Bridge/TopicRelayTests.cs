@@ -113,8 +113,10 @@ public class TopicRelayTests : IClassFixture<BridgeFixture>
         Assert.Equal("last", latched.GetProperty("msg").Str("data"));
     }
 
-    [Fact]
-    public async Task A_throttled_subscription_gets_at_most_one_message_per_interval_and_the_newest_last()
+    [Theory]
+    [InlineData(false)]
+    [InlineData(true)]
+    public async Task A_throttled_subscription_gets_at_most_one_message_per_interval_and_the_newest_last(bool alsoWithALongQueue)
     {
         string topic = Names.Unique("/throttled");
         const int ThrottleMs = 300;
@@ -124,6 +126,13 @@ public class TopicRelayTests : IClassFixture<BridgeFixture>
         var throttled = new Inbox<(int Value, long At)>();
         var clock = Stopwatch.StartNew();
         listener.Subscribe<Std.Int32>(topic, m => throttled.Add((m.data, clock.ElapsedMilliseconds)), throttle_rate: ThrottleMs, queue_length: 1);
+        if (alsoWithALongQueue)
+        {
+            // rosbridge's subscribe.py gives a client's subscriptions to one topic the smallest
+            // queue_length of them all, so a second one asking for 100 changes nothing.
+            listener.Subscribe<Std.Int32>(topic, _ => { }, throttle_rate: ThrottleMs, queue_length: 100);
+        }
+
         await listener.CaughtUpAsync();
         string id = talker.Advertise<Std.Int32>(topic);
 
