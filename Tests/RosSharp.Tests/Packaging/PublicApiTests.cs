@@ -32,6 +32,7 @@ public class PublicApiTests
         typeof(RosSocket).Assembly,
         typeof(Header).Assembly,
         typeof(ActionClient).Assembly,
+        typeof(RosSharp.MessageGeneration.InterfaceParser).Assembly,
     }.ToDictionary(assembly => assembly.GetName().Name!);
 
     private readonly ITestOutputHelper output;

@@ -1,0 +1,50 @@
+namespace RosSharp.Tests.MessageGeneration;
+
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using System.Reflection;
+using Microsoft.CodeAnalysis;
+using Microsoft.CodeAnalysis.CSharp;
+using RosSharp.MessageGeneration;
+using Xunit;
+
+/// <summary>Compiles emitted files with Roslyn against the assemblies this test runs with, RosSharp's included, and loads the result.</summary>
+internal static class GeneratedAssembly
+{
+    // The emitted classes of the Fibonacci actions have the full names of the hand-written ones in
+    // RosSharp.MessageTypes; the compilation's own win (CS0436), which is what replacing them means.
+    private static readonly string[] Expected = { "CS0436" };
+
+    private static readonly Lazy<MetadataReference[]> References = new(() =>
+        ((string)AppContext.GetData("TRUSTED_PLATFORM_ASSEMBLIES")!)
+            .Split(Path.PathSeparator)
+            .Where(path => path.Length > 0)
+            .Select(path => (MetadataReference)MetadataReference.CreateFromFile(path))
+            .ToArray());
+
+    /// <summary>Parses and emits each definition, compiles all of it into one assembly and loads it; fails on any error or warning.</summary>
+    public static Assembly Compile(string name, params InterfaceDefinition[] definitions) =>
+        Compile(name, definitions.SelectMany(definition => CSharpEmitter.Emit(definition)));
+
+    /// <summary>Compiles <paramref name="files"/> into one assembly and loads it; fails on any error or warning.</summary>
+    public static Assembly Compile(string name, IEnumerable<GeneratedFile> files)
+    {
+        // C# 10, the oldest that reads file-scoped namespaces: what the emitted code asks of a consumer.
+        var parse = new CSharpParseOptions(LanguageVersion.CSharp10);
+        SyntaxTree[] trees = files.Select(file => CSharpSyntaxTree.ParseText(file.Text, parse, path: file.Namespace + "/" + file.FileName)).ToArray();
+        CSharpCompilation compilation = CSharpCompilation.Create(
+            name + "." + Guid.NewGuid().ToString("N"),
+            trees,
+            References.Value,
+            new CSharpCompilationOptions(OutputKind.DynamicallyLinkedLibrary, nullableContextOptions: NullableContextOptions.Enable));
+        using var image = new MemoryStream();
+        Microsoft.CodeAnalysis.Emit.EmitResult result = compilation.Emit(image);
+        Diagnostic[] problems = result.Diagnostics
+            .Where(diagnostic => diagnostic.Severity >= DiagnosticSeverity.Warning && !Expected.Contains(diagnostic.Id))
+            .ToArray();
+        Assert.True(result.Success && problems.Length == 0, "The emitted code does not compile cleanly:\n" + string.Join("\n", problems.Select(problem => problem.ToString())));
+        return Assembly.Load(image.ToArray());
+    }
+}
