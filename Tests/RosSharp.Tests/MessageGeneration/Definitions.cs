@@ -17,6 +17,9 @@ internal static class Definitions
         string GREETING="a # b" # a '#' inside a string constant is not a comment
         float32 RATIO=0.5
         bool ENABLED=true
+        uint64 BIG=18446744073709551615
+        int64 SMALL=-9223372036854775808
+        string ESCAPED="tab\there \"q\""
 
         # documented field
         int32 x 5
@@ -24,6 +27,7 @@ internal static class Definitions
         int32[] a [1, 2]
         string[<=3] names ["x, y", 'z']
         int32[<=5] bounded
+        float32[2] pair [0.5, -1]
         float64[9] matrix
         string<=10 short_text
         wstring wide

@@ -26,7 +26,11 @@ internal static class GeneratedAssembly
 
     /// <summary>Parses and emits each definition, compiles all of it into one assembly and loads it; fails on any error or warning.</summary>
     public static Assembly Compile(string name, params InterfaceDefinition[] definitions) =>
-        Compile(name, definitions.SelectMany(definition => CSharpEmitter.Emit(definition)));
+        Compile(name, CSharpEmitterOptions.Default, definitions);
+
+    /// <summary>As <see cref="Compile(string, InterfaceDefinition[])"/>, with the emitter's options given.</summary>
+    public static Assembly Compile(string name, CSharpEmitterOptions options, params InterfaceDefinition[] definitions) =>
+        Compile(name, definitions.SelectMany(definition => CSharpEmitter.Emit(definition, options)));
 
     /// <summary>Compiles <paramref name="files"/> into one assembly and loads it; fails on any error or warning.</summary>
     public static Assembly Compile(string name, IEnumerable<GeneratedFile> files)

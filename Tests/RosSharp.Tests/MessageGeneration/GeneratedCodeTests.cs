@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.MessageGeneration;
 
 using System;
+using System.Collections.Generic;
 using System.Linq;
 using System.Reflection;
 using System.Text;
@@ -54,6 +55,30 @@ public class GeneratedCodeTests
         Assert.IsType<RosSharp.RosBridgeClient.MessageTypes.Std.Header>(Get(ros1, "header"));
         Assert.IsType<RosSharp.RosBridgeClient.MessageTypes.Std.Duration>(Get(ros1, "timeout"));
         Assert.Equal("\"a # b\"", ros1.GetType().GetField("FOO")!.GetRawConstantValue());
+    }
+
+    [Fact(Timeout = 120_000)]
+    public async Task Constants_keep_their_values_at_the_ends_of_their_ranges()
+    {
+        Type tricky = (await CreateAsync(Ros2, "RossharpTest.Tricky")).GetType();
+
+        Assert.Equal(ulong.MaxValue, tricky.GetField("BIG")!.GetRawConstantValue());
+        Assert.Equal(long.MinValue, tricky.GetField("SMALL")!.GetRawConstantValue());
+        Assert.Equal("tab\there \"q\"", tricky.GetField("ESCAPED")!.GetRawConstantValue());
+        Assert.Equal(new[] { 0.5f, -1f }, Get(Activator.CreateInstance(tricky)!, "pair"));
+    }
+
+    [Fact(Timeout = 120_000)]
+    public async Task A_package_can_be_given_its_own_namespace_such_as_ROS_2_std_msgs_in_RosSharp_MessageTypes()
+    {
+        var options = new CSharpEmitterOptions { PackageNamespaces = new Dictionary<string, string> { ["std_msgs"] = Space + "Ros2.Std" } };
+        InterfaceDefinition stamped = Definitions.Parse("Stamped.msg", "std_msgs/Header header\nstd_msgs/String text", RosDialect.Ros2);
+
+        Assembly compiled = await Task.Run(() => GeneratedAssembly.Compile("Ros2Namespaces", options, stamped));
+
+        Type type = compiled.GetType(Space + "RossharpTest.Stamped", throwOnError: true)!;
+        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.Header), type.GetProperty("header")!.PropertyType);
+        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String), type.GetProperty("text")!.PropertyType);
     }
 
     [Fact(Timeout = 120_000)]
