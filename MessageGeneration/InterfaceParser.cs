@@ -46,7 +46,9 @@ public static class InterfaceParser
             throw new ArgumentNullException(nameof(text));
         }
 
-        string extension = Path.GetExtension(fileName);
+        // A Windows path read on another system still names the file.
+        string path = fileName.Replace('\\', '/');
+        string extension = Path.GetExtension(path);
         InterfaceKind kind = extension switch
         {
             ".msg" => InterfaceKind.Message,
@@ -54,14 +56,14 @@ public static class InterfaceParser
             ".action" => InterfaceKind.Action,
             _ => throw new MessageDefinitionException(fileName, 1, $"the extension '{extension}' is none of .msg, .srv and .action"),
         };
-        string name = Path.GetFileNameWithoutExtension(fileName);
+        string name = Path.GetFileNameWithoutExtension(path);
         if (!Identifier.IsMatch(name))
         {
             throw new MessageDefinitionException(fileName, 1, $"'{name}' is not a ROS type name");
         }
 
         string[] lines = text.Replace("\r\n", "\n").Split('\n');
-        List<(int First, int End)> sections = Sections(lines, kind, fileName);
+        List<(int First, int End)> sections = Sections(lines, kind, dialect, fileName);
         string[] suffixes = kind switch
         {
             InterfaceKind.Service => new[] { "Request", "Response" },
@@ -90,14 +92,18 @@ public static class InterfaceParser
     }
 
     /// <summary>The line ranges between <c>---</c> separators, checked against what the kind needs.</summary>
-    private static List<(int First, int End)> Sections(string[] lines, InterfaceKind kind, string fileName)
+    private static List<(int First, int End)> Sections(string[] lines, InterfaceKind kind, RosDialect dialect, string fileName)
     {
+        // genmsg drops a comment before looking for the separator; rosidl takes only the bare line.
+        static string Bare(string line, RosDialect dialect) =>
+            (dialect == RosDialect.Ros1 && line.IndexOf('#') is int hash and >= 0 ? line.Substring(0, hash) : line).Trim();
+
         int wanted = kind switch { InterfaceKind.Service => 2, InterfaceKind.Action => 3, _ => 1 };
         var sections = new List<(int, int)>();
         int first = 0;
         for (int i = 0; i < lines.Length; i++)
         {
-            if (lines[i].Trim() != "---")
+            if (Bare(lines[i], dialect) != "---")
             {
                 continue;
             }

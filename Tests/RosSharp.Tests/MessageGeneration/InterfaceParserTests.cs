@@ -201,6 +201,16 @@ public class InterfaceParserTests
     }
 
     [Fact]
+    public void A_ROS_1_separator_may_carry_a_comment_as_genmsg_allows_and_a_Windows_path_names_the_file()
+    {
+        InterfaceDefinition service = InterfaceParser.Parse("rossharp_test_msgs", @"srv\Probe.srv", "int32 a\n--- # response\nint32 b", RosDialect.Ros1);
+
+        Assert.Equal("Probe", service.Name);
+        Assert.Equal("b", service.Messages[1].Fields.Single().Name);
+        Assert.Throws<MessageDefinitionException>(() => InterfaceParser.Parse("rossharp_test_msgs", "Probe.srv", "int32 a\n--- # response\nint32 b", RosDialect.Ros2));
+    }
+
+    [Fact]
     public void Windows_line_endings_read_as_any_other()
     {
         MessageDefinition message = Ros2("int32 x 5\r\nstring s \"a\"\r\n");
