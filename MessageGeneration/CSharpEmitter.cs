@@ -23,6 +23,7 @@ public static class CSharpEmitter
     /// <param name="definition">A definition from <see cref="InterfaceParser.Parse"/>.</param>
     /// <param name="options">Where packages go; <see cref="CSharpEmitterOptions.Default"/> when <c>null</c>.</param>
     /// <returns>The files, messages first in definition order, then an action's wrappers.</returns>
+    /// <exception cref="MessageDefinitionException">A name that ROS allows but C# cannot compile as a member (the class's own name, <c>RosMessageName</c>).</exception>
     public static IReadOnlyList<GeneratedFile> Emit(InterfaceDefinition definition, CSharpEmitterOptions? options = null)
     {
         if (definition is null)
@@ -58,6 +59,15 @@ public static class CSharpEmitter
 
     private static string EmitMessage(InterfaceDefinition definition, MessageDefinition message, string space, string summary, CSharpEmitterOptions options)
     {
+        // Names ROS allows that a C# class cannot hold: its own name (CS0542) and the type-name constant.
+        foreach ((string name, int line) in message.Constants.Select(constant => (constant.Name, constant.Line)).Concat(message.Fields.Select(field => (field.Name, field.Line))))
+        {
+            if (name == message.Name || name == "RosMessageName")
+            {
+                throw new MessageDefinitionException(definition.FileName, line, $"'{name}' cannot be a member of the C# class {message.Name}: it is {(name == message.Name ? "the class's own name" : "the constant that holds the ROS type name")}");
+            }
+        }
+
         var code = new CodeWriter(definition, space);
         code.Summary(summary);
         code.Text("remarks", message.Comment);

@@ -60,6 +60,19 @@ public class InterfaceParserErrorTests
         Assert.StartsWith($"msg/{file}:{line}: ", error.Message, StringComparison.Ordinal);
     }
 
+    [Theory]
+    [InlineData("int32 x\nint32 Probe", 2, "the class's own name")]
+    [InlineData("string RosMessageName=x", 1, "the constant that holds the ROS type name")]
+    public void A_name_ROS_allows_but_CSharp_cannot_compile_is_refused_by_the_emitter_naming_file_and_line(string text, int line, string problem)
+    {
+        InterfaceDefinition definition = InterfaceParser.Parse("rossharp_test_msgs", "msg/Probe.msg", text, RosDialect.Ros1);
+
+        var error = Assert.Throws<MessageDefinitionException>(() => CSharpEmitter.Emit(definition));
+
+        Assert.Equal(("msg/Probe.msg", line), (error.File, error.Line));
+        Assert.Contains(problem, error.Problem, StringComparison.Ordinal);
+    }
+
     [Fact]
     public void A_package_name_that_is_no_ROS_name_is_an_argument_error()
     {
