@@ -174,7 +174,7 @@ public static class InterfaceParser
             if (dialect == RosDialect.Ros1 && Ros1StringConstant.Match(line) is { Success: true } constant)
             {
                 // genmsg: a string constant is the whole rest of the line, '#' and quotes included.
-                AddConstant(ReadType("string", number), constant.Groups["name"].Value, constant.Groups["value"].Value.Trim(), null, number);
+                AddConstant(ReadType("string", number), constant.Groups["name"].Value, constant.Groups["value"].Value.Trim(), TakePending(), number);
                 return;
             }
 
@@ -213,8 +213,7 @@ public static class InterfaceParser
                 pending.Add(comment);
             }
 
-            string? doc = pending.Count == 0 ? null : string.Join("\n", pending);
-            pending.Clear();
+            string? doc = TakePending();
             if (ConstantRest.Match(rest) is { Success: true } constantMatch)
             {
                 AddConstant(ReadType(typeText, number), constantMatch.Groups["name"].Value, constantMatch.Groups["value"].Value.Trim(), doc, number);
@@ -367,6 +366,14 @@ public static class InterfaceParser
             }
 
             return new FieldType(package, baseName, stringBound, array, length);
+        }
+
+        /// <summary>The comment lines gathered for the next member, which take them.</summary>
+        private string? TakePending()
+        {
+            string? doc = pending.Count == 0 ? null : string.Join("\n", pending);
+            pending.Clear();
+            return doc;
         }
 
         private void TakeHeader()

@@ -75,6 +75,10 @@ public class InterfaceParserTests
 
         Assert.Equal("\"a # b\" # not a comment either", constant.Value);
         Assert.Null(constant.Comment);
+
+        MessageDefinition documented = Ros1("# Above FOO.\nstring FOO=x\nint32 y");
+        Assert.Equal("Above FOO.", documented.Constants.Single().Comment);
+        Assert.Null(documented.Fields.Single().Comment);
     }
 
     [Fact]
