@@ -170,8 +170,9 @@ public class GeneratedCodeTests
         Type written = typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header).Assembly.GetType(Space + package + "." + name, throwOnError: true)!;
 
         Assert.NotSame(written.Assembly, generated.Assembly);
-        Assert.Equal(Describe(written.BaseType!), Describe(generated.BaseType!));
-        Assert.Equal(Members(written), Members(generated));
+        Assert.Equal(MessageShape.Describe(written.BaseType!), MessageShape.Describe(generated.BaseType!));
+        Assert.Equal(MessageShape.Members(written), MessageShape.Members(generated));
+        Assert.Equal(MessageShape.Json(Activator.CreateInstance(written)!), MessageShape.Json(Activator.CreateInstance(generated)!));
     }
 
     private static async Task<object> CreateAsync(Lazy<Assembly> assembly, string name)
@@ -181,26 +182,10 @@ public class GeneratedCodeTests
         return Activator.CreateInstance(compiled.GetType(Space + name, throwOnError: true)!)!;
     }
 
-    private static object? Get(object message, string property) =>
-        message.GetType().GetProperty(property)?.GetValue(message) ?? (message.GetType().GetProperty(property) is null ? throw new ArgumentException($"{message.GetType().Name} has no {property}.") : null);
+    private static object? Get(object message, string property) => Property(message, property).GetValue(message);
 
-    private static void Set(object message, string property, object? value)
-    {
-        if (value is not null)
-        {
-            (message.GetType().GetProperty(property) ?? throw new ArgumentException($"{message.GetType().Name} has no {property}.")).SetValue(message, value);
-        }
-    }
+    private static void Set(object message, string property, object value) => Property(message, property).SetValue(message, value);
 
-    /// <summary>Public properties (inherited too) and constants, with their types by full name: what user code can touch.</summary>
-    private static string[] Members(Type type) =>
-        type.GetProperties(BindingFlags.Public | BindingFlags.Instance).Select(property => $"{property.Name}: {Describe(property.PropertyType)} {{ get{(property.CanWrite ? "; set" : "")}; }}")
-            .Concat(type.GetFields(BindingFlags.Public | BindingFlags.Static | BindingFlags.FlattenHierarchy).Select(field => $"const {field.Name}: {Describe(field.FieldType)} = {field.GetRawConstantValue()}"))
-            .OrderBy(member => member, StringComparer.Ordinal)
-            .ToArray();
-
-    private static string Describe(Type type) =>
-        type.IsGenericType
-            ? type.GetGenericTypeDefinition().FullName + "<" + string.Join(", ", type.GetGenericArguments().Select(Describe)) + ">"
-            : type.FullName!;
+    private static PropertyInfo Property(object message, string property) =>
+        message.GetType().GetProperty(property) ?? throw new ArgumentException($"{message.GetType().Name} has no {property}.");
 }
