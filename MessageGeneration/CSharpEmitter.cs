@@ -138,6 +138,8 @@ public static class CSharpEmitter
 
         // ROS 1: the messages on the action's five topics (actionlib's generated ones). ROS 2: the
         // rosbridge operations' shapes that RosSharp's ROS 2 ActionClient and ActionServer take.
+        // A field type with a dot is RosSharp.MessageTypes' own: the base class fixes it, whatever
+        // the options say of std_msgs; one without is this action's part.
         var wrappers = ros1
             ? new[]
             {
