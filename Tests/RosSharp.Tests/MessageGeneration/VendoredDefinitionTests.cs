@@ -1,0 +1,63 @@
+namespace RosSharp.Tests.MessageGeneration;
+
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using RosSharp.MessageGeneration;
+using RosSharp.Tests.Packaging;
+using Xunit;
+
+// The vendored standard definitions (MessageDefinitions/) and the generator meet here: every
+// file must parse in its dialect and emit, so the data and the parser cannot drift apart.
+public class VendoredDefinitionTests
+{
+    /// <summary>
+    /// ROS 1's std_msgs/Time and Duration are the classes behind the <c>time</c> and <c>duration</c>
+    /// primitives (each is one field of its own primitive), written by hand as ROS# writes them.
+    /// </summary>
+    private static readonly HashSet<string> NotGenerated = new(StringComparer.Ordinal)
+    {
+        "ros1/std_msgs/msg/Time.msg",
+        "ros1/std_msgs/msg/Duration.msg",
+    };
+
+    public static TheoryData<string> Dialects => new() { "ros1", "ros2" };
+
+    [Theory]
+    [MemberData(nameof(Dialects))]
+    public void Every_vendored_definition_parses_and_emits_in_its_dialect(string dialect)
+    {
+        string root = SourceTree.PathOf("MessageDefinitions", dialect);
+        string[] files = Directory.GetFiles(root, "*.*", SearchOption.AllDirectories)
+            .Where(f => f.EndsWith(".msg", StringComparison.Ordinal) || f.EndsWith(".srv", StringComparison.Ordinal) || f.EndsWith(".action", StringComparison.Ordinal))
+            .OrderBy(f => f, StringComparer.Ordinal)
+            .ToArray();
+        var failures = new List<string>();
+        int emitted = 0;
+
+        foreach (string file in files)
+        {
+            string relative = Path.GetRelativePath(SourceTree.PathOf("MessageDefinitions"), file).Replace('\\', '/');
+            if (NotGenerated.Contains(relative))
+            {
+                continue;
+            }
+
+            string package = Path.GetFileName(Path.GetDirectoryName(Path.GetDirectoryName(file))!);
+            try
+            {
+                InterfaceDefinition definition = InterfaceParser.Parse(package, Path.GetFileName(file), File.ReadAllText(file), dialect == "ros1" ? RosDialect.Ros1 : RosDialect.Ros2);
+                emitted += CSharpEmitter.Emit(definition).Count;
+            }
+            catch (MessageDefinitionException e)
+            {
+                failures.Add($"{relative}: {e.Message}");
+            }
+        }
+
+        Assert.True(files.Length > 200, $"only {files.Length} definitions found under {root}");
+        Assert.True(failures.Count == 0, $"{failures.Count} of {files.Length} definitions failed:\n" + string.Join("\n", failures.Take(40)));
+        Assert.True(emitted >= files.Length, $"{emitted} classes from {files.Length} files");
+    }
+}
