@@ -26,7 +26,7 @@ public class VendoredDefinitionTests
 
     [Theory]
     [MemberData(nameof(Dialects))]
-    public void Every_vendored_definition_parses_and_emits_in_its_dialect(string dialect)
+    public void Every_vendored_definition_parses_emits_and_compiles_in_its_dialect(string dialect)
     {
         string root = SourceTree.PathOf("MessageDefinitions", dialect);
         string[] files = Directory.GetFiles(root, "*.*", SearchOption.AllDirectories)
@@ -34,7 +34,7 @@ public class VendoredDefinitionTests
             .OrderBy(f => f, StringComparer.Ordinal)
             .ToArray();
         var failures = new List<string>();
-        int emitted = 0;
+        var definitions = new List<InterfaceDefinition>();
 
         foreach (string file in files)
         {
@@ -47,8 +47,7 @@ public class VendoredDefinitionTests
             string package = Path.GetFileName(Path.GetDirectoryName(Path.GetDirectoryName(file))!);
             try
             {
-                InterfaceDefinition definition = InterfaceParser.Parse(package, Path.GetFileName(file), File.ReadAllText(file), dialect == "ros1" ? RosDialect.Ros1 : RosDialect.Ros2);
-                emitted += CSharpEmitter.Emit(definition).Count;
+                definitions.Add(InterfaceParser.Parse(package, Path.GetFileName(file), File.ReadAllText(file), dialect == "ros1" ? RosDialect.Ros1 : RosDialect.Ros2));
             }
             catch (MessageDefinitionException e)
             {
@@ -58,6 +57,14 @@ public class VendoredDefinitionTests
 
         Assert.True(files.Length > 200, $"only {files.Length} definitions found under {root}");
         Assert.True(failures.Count == 0, $"{failures.Count} of {files.Length} definitions failed:\n" + string.Join("\n", failures.Take(40)));
-        Assert.True(emitted >= files.Length, $"{emitted} classes from {files.Length} files");
+
+        // All of a dialect in one compilation: every cross-package reference must resolve. ROS 1's
+        // action wrappers derive from MessageTypes' hand-written actionlib bases, whose header is
+        // the hand-written std_msgs/Header, so beside a generated std_msgs they cannot compile
+        // until the standard packages are generated into MessageTypes itself; ROS 2's have no
+        // such base and all compile.
+        InterfaceDefinition[] compiled = definitions.Where(d => dialect == "ros2" || d.Kind != InterfaceKind.Action).ToArray();
+        Type[] types = GeneratedAssembly.Compile("Vendored" + dialect, compiled).GetExportedTypes();
+        Assert.True(types.Length >= compiled.Length, $"{types.Length} classes from {compiled.Length} definitions");
     }
 }
