@@ -178,6 +178,13 @@ public sealed partial class RosSocket
     private static ActionResultReceived<TResult> ReadResult<TResult>(string id, IncomingMessage message)
         where TResult : class
     {
+        if (UnknownStatus(message) is { } unknown)
+        {
+            // Taking an unknown code as the goal's end would leave a status no caller handles
+            // (neither succeeded, canceled nor aborted) and no error; the goal did end, so abort it.
+            return new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, $"the bridge ended the goal with status {unknown}, which is no action_msgs/GoalStatus code (0 to 6)");
+        }
+
         int status = (int)(message.GetInt64("status") ?? 0);
         bool result = message.GetBoolean("result") ?? false;
         MessagePayload? values = message.GetPayload("values");
@@ -204,6 +211,23 @@ public sealed partial class RosSocket
         {
             return new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, "the result could not be read: " + e.Message);
         }
+    }
+
+    /// <summary>
+    /// The <c>status</c> field as sent when it is present but not one of action_msgs/GoalStatus's
+    /// codes 0 to 6 (an integer out of range, a fraction, a string); <c>null</c> when it is one,
+    /// or missing, which reads as 0 (STATUS_UNKNOWN, rosbridge's status for a refused goal).
+    /// </summary>
+    private static string? UnknownStatus(IncomingMessage message)
+    {
+        if (message.KindOf("status") == FieldKind.Missing)
+        {
+            return null;
+        }
+
+        return message.GetInt64("status") is long code && code is >= 0 and <= 6
+            ? null
+            : message.GetPayload("status")!.GetRawText();
     }
 
     /// <summary>

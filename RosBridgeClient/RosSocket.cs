@@ -664,8 +664,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 return;
             }
 
-            log.Error($"Receiving from {Uri} failed; the connection is lost.", e);
-            OnConnectionBroken(connection, new RosConnectionException(Uri, "the connection was lost: " + e.Message, e));
+            // A transport's own RosConnectionException already says why in words; keep it as the reason.
+            RosConnectionException reason = e as RosConnectionException ?? new RosConnectionException(Uri, "the connection was lost: " + e.Message, e);
+            log.Error($"Receiving from {Uri} failed; the connection is lost: {reason.Cause}.", e);
+            OnConnectionBroken(connection, reason);
         }
     }
 

@@ -555,8 +555,11 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         string text = message.status.text ?? "";
         if (!GoalTransitions.IsTerminal(status) || status == ActionStatus.LOST)
         {
-            // The result ends the goal whatever it says; a status that is not an end is the server's defect.
-            text = $"the server ended the goal with the status {status}" + (text.Length > 0 ? ": " + text : "");
+            // The result ends the goal whatever it says; a status that is not an end is the server's
+            // defect. LOST, not ABORTED: ABORTED would claim the server gave up on the goal, while
+            // all the client knows is that it cannot tell how the goal ended — actionlib's LOST.
+            string code = Enum.IsDefined(typeof(ActionStatus), status) ? status.ToString() : $"{(int)status}, which is no actionlib_msgs/GoalStatus code (0 to 9)";
+            text = $"the server ended the goal with the status {code}" + (text.Length > 0 ? ": " + text : "");
             status = ActionStatus.LOST;
         }
 

@@ -6,7 +6,7 @@ namespace RosSharp.RosBridgeClient.Actions;
 /// </summary>
 /// <typeparam name="TResult">The result type.</typeparam>
 /// <param name="GoalId">The goal's id.</param>
-/// <param name="Status">The <c>action_msgs/GoalStatus</c> code (4 succeeded, 5 canceled, 6 aborted, 0 when refused).</param>
+/// <param name="Status">The <c>action_msgs/GoalStatus</c> code (4 succeeded, 5 canceled, 6 aborted, 0 when refused). A code outside 0 to 6 arrives as 6, with <paramref name="Result"/> <c>false</c> and an <paramref name="Error"/> that names it.</param>
 /// <param name="Result">
 /// rosbridge's <c>result</c> flag: <c>true</c> when a result arrived, whatever the outcome;
 /// <c>false</c> when the goal was refused or failed, and then <paramref name="Error"/> says why.

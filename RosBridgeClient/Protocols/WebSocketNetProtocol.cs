@@ -122,6 +122,14 @@ public sealed class WebSocketNetProtocol : IProtocol
                 }
             }
         }
+        catch (WebSocketException e) when (e.WebSocketErrorCode == WebSocketError.Faulted && e.InnerException is null)
+        {
+            // ClientWebSocket checks the UTF-8 of every text message and, as RFC 6455 §8.1
+            // requires, ends the connection (close code 1007) at the first bad byte: it cannot be
+            // skipped like malformed JSON. Its exception carries no detail, so this reason names
+            // the usual cause rather than letting it pass for an ordinary close by the server.
+            throw new RosConnectionException(Uri, "the server sent a text message that is not valid UTF-8 (or another frame the WebSocket layer refuses), and the WebSocket layer ended the connection", e);
+        }
         catch (WebSocketException)
         {
             // A reset or an abrupt end: the connection is over, which the caller learns from null.

@@ -60,7 +60,12 @@ public sealed class NewtonsoftSerializer : ISerializer
                 throw new JsonReaderException("Text follows the end of the JSON value.");
             }
         }
-        catch (Exception e) when (e is JsonException or DecoderFallbackException)
+        catch (DecoderFallbackException e)
+        {
+            // Worded as MicrosoftSerializer words it: the bytes are at fault, not the JSON.
+            throw new RosSerializationException("The message is not valid UTF-8.", e);
+        }
+        catch (JsonException e)
         {
             throw new RosSerializationException("The message is not valid JSON: " + e.Message, e);
         }

@@ -97,6 +97,29 @@ public class RosSocketActionTests : LoopbackSocketTest
     }
 
     [Theory]
+    [InlineData("99")]
+    [InlineData("-1")]
+    [InlineData("4.5")]
+    [InlineData("\"4\"")]
+    public async Task A_result_with_a_status_outside_goal_status_codes_ends_the_goal_aborted_with_an_error_naming_it(string status)
+    {
+        await using LoopbackSession session = await StartAsync("net");
+        (LoopbackBridge bridge, RosSocket socket) = session;
+        string action = UniqueName.For("/odd_status");
+        var result = new TaskCompletionSource<ActionResultReceived<Fib.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
+
+        string id = socket.SendActionGoal<Fib.FibonacciGoal, Fib.FibonacciFeedback, Fib.FibonacciResult>(action, FibonacciType, new Fib.FibonacciGoal(), null, r => result.TrySetResult(r));
+        await bridge.WaitForOpAsync("send_action_goal");
+        await bridge.SendAsync("{\"op\":\"action_result\",\"id\":\"" + id + "\",\"action\":\"" + action + "\",\"values\":{\"sequence\":[0,1]},\"status\":" + status + ",\"result\":true}");
+        ActionResultReceived<Fib.FibonacciResult> ended = await result.Task.WaitAsync(Bound);
+
+        Assert.Equal(RosSocket.ActionStatusAborted, ended.Status);
+        Assert.False(ended.Result);
+        Assert.Equal($"the bridge ended the goal with status {status}, which is no action_msgs/GoalStatus code (0 to 6)", ended.Error);
+        Assert.Equal(0, socket.PendingActionGoals);
+    }
+
+    [Theory]
     [MemberData(nameof(TestTransports.Names), MemberType = typeof(TestTransports))]
     public async Task A_canceled_goal_sends_its_own_id_and_ends_with_the_status_the_bridge_reports(string transport)
     {

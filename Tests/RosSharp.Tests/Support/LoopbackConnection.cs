@@ -46,6 +46,21 @@ public sealed class LoopbackConnection
     }
 
     /// <summary>
+    /// Sends <paramref name="bytes"/> as one text frame exactly as they are, valid UTF-8 or not, as
+    /// a faulty server might.
+    /// </summary>
+    public Task SendTextBytesAsync(byte[] bytes)
+    {
+        var sent = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        if (bytes.Length == 0 || !outbox.Writer.TryWrite((bytes, sent)))
+        {
+            sent.TrySetException(new InvalidOperationException(bytes.Length == 0 ? "An empty array means close here." : "The connection has ended."));
+        }
+
+        return sent.Task;
+    }
+
+    /// <summary>
     /// Sends the first half of <paramref name="text"/> as the start of a text message, then cuts
     /// the connection, as a server that crashes in the middle of a large message would.
     /// </summary>

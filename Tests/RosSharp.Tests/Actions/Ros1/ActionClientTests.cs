@@ -90,6 +90,20 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
     }
 
     [Fact]
+    public async Task A_result_with_a_status_outside_goal_status_codes_ends_the_goal_lost_with_a_text_naming_it()
+    {
+        var (server, client) = await AgainstPeerAsync("odd_result_status");
+
+        var handle = client.SendGoal(new FibonacciGoal { order = 2 });
+        GoalID mine = await ReceivedAsync(server, handle);
+        server.PublishResult(Status(mine, 99), new FibonacciResult { sequence = new[] { 1 } });
+        GoalResult<FibonacciResult> result = await handle.GetResultAsync(Bound);
+
+        Assert.Equal(ActionStatus.LOST, result.Status);
+        Assert.Equal("the server ended the goal with the status 99, which is no actionlib_msgs/GoalStatus code (0 to 9)", result.Text);
+    }
+
+    [Fact]
     public async Task A_late_older_status_does_not_move_a_goal_backwards()
     {
         var (server, client) = await AgainstPeerAsync("late_status");
