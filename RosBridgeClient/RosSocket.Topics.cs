@@ -86,7 +86,9 @@ public sealed partial class RosSocket
     /// <summary>
     /// Subscribes to <paramref name="topic"/>. <paramref name="handler"/> receives each message in
     /// order, on its own queue, never on the receive loop; if it throws, the error is logged and
-    /// delivery goes on.
+    /// delivery goes on. It gets only messages: a <c>publish</c> whose <c>msg</c> is missing,
+    /// <c>null</c>, not an object or does not fit <typeparamref name="T"/> is logged (naming the
+    /// subscription, topic and why) and skipped.
     /// </summary>
     /// <param name="topic">The topic.</param>
     /// <param name="handler">Receives each message, in order, off the receive loop.</param>
@@ -161,9 +163,9 @@ public sealed partial class RosSocket
         var subscriber = new TopicSubscriber(id, topic, raw, payload => queue.Post(() =>
         {
             // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
-            if (subscribersById.ContainsKey(id))
+            if (subscribersById.ContainsKey(id) && Decode<T>(payload, id, topic) is { } decoded)
             {
-                handler(payload.Deserialize<T>());
+                handler(decoded);
             }
         }));
         lock (topicLock)
@@ -231,19 +233,49 @@ public sealed partial class RosSocket
         }
     }
 
+    /// <summary>
+    /// The message in <paramref name="payload"/>, or <c>null</c> (logged, naming the subscription,
+    /// topic and why) when it is no message of <typeparamref name="T"/>: a handler gets only
+    /// messages. <c>{}</c> is one, of defaults, as rosbridge fills a message's missing fields.
+    /// </summary>
+    private T? Decode<T>(MessagePayload payload, string id, string topic)
+        where T : Message
+    {
+        if (payload.Kind != FieldKind.Object)
+        {
+            log.Warn($"Skipped a message on {topic} for subscription {id}: its 'msg' is JSON {payload.Kind}, not an object; the handler was not called.");
+            return null;
+        }
+
+        try
+        {
+            return payload.Deserialize<T>();
+        }
+        catch (RosSerializationException e)
+        {
+            log.Warn($"Skipped a message on {topic} for subscription {id}: {e.Message.TrimEnd('.')}; the handler was not called.");
+            return null;
+        }
+    }
+
     private void OnPublish(IncomingMessage message)
     {
         string? topic = message.GetString("topic");
-        MessagePayload? payload = message.GetPayload("msg");
-        if (topic is null || payload is null)
+        if (topic is null)
         {
-            log.Warn("Skipped a publish without a string 'topic' and a 'msg'.");
+            log.Warn("Skipped a publish without a string 'topic'.");
             return;
         }
 
         if (!subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? subscribers))
         {
             log.Debug($"Skipped a message on {topic}, which has no subscription here.");
+            return;
+        }
+
+        if (message.GetPayload("msg") is not { } payload)
+        {
+            log.Warn($"Skipped a publish on {topic} without a 'msg'; subscription {string.Join(", ", subscribers.Select(s => s.Id))} did not get it.");
             return;
         }
 

@@ -38,7 +38,7 @@ public class InvalidUtf8FrameTests : LoopbackSocketTest
     public async Task On_websocket_sharp_the_message_is_skipped_with_a_line_that_names_it_and_the_connection_goes_on(string serializer)
     {
         var lines = new ConcurrentQueue<string>();
-        await using LoopbackSession session = await StartAsync("sharp", serializer, o => o with { Log = Recorder(lines) });
+        await using LoopbackSession session = await StartAsync("sharp", serializer, o => o with { Log = RecordTo(lines) });
         (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/utf8");
         var received = new ConcurrentQueue<string>();
@@ -60,7 +60,7 @@ public class InvalidUtf8FrameTests : LoopbackSocketTest
     public async Task On_ClientWebSocket_the_lost_connection_names_invalid_utf8_not_a_close_by_the_server(string serializer)
     {
         var lines = new ConcurrentQueue<string>();
-        await using LoopbackSession session = await StartAsync("net", serializer, o => o with { Log = Recorder(lines) });
+        await using LoopbackSession session = await StartAsync("net", serializer, o => o with { Log = RecordTo(lines) });
         (LoopbackBridge bridge, RosSocket socket) = session;
         string topic = UniqueName.For("/utf8");
         LoopbackConnection connection = await bridge.WaitForConnectionAsync();
@@ -80,10 +80,4 @@ public class InvalidUtf8FrameTests : LoopbackSocketTest
         byte[] head = Encoding.UTF8.GetBytes("{\"op\":\"publish\",\"topic\":\"" + topic + "\",\"msg\":{\"data\":\"");
         return head.Concat(new byte[] { 0xC3, 0x28 }).Concat(Encoding.UTF8.GetBytes("\"}}")).ToArray();
     }
-
-    private Log Recorder(ConcurrentQueue<string> lines) => line =>
-    {
-        lines.Enqueue(line);
-        Output.WriteLine(line);
-    };
 }

@@ -20,6 +20,13 @@ public abstract class LoopbackSocketTest
     /// <summary>The test's output.</summary>
     protected ITestOutputHelper Output { get; }
 
+    /// <summary>A socket's log that keeps each line in <paramref name="lines"/> and writes it to the test's output.</summary>
+    protected Log RecordTo(System.Collections.Concurrent.ConcurrentQueue<string> lines) => line =>
+    {
+        lines.Enqueue(line);
+        Output.WriteLine(line);
+    };
+
     /// <summary>A bridge and a socket on <paramref name="transport"/> with <paramref name="serializer"/> (and options <paramref name="adjust"/> changes), connected.</summary>
     protected Task<LoopbackSession> StartAsync(string transport, string serializer = "microsoft", Func<RosSocketOptions, RosSocketOptions>? adjust = null) =>
         LoopbackSession.StartAsync(transport, serializer, Output, adjust);
