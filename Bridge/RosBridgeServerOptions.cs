@@ -49,7 +49,9 @@ public sealed record RosBridgeServerOptions
     /// <summary>
     /// The shared secret of the rosauth scheme. When set, every client must send a valid
     /// <c>auth</c> operation first; one that sends anything else first, a wrong MAC, or an
-    /// expired <c>end</c> is disconnected and nothing it sent is relayed. Unset, no
+    /// expired <c>end</c> is disconnected and nothing it sent is relayed. An <c>auth</c> is good
+    /// once: a copy of an accepted one (same client, rand and t) is refused likewise while its
+    /// time is still good. Unset, no
     /// authentication is asked for and <c>auth</c> is accepted unchecked.
     /// </summary>
     public string? AuthenticationSecret { get; init; }

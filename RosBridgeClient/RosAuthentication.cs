@@ -29,6 +29,7 @@ public static class RosAuthentication
     /// <summary>
     /// An <c>auth</c> operation for now, valid for <paramref name="validFor"/>, with a fresh random
     /// <c>rand</c>; send it first, with <see cref="RosSocket.AuthenticateAsync(Authentication)"/>.
+    /// Create one per connection: this project's bridge refuses an <c>auth</c> it has already accepted.
     /// </summary>
     /// <param name="secret">The secret shared with the bridge.</param>
     /// <param name="client">The client's address, as the bridge's side agreed to expect it.</param>

@@ -113,6 +113,29 @@ public class AuthenticationTests
     }
 
     [Fact]
+    public async Task The_same_auth_replayed_on_a_second_connection_is_refused_and_a_fresh_rand_is_let_in()
+    {
+        await using RosBridgeServer bridge = await StartAsync();
+        Authentication auth = RosAuthentication.Create(Secret, "client", "bridge", "user", TimeSpan.FromMinutes(1));
+        await using RawClient first = await RawClient.ConnectAsync(bridge.Uri);
+        await first.SendAsync(auth);
+        Assert.Empty(await first.CaughtUpAsync());
+
+        await using RawClient replay = await RawClient.ConnectAsync(bridge.Uri);
+        await replay.SendAsync(auth);
+        (WebSocketCloseStatus? status, string? reason, List<JsonElement> before) = await replay.ClosedAsync();
+        await using RawClient fresh = await RawClient.ConnectAsync(bridge.Uri);
+        await fresh.SendAsync(RosAuthentication.Create(Secret, "client", "bridge", "user", TimeSpan.FromMinutes(1)));
+
+        Assert.Equal(WebSocketCloseStatus.PolicyViolation, status);
+        Assert.Contains("already used", reason);
+        Assert.Contains("already used", Assert.Single(before).Str("msg"));
+        Assert.Empty(await fresh.CaughtUpAsync());
+        // The first connection stays in: refusing the copy does not undo the original.
+        Assert.Empty(await first.CaughtUpAsync());
+    }
+
+    [Fact]
     public async Task A_client_that_sends_malformed_json_first_is_disconnected()
     {
         await using RosBridgeServer bridge = await StartAsync();
