@@ -14,7 +14,7 @@ using RosSharp.Samples.Fibonacci.CommandLine;
 var connection = new ConnectionOptions();
 var order = new Option<int>("--order")
 {
-    Description = $"the Fibonacci order to ask for, 1 to {FibonacciSequence.MaxOrder} (others are sent, and refused by the server)",
+    Description = $"the Fibonacci order to ask for: 1 and above; 0 and below are refused by the server, and above {FibonacciSequence.MaxOrder} a goal is aborted when its next term would overflow int32",
     Required = true,
 };
 var cancelAfter = new Option<TimeSpan?>("--cancel-after")
