@@ -71,13 +71,21 @@ internal sealed class InputCollector
         }
 
         int errors = Errors.Count;
-        if (IsPackageFolder(path))
+        try
         {
-            AddPackage(path);
+            if (IsPackageFolder(path))
+            {
+                AddPackage(path);
+            }
+            else
+            {
+                AddPackagesUnder(path);
+            }
         }
-        else
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
-            AddPackagesUnder(path);
+            Errors.Add($"{path}: cannot be read: {e.Message}");
+            return;
         }
 
         if (sources.Count == before && Errors.Count == errors)

@@ -134,6 +134,60 @@ public class ToolTests
         }
     }
 
+    [Theory]
+    [InlineData(null, "Alpha", "alpha_msgs/Pose1")]
+    [InlineData("gamma_msgs", "Gamma", "gamma_msgs/Pose1")]
+    public async Task A_single_file_belongs_to_the_package_above_its_msg_folder_unless_package_name_says_otherwise(string? packageName, string folderName, string rosName)
+    {
+        using TemporaryFolder folder = TemporaryFolder.Create("msggen");
+        string package = WritePackage(folder.PathOf("alpha_msgs"), ("msg/Pose1.msg", "float64 x\n"), ("msg/Other.msg", "float64 y\n"));
+        string output = folder.PathOf("out");
+        string[] options = packageName is null ? Array.Empty<string>() : new[] { "--package-name", packageName };
+
+        await using ProgramProcess tool = ProgramProcess.Start(Project, Program, new[] { "--ros", "1", "--output", output, Path.Combine(package, "msg", "Pose1.msg") }.Concat(options).ToArray());
+
+        Assert.True(await tool.ExitCodeAsync(Limit) == 0, tool.AllText);
+        Assert.Equal(new[] { $"{folderName}/msg/Pose1.cs" }, FilesUnder(output));
+        Assert.Contains($"public const string RosMessageName = \"{rosName}\";", File.ReadAllText(Path.Combine(output, folderName, "msg", "Pose1.cs")), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public async Task Two_definitions_that_make_one_class_are_a_problem_and_nothing_is_written()
+    {
+        using TemporaryFolder folder = TemporaryFolder.Create("msggen");
+        // The action's goal is CountGoal too.
+        string package = WritePackage(folder.PathOf("tool_test_msgs"), ("action/Count.action", Count), ("msg/CountGoal.msg", "int32 x\n"));
+        string output = folder.PathOf("out");
+
+        await using ProgramProcess tool = ProgramProcess.Start(Project, Program, "--ros", "2", "--output", output, package);
+
+        Assert.Equal(1, await tool.ExitCodeAsync(Limit));
+        // msg/ is read before action/, so the action is the second to claim the class.
+        Assert.Contains(tool.Errors, line => line.StartsWith(Path.Combine(package, "action", "Count.action") + ":1: ", StringComparison.Ordinal)
+            && line.Contains("RosSharp.RosBridgeClient.MessageTypes.ToolTest.CountGoal", StringComparison.Ordinal)
+            && line.Contains(Path.Combine(package, "msg", "CountGoal.msg"), StringComparison.Ordinal));
+        Assert.False(Directory.Exists(output), "the output folder was made");
+    }
+
+    [Fact]
+    public async Task A_file_that_cannot_be_written_undoes_the_files_and_folders_already_written()
+    {
+        using TemporaryFolder folder = TemporaryFolder.Create("msggen");
+        WritePackage(folder.PathOf("src", "alpha_msgs"), ("msg/First.msg", "int32 x\n"));
+        WritePackage(folder.PathOf("src", "beta_msgs"), ("msg/Second.msg", "int32 y\n"));
+        string output = folder.PathOf("out");
+        // A file where beta_msgs' folder must go: Alpha/msg/First.cs is staged before Beta fails.
+        Directory.CreateDirectory(output);
+        File.WriteAllText(Path.Combine(output, "Beta"), "in the way");
+
+        await using ProgramProcess tool = ProgramProcess.Start(Project, Program, "--ros", "2", "--output", output, folder.PathOf("src"));
+
+        Assert.Equal(1, await tool.ExitCodeAsync(Limit));
+        Assert.Contains(tool.Errors, line => line.StartsWith(output + ": cannot write: ", StringComparison.Ordinal));
+        Assert.Equal(new[] { "Beta" }, FilesUnder(output));
+        Assert.Empty(Directory.GetDirectories(output));
+    }
+
     [Fact]
     public async Task Help_exits_zero_and_names_the_flags_and_the_layout()
     {
