@@ -220,21 +220,30 @@ public class ToolTests
         Assert.False(Directory.Exists(output), "the output folder was made");
     }
 
-    [Fact]
-    public async Task The_vendored_ros2_std_msgs_package_generates_one_file_per_message()
+    [Theory]
+    [InlineData("2", "ros2", "std_msgs/msg/Header")]
+    [InlineData("1", "ros1", "std_msgs/Header")]
+    public async Task The_vendored_std_msgs_package_generates_one_file_per_message(string ros, string dialect, string header)
     {
-        string package = SourceTree.PathOf("MessageDefinitions", "ros2", "std_msgs");
-        string[] messages = Directory.GetFiles(Path.Combine(package, "msg"), "*.msg").Select(file => $"Std/msg/{Path.GetFileNameWithoutExtension(file)}.cs").Order(StringComparer.Ordinal).ToArray();
+        string package = SourceTree.PathOf("MessageDefinitions", dialect, "std_msgs");
+        // ROS 1's Time and Duration are MessageTypes' hand-written classes behind the time and duration primitives.
+        string[] messages = Directory.GetFiles(Path.Combine(package, "msg"), "*.msg")
+            .Select(Path.GetFileNameWithoutExtension)
+            .Where(name => ros == "2" || name is not ("Time" or "Duration"))
+            .Select(name => $"Std/msg/{name}.cs")
+            .Order(StringComparer.Ordinal)
+            .ToArray();
         using TemporaryFolder folder = TemporaryFolder.Create("msggen");
         string output = folder.PathOf("out");
 
-        await using ProgramProcess tool = ProgramProcess.Start(Project, Program, "--ros", "2", "--output", output, package);
+        await using ProgramProcess tool = ProgramProcess.Start(Project, Program, "--ros", ros, "--output", output, package);
 
         Assert.True(await tool.ExitCodeAsync(Limit) == 0, tool.AllText);
-        Assert.True(messages.Length >= 30, $"only {messages.Length} messages in {package}");
+        Assert.True(messages.Length >= 29, $"only {messages.Length} messages in {package}");
         Assert.Contains($"Wrote {messages.Length} files from {messages.Length} definitions in 1 package to {output}.", tool.Output);
+        Assert.Equal(ros == "1", tool.Output.Contains("Left out std_msgs/Duration, std_msgs/Time: RosSharp.MessageTypes has them by hand."));
         Assert.Equal(messages, FilesUnder(output));
-        Assert.Contains("public const string RosMessageName = \"std_msgs/msg/Header\";", File.ReadAllText(Path.Combine(output, "Std", "msg", "Header.cs")), StringComparison.Ordinal);
+        Assert.Contains($"public const string RosMessageName = \"{header}\";", File.ReadAllText(Path.Combine(output, "Std", "msg", "Header.cs")), StringComparison.Ordinal);
     }
 
     private const string Project = "MessageGeneration.Tool";
