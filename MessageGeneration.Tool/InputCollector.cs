@@ -55,8 +55,10 @@ internal sealed class InputCollector
             string folder = Path.GetDirectoryName(Path.GetFullPath(path))!;
             bool inKindFolder = Kinds.Contains(Path.GetFileName(folder));
             string packageFolder = inKindFolder ? Path.GetDirectoryName(folder)! : folder;
-            string shown = Path.GetDirectoryName(path) is { Length: > 0 } parent ? (inKindFolder ? Path.GetDirectoryName(parent) : parent) ?? "" : "";
-            if (PackageOf(packageFolder, shown.Length > 0 ? shown : packageFolder) is string package)
+            // Errors name the package folder as the user's path spells it, or in full when it does not.
+            string? given = Path.GetDirectoryName(path);
+            given = inKindFolder ? Path.GetDirectoryName(given) : given;
+            if (PackageOf(packageFolder, string.IsNullOrEmpty(given) ? packageFolder : given) is string package)
             {
                 AddFile(path, package);
             }
