@@ -33,16 +33,24 @@ internal static class GeneratedAssembly
         Compile(name, definitions.SelectMany(definition => CSharpEmitter.Emit(definition, options)));
 
     /// <summary>Compiles <paramref name="files"/> into one assembly and loads it; fails on any error or warning.</summary>
-    public static Assembly Compile(string name, IEnumerable<GeneratedFile> files)
-    {
-        // C# 10, the oldest that reads file-scoped namespaces: what the emitted code asks of a consumer.
-        var parse = new CSharpParseOptions(LanguageVersion.CSharp10);
-        SyntaxTree[] trees = files.Select(file => CSharpSyntaxTree.ParseText(file.Text, parse, path: file.Namespace + "/" + file.FileName)).ToArray();
-        CSharpCompilation compilation = CSharpCompilation.Create(
+    public static Assembly Compile(string name, IEnumerable<GeneratedFile> files) =>
+        Compile(name, files.Select(file => CSharpSyntaxTree.ParseText(file.Text, ParseOptions, path: file.Namespace + "/" + file.FileName)));
+
+    /// <summary>C# 10, the oldest that reads file-scoped namespaces: what the emitted code asks of a consumer.</summary>
+    public static CSharpParseOptions ParseOptions { get; } = new(LanguageVersion.CSharp10);
+
+    /// <summary>A compilation of <paramref name="trees"/> against the assemblies this test runs with.</summary>
+    public static CSharpCompilation Compilation(string name, IEnumerable<SyntaxTree> trees) =>
+        CSharpCompilation.Create(
             name + "." + Guid.NewGuid().ToString("N"),
             trees,
             References.Value,
             new CSharpCompilationOptions(OutputKind.DynamicallyLinkedLibrary, nullableContextOptions: NullableContextOptions.Enable));
+
+    /// <summary>Compiles <paramref name="trees"/> into one assembly and loads it; fails on any error or warning.</summary>
+    public static Assembly Compile(string name, IEnumerable<SyntaxTree> trees)
+    {
+        CSharpCompilation compilation = Compilation(name, trees);
         using var image = new MemoryStream();
         Microsoft.CodeAnalysis.Emit.EmitResult result = compilation.Emit(image);
         Diagnostic[] problems = result.Diagnostics

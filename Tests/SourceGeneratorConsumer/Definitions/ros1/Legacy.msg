@@ -1,0 +1,3 @@
+Header header
+uint8 LEVEL=3
+string label

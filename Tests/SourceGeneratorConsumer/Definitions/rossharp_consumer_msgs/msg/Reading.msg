@@ -1,0 +1,4 @@
+# One reading of a range sensor.
+float64 value
+string unit "m"
+int32[] samples
