@@ -145,10 +145,20 @@ public class SourceGeneratorTests
         Assert.Equal(IncrementalStepRunReason.Cached, generated["/p/demo_msgs/action/Countdown.action"]);
         Assert.Contains("public double z", run.GeneratedSources.Single(source => source.HintName == Space + "Demo.Point2.g.cs").SourceText.ToString(), StringComparison.Ordinal);
         Assert.Equal(8, run.GeneratedSources.Length);
+
+        // New options of the same values (as an IDE makes them): each file is read again, found equal, and nothing is generated again.
+        driver = await Task.Run(() => driver.WithUpdatedAnalyzerConfigOptions(Options(Ros2Project)).RunGenerators(Compilation()));
+        run = driver.GetRunResult().Results.Single();
+        Assert.All(run.TrackedSteps[RosMessageGenerator.ReadStep].SelectMany(step => step.Outputs), output => Assert.Equal(IncrementalStepRunReason.Unchanged, output.Reason));
+        Assert.All(run.TrackedSteps[RosMessageGenerator.GenerateStep].SelectMany(step => step.Outputs), output => Assert.Equal(IncrementalStepRunReason.Cached, output.Reason));
+        Assert.Equal(8, run.GeneratedSources.Length);
     }
 
     private static string Path(object generationResult) =>
         (string)generationResult.GetType().GetProperty("Path")!.GetValue(generationResult)!;
+
+    private static TestAnalyzerConfigOptionsProvider Options(Dictionary<string, string> properties, Dictionary<string, Dictionary<string, string>>? metadata = null) =>
+        new(properties, metadata ?? new Dictionary<string, Dictionary<string, string>>());
 
     private static CSharpCompilation Compilation() => GeneratedAssembly.Compilation("Empty", Array.Empty<SyntaxTree>());
 
@@ -158,14 +168,11 @@ public class SourceGeneratorTests
         params (string Path, string Text, Dictionary<string, string>? Metadata)[] files) => Task.Run(() =>
     {
         ImmutableArray<AdditionalText> texts = files.Select(file => (AdditionalText)new TestAdditionalText(file.Path, file.Text)).ToImmutableArray();
-        var options = new TestAnalyzerConfigOptionsProvider(
-            properties,
-            files.Where(file => file.Metadata is not null).ToDictionary(file => file.Path, file => file.Metadata!));
         GeneratorDriver driver = CSharpGeneratorDriver.Create(
             new[] { new RosMessageGenerator().AsSourceGenerator() },
             texts,
             GeneratedAssembly.ParseOptions,
-            options,
+            Options(properties, files.Where(file => file.Metadata is not null).ToDictionary(file => file.Path, file => file.Metadata!)),
             new GeneratorDriverOptions(IncrementalGeneratorOutputKind.None, trackIncrementalGeneratorSteps: true));
         driver = driver.RunGenerators(Compilation());
         return (driver, driver.GetRunResult(), texts);
