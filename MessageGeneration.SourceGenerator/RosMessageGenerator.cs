@@ -33,16 +33,19 @@ public sealed class RosMessageGenerator : IIncrementalGenerator
     {
         // Each file is read and generated on its own, so an edit re-runs the parser for that file only;
         // the step outputs compare by value, so an unchanged file's classes are taken from the cache.
+        IncrementalValueProvider<ProjectSettings> settings = context.AnalyzerConfigOptionsProvider
+            .Select(static (options, _) => ProjectSettings.Read(options.GlobalOptions));
         IncrementalValuesProvider<GenerationResult> results = context.AdditionalTextsProvider
             .Where(static text => IsDefinition(text.Path))
             .Combine(context.AnalyzerConfigOptionsProvider)
             .Select(static (pair, cancellation) => Read(pair.Left, pair.Right, cancellation))
             .WithTrackingName(ReadStep)
-            .Select(static (file, cancellation) => Generate(file, cancellation))
+            .Combine(settings)
+            .Select(static (pair, cancellation) => Generate(pair.Left, pair.Right, cancellation))
             .WithTrackingName(GenerateStep);
 
         // Added together: two definitions of one class are a diagnostic, not AddSource's exception.
-        context.RegisterSourceOutput(results.Collect(), static (output, all) => AddSources(output, all));
+        context.RegisterSourceOutput(results.Collect().Combine(settings), static (output, all) => AddSources(output, all.Left, all.Right));
     }
 
     private static bool IsDefinition(string path) =>
@@ -61,7 +64,7 @@ public sealed class RosMessageGenerator : IIncrementalGenerator
     private static string? Value(AnalyzerConfigOptions options, string key) =>
         options.TryGetValue(key, out string? value) && !string.IsNullOrWhiteSpace(value) ? value.Trim() : null;
 
-    private static GenerationResult Generate(DefinitionFile file, CancellationToken cancellation)
+    private static GenerationResult Generate(DefinitionFile file, ProjectSettings settings, CancellationToken cancellation)
     {
         cancellation.ThrowIfCancellationRequested();
         SourceText text = SourceText.From(file.Text ?? "");
@@ -97,7 +100,7 @@ public sealed class RosMessageGenerator : IIncrementalGenerator
         try
         {
             InterfaceDefinition definition = InterfaceParser.Parse(package, file.Path, file.Text, dialect);
-            ImmutableArray<GeneratedSource> sources = CSharpEmitter.Emit(definition)
+            ImmutableArray<GeneratedSource> sources = CSharpEmitter.Emit(definition, settings.OptionsFor(dialect))
                 .Select(emitted => new GeneratedSource($"{emitted.Namespace}.{emitted.ClassName}.g.cs", emitted.Text))
                 .ToImmutableArray();
             return new GenerationResult(file.Path, new EquatableArray<GeneratedSource>(sources), null);
@@ -133,8 +136,13 @@ public sealed class RosMessageGenerator : IIncrementalGenerator
         return new Problem(descriptor, path, textLine.Span, text.Lines.GetLinePositionSpan(textLine.Span), argument);
     }
 
-    private static void AddSources(SourceProductionContext output, ImmutableArray<GenerationResult> results)
+    private static void AddSources(SourceProductionContext output, ImmutableArray<GenerationResult> results, ProjectSettings settings)
     {
+        if (settings.Invalid is not null)
+        {
+            output.ReportDiagnostic(Diagnostic.Create(Diagnostics.InvalidNamespaces, Location.None, settings.Invalid));
+        }
+
         var owners = new Dictionary<string, string>(StringComparer.OrdinalIgnoreCase);
         foreach (GenerationResult result in results)
         {

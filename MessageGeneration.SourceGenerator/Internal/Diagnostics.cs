@@ -26,4 +26,12 @@ internal static class Diagnostics
 
     public static readonly DiagnosticDescriptor DuplicateClass = new(
         "RSMG005", "Duplicate class", "{0}", Category, DiagnosticSeverity.Error, isEnabledByDefault: true);
+
+    public static readonly DiagnosticDescriptor InvalidNamespaces = new(
+        "RSMG006",
+        "Invalid RosPackageNamespaces entry",
+        "The RosPackageNamespaces entry '{0}' is not package=Namespace (a ROS package name, then a C# namespace); it is ignored",
+        Category,
+        DiagnosticSeverity.Error,
+        isEnabledByDefault: true);
 }

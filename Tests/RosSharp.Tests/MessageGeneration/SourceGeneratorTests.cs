@@ -56,6 +56,35 @@ public class SourceGeneratorTests
     }
 
     [Fact(Timeout = 120_000)]
+    public async Task Ros2_standard_packages_are_MessageTypes_own_and_RosPackageNamespaces_places_any_package()
+    {
+        (_, GeneratorDriverRunResult run, _) = await RunAsync(
+            new() { ["RosDialect"] = "ros2", ["RosPackageNamespaces"] = "demo_msgs=My.Demo; old_msgs = My.Old" },
+            ("/p/demo_msgs/msg/Stamped.msg", "std_msgs/Header header\nint32 v\n", null),
+            ("/p/old_msgs/msg/Old.msg", "Header header\n", new() { ["RosDialect"] = "ros1" }));
+
+        Assert.Empty(run.Diagnostics);
+        Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGeneratedNamespaces", run.GeneratedTrees));
+        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.Header), assembly.GetType("My.Demo.Stamped", throwOnError: true)!.GetProperty("header")!.PropertyType);
+        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header), assembly.GetType("My.Old.Old", throwOnError: true)!.GetProperty("header")!.PropertyType);
+    }
+
+    [Fact(Timeout = 120_000)]
+    public async Task An_invalid_RosPackageNamespaces_entry_is_an_error_of_the_project()
+    {
+        (_, GeneratorDriverRunResult run, _) = await RunAsync(
+            new() { ["RosDialect"] = "ros2", ["RosPackageNamespaces"] = "demo_msgs=My.Demo;geometry_msgs:My.Geometry" },
+            ("/p/demo_msgs/msg/Point2.msg", Point, null));
+
+        Diagnostic error = Assert.Single(run.Diagnostics);
+        Assert.Equal("RSMG006", error.Id);
+        Assert.Equal(DiagnosticSeverity.Error, error.Severity);
+        Assert.Equal(Location.None, error.Location);
+        Assert.Contains("'geometry_msgs:My.Geometry'", error.GetMessage(), StringComparison.Ordinal);
+        Assert.Equal(new[] { "My.Demo.Point2.g.cs" }, run.Results.Single().GeneratedSources.Select(source => source.HintName));
+    }
+
+    [Fact(Timeout = 120_000)]
     public async Task A_malformed_definition_is_an_error_at_its_line_and_gives_no_class_while_the_others_still_do()
     {
         const string bad = "# a comment\nint32 a\nfloat65 b\nint32 c\n";
