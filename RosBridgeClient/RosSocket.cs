@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient;
 using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
+using System.Diagnostics;
 using System.Globalization;
 using System.Linq;
 using System.Security.Cryptography;
@@ -79,16 +80,17 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentException($"FragmentSize must be at least 1 character, not {options.FragmentSize}.", nameof(options));
         }
 
+        if (options.KeepAlive is { Enabled: true } keepAlive && (keepAlive.Interval <= TimeSpan.Zero || keepAlive.Timeout <= TimeSpan.Zero))
+        {
+            throw new ArgumentException($"KeepAlive's Interval and Timeout must be longer than zero, not {keepAlive.Interval} and {keepAlive.Timeout}.", nameof(options));
+        }
+
         log = new LogSink(options.Logger, options.Log);
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.Warn(text));
         if (options.AutoConnect)
         {
-            _ = ConnectAsync(CancellationToken.None).ContinueWith(
-                t => _ = t.Exception,
-                CancellationToken.None,
-                TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
-                TaskScheduler.Default);
+            Observe(ConnectAsync(CancellationToken.None));
         }
     }
 
@@ -199,6 +201,13 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         await task.ConfigureAwait(false);
     }
 
+    /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
+    private static void Observe(Task task) => _ = task.ContinueWith(
+        t => _ = t.Exception,
+        CancellationToken.None,
+        TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
+        TaskScheduler.Default);
+
     private async Task ConnectCoreAsync()
     {
         SetState(RosSocketState.Connecting);
@@ -244,6 +253,11 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         connection.Reader = Task.Run(() => ReadLoopAsync(connection));
         connection.Writer = Task.Run(() => WriteLoopAsync(connection));
+        if (options.KeepAlive is { Enabled: true } keepAlive)
+        {
+            _ = Task.Run(() => KeepAliveLoopAsync(connection, keepAlive));
+        }
+
         connection.Started.TrySetResult(true);
     }
 
@@ -277,6 +291,61 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         lock (stateLock)
         {
             reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
+        }
+    }
+
+    /// <summary>
+    /// Declares the connection lost once the server has sent nothing for the keep-alive's interval
+    /// plus its timeout, probing it once the interval has passed.
+    /// </summary>
+    /// <remarks>
+    /// One mechanism in the socket rather than WebSocket pings in each transport: it works on
+    /// every <see cref="IProtocol"/>, a user's own included, and on netstandard2.1, where
+    /// ClientWebSocket has no ping timeout; and since any frame counts, a server busy sending is
+    /// never probed at all. The probe is a refused service call (see <see cref="PingAsync"/>),
+    /// which every rosbridge answers; it goes through the writer like any message, and its answer
+    /// is just one more frame. Nothing here touches the connection's state except through
+    /// <see cref="OnConnectionBroken"/>, which handles a break once, whoever reports it first.
+    /// </remarks>
+    private async Task KeepAliveLoopAsync(Connection connection, KeepAliveOptions keepAlive)
+    {
+        await connection.Started.Task.ConfigureAwait(false);
+        CancellationToken token = connection.Token;
+        TimeSpan limit = keepAlive.Interval + keepAlive.Timeout;
+        long probedAfter = 0;
+        try
+        {
+            while (!token.IsCancellationRequested)
+            {
+                long last = connection.LastReceived;
+                TimeSpan silent = Connection.Since(last);
+                if (silent >= limit)
+                {
+                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
+                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
+                    OnConnectionBroken(connection, lost);
+                    return;
+                }
+
+                TimeSpan wait = keepAlive.Interval - silent;
+                if (silent >= keepAlive.Interval)
+                {
+                    // One probe per silence: a frame that arrives starts a new one.
+                    if (probedAfter != last)
+                    {
+                        probedAfter = last;
+                        Observe(PingAsync(keepAlive.Timeout, token));
+                    }
+
+                    wait = limit - silent;
+                }
+
+                await Task.Delay(wait > TimeSpan.FromMilliseconds(1) ? wait : TimeSpan.FromMilliseconds(1), token).ConfigureAwait(false);
+            }
+        }
+        catch (OperationCanceledException)
+        {
+            // The connection ended.
         }
     }
 
@@ -647,6 +716,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                     return;
                 }
 
+                connection.Received();
                 ReceiveFrame(message);
             }
         }
@@ -858,6 +928,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     {
         private readonly CancellationTokenSource stop;
 
+        private long lastReceived = Stopwatch.GetTimestamp();
+
         public Connection(CancellationToken lifetime, bool restore)
         {
             stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
@@ -879,6 +951,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         /// <summary>1 once the break has been handled.</summary>
         public int Broken;
+
+        /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
+        public long LastReceived => Interlocked.Read(ref lastReceived);
+
+        /// <summary>The time since <paramref name="timestamp"/>, a <see cref="Stopwatch"/> timestamp.</summary>
+        public static TimeSpan Since(long timestamp) =>
+            TimeSpan.FromSeconds((Stopwatch.GetTimestamp() - timestamp) / (double)Stopwatch.Frequency);
+
+        /// <summary>Notes that a frame arrived: the server is alive.</summary>
+        public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
 
         public void Stop() => stop.Cancel();
 

@@ -57,4 +57,10 @@ public sealed record RosSocketOptions
     /// <see cref="ReconnectOptions.On"/> to turn it on.
     /// </summary>
     public ReconnectOptions Reconnect { get; init; } = ReconnectOptions.Default;
+
+    /// <summary>
+    /// How the socket notices a server that went silent without closing: on unless set (see
+    /// <see cref="KeepAliveOptions.Default"/>), <see cref="KeepAliveOptions.Off"/> to turn it off.
+    /// </summary>
+    public KeepAliveOptions KeepAlive { get; init; } = KeepAliveOptions.Default;
 }
