@@ -95,8 +95,15 @@ public sealed class WebSocketSharpProtocol : IProtocol
             // old one (a late close event, a message in flight) reaches the new one.
             if (connecting is null || connecting.IsCompleted)
             {
-                // An abandoned connect disposes its socket itself when it ends.
-                ((IDisposable)socket).Dispose();
+                // An abandoned connect disposes its socket itself when it ends. Dispose waits for
+                // the server's close frame, up to the socket's WaitTime (5 s): a server that went
+                // silent would hold up the new connection that long, so it closes on its own.
+                IDisposable old = socket;
+                _ = Task.Run(old.Dispose, CancellationToken.None).ContinueWith(
+                    t => _ = t.Exception,
+                    CancellationToken.None,
+                    TaskContinuationOptions.OnlyOnFaulted,
+                    TaskScheduler.Default);
             }
 
             received.Writer.TryComplete();
