@@ -7,7 +7,7 @@ using RosSharp.RosBridgeClient.Serializers;
 /// <summary>How a <see cref="RosSocket"/> behaves. Immutable; derive variants with <c>with</c>.</summary>
 public sealed record RosSocketOptions
 {
-    /// <summary>The defaults: System.Text.Json, no logging, connect on construction, 10 s to connect, 30 s per service call.</summary>
+    /// <summary>The defaults: System.Text.Json, no logging, connect on construction, 10 s to connect, 30 s per service call, a silent server lost after 35 s, no reconnect.</summary>
     public static RosSocketOptions Default { get; } = new();
 
     /// <summary>The JSON serializer; <see cref="MicrosoftSerializer"/> unless set.</summary>
