@@ -7,7 +7,7 @@ using RosSharp.RosBridgeClient.Serializers;
 /// <summary>How a <see cref="RosSocket"/> behaves. Immutable; derive variants with <c>with</c>.</summary>
 public sealed record RosSocketOptions
 {
-    /// <summary>The defaults: System.Text.Json, no logging, connect on construction, 10 s to connect, 30 s per service call.</summary>
+    /// <summary>The defaults: System.Text.Json, no logging, connect on construction, 10 s to connect, 30 s per service call, a silent server lost after 35 s, no reconnect.</summary>
     public static RosSocketOptions Default { get; } = new();
 
     /// <summary>The JSON serializer; <see cref="MicrosoftSerializer"/> unless set.</summary>
@@ -57,4 +57,10 @@ public sealed record RosSocketOptions
     /// <see cref="ReconnectOptions.On"/> to turn it on.
     /// </summary>
     public ReconnectOptions Reconnect { get; init; } = ReconnectOptions.Default;
+
+    /// <summary>
+    /// How the socket notices a server that went silent without closing: on unless set (see
+    /// <see cref="KeepAliveOptions.Default"/>), <see cref="KeepAliveOptions.Off"/> to turn it off.
+    /// </summary>
+    public KeepAliveOptions KeepAlive { get; init; } = KeepAliveOptions.Default;
 }
