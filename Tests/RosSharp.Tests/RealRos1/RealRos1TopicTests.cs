@@ -3,8 +3,10 @@ namespace RosSharp.Tests.RealRos1;
 using System;
 using System.Collections.Concurrent;
 using System.Linq;
+using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
@@ -102,6 +104,27 @@ public class RealRos1TopicTests
         string[] json = await WaitForAsync(viaJson, "message ", Count, TimeSpan.FromSeconds(20));
         string[] decoded = await WaitForAsync(viaCompression, "message ", Count, TimeSpan.FromSeconds(20));
         Assert.Equal(json, decoded);
+    }
+
+    [RealRos1Fact]
+    public async Task An_idle_connection_stays_up_as_the_real_bridge_answers_the_keep_alive_probes()
+    {
+        // The probe is a call to a service nobody offers; rosbridge_server refuses it at once.
+        var protocol = new CountingProtocol(new WebSocketNetProtocol(RealRos1.Uri!), "/rossharp/ping/");
+        RosSocketOptions options = TestTransports.Options("microsoft", output) with
+        {
+            KeepAlive = new KeepAliveOptions { Interval = TimeSpan.FromMilliseconds(300), Timeout = TimeSpan.FromSeconds(1) },
+        };
+        await using var idle = new RosSocket(protocol, options);
+        int lost = 0;
+        idle.ConnectionLost += (_, _) => Interlocked.Increment(ref lost);
+        await idle.ConnectAsync().WaitAsync(Poll.DefaultTimeout);
+
+        // Silence from our side, so every interval is a probe the bridge must answer in time.
+        await Poll.UntilAsync(() => protocol.SentCounted >= 6 || Volatile.Read(ref lost) > 0, "six keep-alive probes");
+
+        Assert.Equal(0, Volatile.Read(ref lost));
+        Assert.Equal(RosSocketState.Connected, idle.State);
     }
 
     /// <summary>ROS 1 connects a publisher to a subscriber some time after both exist: publish <paramref name="text"/> until it arrives.</summary>
