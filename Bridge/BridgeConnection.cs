@@ -32,6 +32,7 @@ internal sealed class BridgeConnection
     private readonly ILogger logger;
     private readonly long maxMessageSize;
     private readonly CancellationTokenSource abort = new();
+    private readonly RepeatLimiter repeats;
 
     private readonly SendQueue outgoing;
     private StatusLevel statusLevel = StatusLevel.Error;
@@ -56,6 +57,27 @@ internal sealed class BridgeConnection
         outgoing = new SendQueue(options.MaxSendQueueLength, options.MaxSendQueueBytes);
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
         fragmentSize = options.FragmentSize ?? 0;
+        repeats = new RepeatLimiter(options.RepeatedWarningInterval);
+    }
+
+    /// <summary>
+    /// Whether a warning of <paramref name="kind"/> about this client's input is to be logged now;
+    /// a client repeating bad input without bound gets one line per kind and interval, after a
+    /// summary line of those held back.
+    /// </summary>
+    public bool AdmitWarning(string kind)
+    {
+        if (!repeats.Admit(kind, out string? summary))
+        {
+            return false;
+        }
+
+        if (summary is not null)
+        {
+            logger.LogWarning("Client {Number}: {Summary}", Number, summary);
+        }
+
+        return true;
     }
 
     /// <summary>The bridge's number for this client, for logs.</summary>
@@ -206,6 +228,11 @@ internal sealed class BridgeConnection
         }
 
         abort.Dispose();
+        foreach (string summary in repeats.Flush())
+        {
+            logger.LogWarning("Client {Number}: {Summary}", Number, summary);
+        }
+
         logger.LogInformation("Client {Number} ({Remote}) disconnected: {Reason}.", Number, Remote, reason);
     }
 
@@ -249,7 +276,10 @@ internal sealed class BridgeConnection
             else if (tooLarge)
             {
                 SendStatus(StatusLevel.Error, $"Refused a message of {length} bytes: the bridge accepts at most {maxMessageSize}.", null);
-                logger.LogWarning("Client {Number} sent a message of {Length} bytes, over the limit of {Limit}; refused it.", Number, length, maxMessageSize);
+                if (AdmitWarning("Refused an oversized message"))
+                {
+                    logger.LogWarning("Client {Number} sent a message of {Length} bytes, over the limit of {Limit}; refused it.", Number, length, maxMessageSize);
+                }
                 dispatcher.Oversized(this);
             }
             else

@@ -57,7 +57,7 @@ internal sealed class OperationDispatcher
                 return;
             }
 
-            Refuse(client, StatusLevel.Error, e.Message, null);
+            Refuse(client, "Refused an unreadable message", StatusLevel.Error, e.Message, null);
             return;
         }
 
@@ -89,7 +89,7 @@ internal sealed class OperationDispatcher
         }
         catch (OperationRefusedException e)
         {
-            Refuse(client, e.Level, e.Message, id);
+            Refuse(client, KnownOps.Contains(op) ? $"Refused a '{op}'" : "Refused an unknown op", e.Level, e.Message, id);
         }
 #pragma warning disable CA1031 // A bug in one operation must not end the connection; the client hears of it.
         catch (Exception e)
@@ -317,11 +317,14 @@ internal sealed class OperationDispatcher
         }
     }
 
-    private void Refuse(BridgeConnection client, StatusLevel level, string text, string? id)
+    private void Refuse(BridgeConnection client, string kind, StatusLevel level, string text, string? id)
     {
         if (level == StatusLevel.Error)
         {
-            logger.LogWarning("Client {Number}: {Text}", client.Number, text);
+            if (client.AdmitWarning(kind))
+            {
+                logger.LogWarning("Client {Number}: {Text}", client.Number, text);
+            }
         }
         else
         {

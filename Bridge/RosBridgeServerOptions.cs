@@ -92,6 +92,14 @@ public sealed record RosBridgeServerOptions
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);
 
+    /// <summary>
+    /// How long after a warning about a client's bad input (a malformed or refused operation, an
+    /// oversized message) others of the same kind from that client are only counted; the next one
+    /// after it is preceded by "… and N more like it", and counts still held back are logged when
+    /// the client disconnects. The client still gets a <c>status</c> for each. Zero logs every one.
+    /// </summary>
+    public TimeSpan RepeatedWarningInterval { get; init; } = TimeSpan.FromSeconds(10);
+
     /// <summary>The logger for the bridge's own lines (connections, errors). When unset, one is made from <see cref="LoggerFactory"/>.</summary>
     public ILogger? Logger { get; init; }
 

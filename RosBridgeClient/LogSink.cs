@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient;
 
 using System;
 using Microsoft.Extensions.Logging;
+using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// Where a socket and the layers on it write their log lines: the user's <see cref="ILogger"/>,
@@ -11,12 +12,19 @@ public sealed class LogSink
 {
     private readonly ILogger? logger;
     private readonly Log? log;
+    private readonly RepeatLimiter repeats;
 
     /// <summary>A sink writing to either or both of <paramref name="logger"/> and <paramref name="log"/>.</summary>
     public LogSink(ILogger? logger, Log? log)
+        : this(logger, log, new RepeatLimiter(RepeatLimiter.DefaultInterval))
+    {
+    }
+
+    internal LogSink(ILogger? logger, Log? log, RepeatLimiter repeats)
     {
         this.logger = logger;
         this.log = log;
+        this.repeats = repeats;
     }
 
     /// <summary>Writes a debug line (to the <see cref="ILogger"/> only).</summary>
@@ -33,6 +41,32 @@ public sealed class LogSink
 
     /// <summary>Writes a warning.</summary>
     public void Warn(string message, Exception? exception = null) => Write(LogLevel.Warning, message, exception);
+
+    /// <summary>
+    /// Writes a warning that input from the peer can repeat without bound, rate-limited per
+    /// <paramref name="kind"/> (a stable name of the call site, not the varying text).
+    /// </summary>
+    internal void WarnRepeated(string kind, string message)
+    {
+        if (repeats.Admit(kind, out string? summary))
+        {
+            if (summary is not null)
+            {
+                Write(LogLevel.Warning, summary, null);
+            }
+
+            Write(LogLevel.Warning, message, null);
+        }
+    }
+
+    /// <summary>Writes the summaries of rate-limited warnings still held back, so their count is not lost at close.</summary>
+    internal void FlushRepeated()
+    {
+        foreach (string summary in repeats.Flush())
+        {
+            Write(LogLevel.Warning, summary, null);
+        }
+    }
 
     /// <summary>Writes an error.</summary>
     public void Error(string message, Exception? exception = null) => Write(LogLevel.Error, message, exception);

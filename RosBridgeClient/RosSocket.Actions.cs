@@ -243,7 +243,7 @@ public sealed partial class RosSocket
         string? id = message.Id;
         if (id is null)
         {
-            log.Warn($"Skipped a goal for {action} without an id.");
+            log.WarnRepeated("Skipped a goal without an id", $"Skipped a goal for {action} without an id.");
             return;
         }
 
@@ -270,7 +270,7 @@ public sealed partial class RosSocket
         string? action = message.GetString("action");
         if (action is null || !actions.TryGetValue(action, out ActionProvider? provider))
         {
-            log.Warn($"Skipped a goal for '{action}', which this socket does not offer.");
+            log.WarnRepeated("Skipped a goal for an action not offered", $"Skipped a goal for '{action}', which this socket does not offer.");
             return;
         }
 
@@ -283,7 +283,7 @@ public sealed partial class RosSocket
         string? id = message.Id;
         if (action is null || id is null || !actions.TryGetValue(action, out ActionProvider? provider))
         {
-            log.Warn($"Skipped a cancel for '{action}', which this socket does not offer.");
+            log.WarnRepeated("Skipped a cancel for an action not offered", $"Skipped a cancel for '{action}', which this socket does not offer.");
             return;
         }
 

@@ -31,7 +31,7 @@ public sealed partial class RosSocket
         }
         catch (FormatException e)
         {
-            log.Warn($"Skipped a binary message from the bridge: {e.Message}");
+            log.WarnRepeated("Skipped an unreadable binary message", $"Skipped a binary message from the bridge: {e.Message}");
             return;
         }
 
@@ -44,7 +44,7 @@ public sealed partial class RosSocket
         string? data = message.GetString("data");
         if (data is null)
         {
-            log.Warn("Skipped a png message without a string 'data'.");
+            log.WarnRepeated("Skipped a png message without data", "Skipped a png message without a string 'data'.");
             return;
         }
 
@@ -55,7 +55,7 @@ public sealed partial class RosSocket
         }
         catch (FormatException e)
         {
-            log.Warn($"Skipped a png message: {e.Message}");
+            log.WarnRepeated("Skipped an unreadable png message", $"Skipped a png message: {e.Message}");
             return;
         }
 

@@ -249,7 +249,7 @@ public sealed partial class RosSocket
         string? service = message.GetString("service");
         if (service is null || !services.TryGetValue(service, out ServiceProvider? provider))
         {
-            log.Warn($"Skipped a call_service for '{service}', which this socket does not offer.");
+            log.WarnRepeated("Skipped a call_service for a service not offered", $"Skipped a call_service for '{service}', which this socket does not offer.");
             return;
         }
 

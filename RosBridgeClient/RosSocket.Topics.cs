@@ -243,7 +243,7 @@ public sealed partial class RosSocket
     {
         if (payload.Kind != FieldKind.Object)
         {
-            log.Warn($"Skipped a message on {topic} for subscription {id}: its 'msg' is JSON {payload.Kind}, not an object; the handler was not called.");
+            log.WarnRepeated("Skipped a publish whose msg is not an object", $"Skipped a message on {topic} for subscription {id}: its 'msg' is JSON {payload.Kind}, not an object; the handler was not called.");
             return null;
         }
 
@@ -253,7 +253,7 @@ public sealed partial class RosSocket
         }
         catch (RosSerializationException e)
         {
-            log.Warn($"Skipped a message on {topic} for subscription {id}: {e.Message.TrimEnd('.')}; the handler was not called.");
+            log.WarnRepeated("Skipped a publish whose msg does not fit", $"Skipped a message on {topic} for subscription {id}: {e.Message.TrimEnd('.')}; the handler was not called.");
             return null;
         }
     }
@@ -263,7 +263,7 @@ public sealed partial class RosSocket
         string? topic = message.GetString("topic");
         if (topic is null)
         {
-            log.Warn("Skipped a publish without a string 'topic'.");
+            log.WarnRepeated("Skipped a publish without a topic", "Skipped a publish without a string 'topic'.");
             return;
         }
 
@@ -275,7 +275,7 @@ public sealed partial class RosSocket
 
         if (message.GetPayload("msg") is not { } payload)
         {
-            log.Warn($"Skipped a publish on {topic} without a 'msg'; subscription {string.Join(", ", subscribers.Select(s => s.Id))} did not get it.");
+            log.WarnRepeated("Skipped a publish without a msg", $"Skipped a publish on {topic} without a 'msg'; subscription {string.Join(", ", subscribers.Select(s => s.Id))} did not get it.");
             return;
         }
 

@@ -85,9 +85,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentException($"KeepAlive's Interval and Timeout must be longer than zero, not {keepAlive.Interval} and {keepAlive.Timeout}.", nameof(options));
         }
 
-        log = new LogSink(options.Logger, options.Log);
+        log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
-        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.Warn(text));
+        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
         if (options.AutoConnect)
         {
             Observe(ConnectAsync(CancellationToken.None));
@@ -479,6 +479,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             await last.Started.Task.ConfigureAwait(false);
             await last.Reader.ConfigureAwait(false);
         }
+
+        // The receive loop may have counted more while the close was under way.
+        log.FlushRepeated();
     }
 
     /// <summary>Ends everything that waits on this connection, once: calls fail, goals end, queued messages fail.</summary>
@@ -507,6 +510,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         FailPendingCalls(lost);
         EndSentGoals(lost.Cause);
         closed.TrySetResult(true);
+        log.FlushRepeated();
         if (reason is null)
         {
             log.Info($"Closed the connection to {Uri}.");
@@ -769,7 +773,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
         catch (RosSerializationException e)
         {
-            log.Warn($"Skipped a message from the bridge: {e.Message}");
+            log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
             return;
         }
 
@@ -807,10 +811,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 OnStatus(message);
                 break;
             case null:
-                log.Warn("Skipped a message from the bridge without an 'op' field.");
+                log.WarnRepeated("Skipped a message without an op", "Skipped a message from the bridge without an 'op' field.");
                 break;
             default:
-                log.Warn($"Skipped a message from the bridge with the unknown op '{op}'.");
+                log.WarnRepeated("Skipped a message with an unknown op", $"Skipped a message from the bridge with the unknown op '{op}'.");
                 break;
         }
     }
@@ -819,7 +823,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     {
         if (FragmentFields.Read(message, out string? problem) is not { } fragment)
         {
-            log.Warn($"Skipped a fragment: {problem}.");
+            log.WarnRepeated("Skipped a fragment", $"Skipped a fragment: {problem}.");
             return;
         }
 
@@ -830,7 +834,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
         catch (FormatException e)
         {
-            log.Warn($"Dropped a fragmented message: {e.Message}.");
+            log.WarnRepeated("Dropped a fragmented message", $"Dropped a fragmented message: {e.Message}.");
             return;
         }
 

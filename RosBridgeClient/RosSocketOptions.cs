@@ -20,6 +20,13 @@ public sealed record RosSocketOptions
     public Log? Log { get; init; }
 
     /// <summary>
+    /// How long after a warning about bad input from the bridge (a malformed frame, a stray
+    /// fragment) others of the same kind are only counted; the next one after it is preceded by
+    /// "… and N more like it", and counts still held back are logged at close. Zero logs every one.
+    /// </summary>
+    public TimeSpan RepeatedWarningInterval { get; init; } = TimeSpan.FromSeconds(10);
+
+    /// <summary>
     /// Whether the constructor starts connecting at once, as ROS# does. Messages sent before the
     /// connection opens wait for it. <see cref="RosSocket.ConnectAsync"/> awaits the same attempt.
     /// </summary>
