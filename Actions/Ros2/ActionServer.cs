@@ -132,7 +132,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         var context = new GoalContext<TGoal, TFeedback, TResult>(socket, ActionName, received.GoalId, received.Goal, onCancelRequested);
         if (!goals.TryAdd(received.GoalId, context))
         {
-            socket.LogSink.Warn($"Ignored goal {received.GoalId} of {ActionName}: a goal with that id is already under way.");
+            socket.LogSink.WarnRepeated("Ignored a goal whose id is already under way", $"Ignored goal {received.GoalId} of {ActionName}: a goal with that id is already under way.");
             return;
         }
 
