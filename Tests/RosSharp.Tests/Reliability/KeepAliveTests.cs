@@ -108,7 +108,9 @@ public class KeepAliveTests : LoopbackSocketTest
         var protocol = new CountingProtocol(TestTransports.Create(transport, bridge.Uri), "/rossharp/ping/");
         await using var socket = new RosSocket(protocol, TestTransports.Options("microsoft", Output) with
         {
-            KeepAlive = new KeepAliveOptions { Interval = TimeSpan.FromMilliseconds(300), Timeout = TimeSpan.FromMilliseconds(300) },
+            // An interval far above the traffic's 50 ms spacing: a probe would take a whole second
+            // without a frame, which a loaded two-core machine does not make of 50 ms.
+            KeepAlive = new KeepAliveOptions { Interval = TimeSpan.FromSeconds(1), Timeout = TimeSpan.FromSeconds(1) },
         });
         await socket.ConnectAsync().WaitAsync(Bound);
         string topic = UniqueName.For("/busy");
@@ -117,16 +119,16 @@ public class KeepAliveTests : LoopbackSocketTest
         await bridge.WaitForOpAsync("subscribe");
         string message = LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = "alive" } });
 
-        // Twenty messages 50 ms apart span a second: over three intervals, none of them silent.
+        // Sixty messages 50 ms apart span three seconds: three intervals, none of them silent.
         var watch = Stopwatch.StartNew();
-        for (int n = 0; n < 20; n++)
+        for (int n = 0; n < 60; n++)
         {
             await bridge.SendAsync(message);
             await Task.Delay(TimeSpan.FromMilliseconds(50));
         }
 
-        await Poll.UntilAsync(() => Volatile.Read(ref heard) == 20, "every message to arrive", Bound);
-        Assert.True(watch.Elapsed >= TimeSpan.FromMilliseconds(900), $"the traffic lasted only {watch.Elapsed}");
+        await Poll.UntilAsync(() => Volatile.Read(ref heard) == 60, "every message to arrive", Bound);
+        Assert.True(watch.Elapsed >= TimeSpan.FromMilliseconds(2900), $"the traffic lasted only {watch.Elapsed}");
         Assert.Equal(0, protocol.SentCounted);
         Assert.Equal(RosSocketState.Connected, socket.State);
     }
