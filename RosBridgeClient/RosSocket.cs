@@ -88,6 +88,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         log = new LogSink(options.Logger, options.Log);
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.Warn(text));
+        (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.Warn(text));
         if (options.AutoConnect)
         {
             Observe(ConnectAsync(CancellationToken.None));

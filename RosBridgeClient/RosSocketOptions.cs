@@ -34,7 +34,10 @@ public sealed record RosSocketOptions
     /// <summary>
     /// The largest message, in characters, that may be reassembled from <c>fragment</c>s or
     /// unpacked from a <c>png</c> message; for fragments it bounds the characters buffered over all
-    /// unfinished series together.
+    /// unfinished series together. The built-in transports also skip, with a warning that names
+    /// its size, any message received that is longer than this many bytes:
+    /// <see cref="Protocols.WebSocketNetProtocol"/> while reading it, without buffering it;
+    /// <see cref="Protocols.WebSocketSharpProtocol"/> only after websocket-sharp has assembled it.
     /// </summary>
     public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
 

@@ -6,15 +6,23 @@ using System.Net.Security;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>The default transport, on <see cref="ClientWebSocket"/> (<c>ws://</c> and <c>wss://</c>).</summary>
-public sealed class WebSocketNetProtocol : IProtocol
+/// <remarks>
+/// On a <see cref="RosSocket"/> it bounds every message while reading it: one longer than
+/// <see cref="RosSocketOptions.MaxMessageSize"/> bytes is read to its end and thrown away as it
+/// arrives, never assembled, with a warning that names its size; the connection goes on.
+/// </remarks>
+public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
 {
     private const int ReceiveChunk = 64 * 1024;
     private ClientWebSocket socket = new();
 
     // One reader at a time (IProtocol's contract), so one buffer serves every receive.
     private readonly byte[] buffer = new byte[ReceiveChunk];
+    private long maxBytes = long.MaxValue;
+    private Action<string>? skipped;
 
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketNetProtocol(string uri)
@@ -91,9 +99,17 @@ public sealed class WebSocketNetProtocol : IProtocol
     }
 
     /// <inheritdoc />
+    void IBoundedReceiver.Limit(long maxBytes, Action<string> skipped)
+    {
+        this.maxBytes = maxBytes;
+        this.skipped = skipped;
+    }
+
+    /// <inheritdoc />
     public async Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken)
     {
         MemoryStream? message = null;
+        long length = 0;
         try
         {
             while (true)
@@ -105,6 +121,20 @@ public sealed class WebSocketNetProtocol : IProtocol
                 }
 
                 // Text and binary alike: binary frames are the CBOR of compressed subscriptions.
+                length += result.Count;
+                if (length > maxBytes)
+                {
+                    // Over the limit: the rest is read into the one buffer and forgotten, so a
+                    // hostile frame costs no memory and the connection stays usable.
+                    message = null;
+                    if (result.EndOfMessage)
+                    {
+                        skipped?.Invoke($"Skipped a message of {length} bytes from {Uri}: it is larger than MaxMessageSize ({maxBytes}).");
+                        length = 0;
+                    }
+
+                    continue;
+                }
 
                 if (result.EndOfMessage && message is null)
                 {

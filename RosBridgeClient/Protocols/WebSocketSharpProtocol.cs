@@ -6,13 +6,21 @@ using System.Text;
 using System.Threading;
 using System.Threading.Channels;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Internal;
 using WebSocketSharp;
 
 /// <summary>
 /// The transport on websocket-sharp, the library ROS# users on older Unity versions know.
 /// websocket-sharp is event-driven; its events feed a channel that <see cref="ReceiveAsync"/> reads.
 /// </summary>
-public sealed class WebSocketSharpProtocol : IProtocol
+/// <remarks>
+/// websocket-sharp assembles each message whole before it raises its event and has no size
+/// limit, so a message cannot be bounded while it is read here: one longer than
+/// <see cref="RosSocketOptions.MaxMessageSize"/> bytes is dropped, with a warning that names its
+/// size, only after websocket-sharp has held it in memory. <see cref="WebSocketNetProtocol"/>
+/// bounds messages as they arrive.
+/// </remarks>
+public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
 {
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private WebSocket socket;
@@ -21,6 +29,8 @@ public sealed class WebSocketSharpProtocol : IProtocol
     private volatile string? lastError;
     private volatile Exception? lastException;
     private Task? connecting;
+    private long maxBytes = long.MaxValue;
+    private volatile Action<string>? skipped;
 
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketSharpProtocol(string uri)
@@ -52,6 +62,13 @@ public sealed class WebSocketSharpProtocol : IProtocol
     /// <inheritdoc />
     public bool IsAlive => socket.ReadyState == WebSocketState.Open;
 
+    /// <inheritdoc />
+    void IBoundedReceiver.Limit(long maxBytes, Action<string> skipped)
+    {
+        Interlocked.Exchange(ref this.maxBytes, maxBytes);
+        this.skipped = skipped;
+    }
+
     private static Channel<byte[]?> NewInbox() => Channel.CreateUnbounded<byte[]?>(new UnboundedChannelOptions { SingleReader = true });
 
     private WebSocket Open()
@@ -70,10 +87,19 @@ public sealed class WebSocketSharpProtocol : IProtocol
         socket.OnMessage += (_, e) =>
         {
             // Binary frames too: they are the CBOR of compressed subscriptions.
-            if (e.IsText || e.IsBinary)
+            if (!e.IsText && !e.IsBinary)
             {
-                inbox.Writer.TryWrite(e.RawData);
+                return;
             }
+
+            long limit = Interlocked.Read(ref maxBytes);
+            if (e.RawData.LongLength > limit)
+            {
+                skipped?.Invoke($"Skipped a message of {e.RawData.LongLength} bytes from {Uri}: it is larger than MaxMessageSize ({limit}).");
+                return;
+            }
+
+            inbox.Writer.TryWrite(e.RawData);
         };
         socket.OnError += (_, e) =>
         {

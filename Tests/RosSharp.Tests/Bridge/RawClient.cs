@@ -37,6 +37,16 @@ internal sealed class RawClient : IAsyncDisposable
         await socket.SendAsync(bytes, type, endOfMessage: true, cts.Token);
     }
 
+    /// <summary>Sends one text message made of <paramref name="chunk"/> <paramref name="times"/> times over, chunk by chunk, so a huge message costs the sender one chunk.</summary>
+    public async Task SendRepeatedAsync(byte[] chunk, int times)
+    {
+        using var cts = new CancellationTokenSource(Wait.Default);
+        for (int i = 0; i < times; i++)
+        {
+            await socket.SendAsync(chunk, WebSocketMessageType.Text, endOfMessage: i == times - 1, cts.Token);
+        }
+    }
+
     /// <summary>The next message from the bridge, parsed.</summary>
     public async Task<JsonElement> ReceiveAsync(TimeSpan? timeout = null)
     {

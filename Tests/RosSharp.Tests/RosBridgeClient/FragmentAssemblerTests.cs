@@ -264,6 +264,27 @@ public class FragmentAssemblerTests
         Assert.Null(assembler.Add("series 0", 1, 2, "b"));
     }
 
+    [Fact]
+    public void Series_that_claim_a_million_slices_allocate_by_what_arrived_not_by_their_total()
+    {
+        FragmentAssembler assembler = Create(maxChars: 64L * 1024 * 1024);
+        assembler.Add("warm-up", 0, 1_000_000, "a");
+
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int i = 0; i < 1000; i++)
+        {
+            assembler.Add($"bomb {i}", 0, 1_000_000, "a");
+            assembler.Add($"bomb {i}", 1, 1_000_000, "b");
+        }
+
+        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+
+        // Allocated by total, each series would take 8 MB; by arrival, 1000 series take a few hundred bytes each.
+        Assert.True(allocated < 4 * 1024 * 1024, $"1000 series of two slices allocated {allocated} bytes");
+        Assert.Equal(64, assembler.OpenSeries);
+        Assert.Equal(128, assembler.BufferedChars);
+    }
+
     private static IEnumerable<int[]> Permutations(int[] items) =>
         items.Length <= 1
             ? new[] { items }

@@ -21,6 +21,9 @@ public sealed class LoopbackConnection
     // Stands in the outbox for "send half of halfThenAbort, then cut the connection".
     private static readonly byte[] HalfMarker = new byte[1];
     private ReadOnlyMemory<byte> halfThenAbort;
+    // Stands in the outbox for "send one text message of repeated.Chunk, repeated.Times times".
+    private static readonly byte[] RepeatMarker = new byte[1];
+    private (byte[] Chunk, int Times) repeated;
     private readonly Channel<(byte[] Bytes, TaskCompletionSource<bool> Sent)> outbox = Channel.CreateUnbounded<(byte[], TaskCompletionSource<bool>)>();
     private readonly TaskCompletionSource<bool> ended = new(TaskCreationOptions.RunContinuationsAsynchronously);
 
@@ -70,6 +73,18 @@ public sealed class LoopbackConnection
         halfThenAbort = bytes.AsMemory(0, bytes.Length / 2);
         var sent = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
         outbox.Writer.TryWrite((HalfMarker, sent));
+        return sent.Task;
+    }
+
+    /// <summary>
+    /// Sends one text message made of <paramref name="chunk"/> <paramref name="times"/> times over,
+    /// written chunk by chunk, so a huge message costs the sender no more than one chunk.
+    /// </summary>
+    public Task SendRepeatedAsync(byte[] chunk, int times)
+    {
+        repeated = (chunk, times);
+        var sent = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
+        outbox.Writer.TryWrite((RepeatMarker, sent));
         return sent.Task;
     }
 
@@ -193,7 +208,15 @@ public sealed class LoopbackConnection
                     return;
                 }
 
-                if (bytes.Length == 0)
+                if (ReferenceEquals(bytes, RepeatMarker))
+                {
+                    (byte[] chunk, int times) = repeated;
+                    for (int i = 0; i < times; i++)
+                    {
+                        await socket.SendAsync(chunk, WebSocketMessageType.Text, endOfMessage: i == times - 1, aborted).ConfigureAwait(false);
+                    }
+                }
+                else if (bytes.Length == 0)
                 {
                     await socket.CloseOutputAsync(WebSocketCloseStatus.NormalClosure, "closing", aborted).ConfigureAwait(false);
                 }
