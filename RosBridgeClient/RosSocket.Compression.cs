@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient;
 
 using System;
 using RosSharp.RosBridgeClient.Compression;
+using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers;
 
 // Compressed subscriptions: CBOR frames and png messages are unpacked to the JSON text they stand
@@ -18,6 +19,14 @@ public sealed partial class RosSocket
     /// </summary>
     private void ReceiveFrame(byte[] frame)
     {
+        if (frame.LongLength > options.MaxMessageSize)
+        {
+            // The built-in transports refuse these themselves; this bounds a user's IProtocol,
+            // after it has read the message, before any parsing.
+            log.Warn(OversizedMessage.Describe(Uri, frame.LongLength, options.MaxMessageSize));
+            return;
+        }
+
         if (!CborToJson.IsCborMap(frame))
         {
             Receive(frame);

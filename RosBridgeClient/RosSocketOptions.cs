@@ -37,7 +37,8 @@ public sealed record RosSocketOptions
     /// unfinished series together. The built-in transports also skip, with a warning that names
     /// its size, any message received that is longer than this many bytes:
     /// <see cref="Protocols.WebSocketNetProtocol"/> while reading it, without buffering it;
-    /// <see cref="Protocols.WebSocketSharpProtocol"/> only after websocket-sharp has assembled it.
+    /// <see cref="Protocols.WebSocketSharpProtocol"/> only after websocket-sharp has assembled it;
+    /// a socket drops one that any other <see cref="Protocols.IProtocol"/> hands it before parsing it.
     /// </summary>
     public long MaxMessageSize { get; init; } = 64L * 1024 * 1024;
 

@@ -129,7 +129,7 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
                     message = null;
                     if (result.EndOfMessage)
                     {
-                        skipped?.Invoke($"Skipped a message of {length} bytes from {Uri}: it is larger than MaxMessageSize ({maxBytes}).");
+                        skipped?.Invoke(OversizedMessage.Describe(Uri, length, maxBytes));
                         length = 0;
                     }
 

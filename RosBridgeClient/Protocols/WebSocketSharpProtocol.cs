@@ -95,7 +95,7 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
             long limit = Interlocked.Read(ref maxBytes);
             if (e.RawData.LongLength > limit)
             {
-                skipped?.Invoke($"Skipped a message of {e.RawData.LongLength} bytes from {Uri}: it is larger than MaxMessageSize ({limit}).");
+                skipped?.Invoke(OversizedMessage.Describe(Uri, e.RawData.LongLength, limit));
                 return;
             }
 

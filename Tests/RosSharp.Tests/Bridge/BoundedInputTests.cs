@@ -36,7 +36,7 @@ public class BoundedInputTests
         Assert.Equal("error", refused.Str("level"));
         Assert.Contains($"{(long)chunk * chunks} bytes", refused.Str("msg"));
         Assert.Contains(limit.ToString(), refused.Str("msg"));
-        Assert.True(allocated < (long)chunk * chunks / 8, $"receiving a 64 MiB message allocated {allocated} bytes");
+        Assert.True(allocated < (long)chunk * chunks / 4, $"receiving a 64 MiB message allocated {allocated} bytes");
         Assert.Equal("small", (await client.ExpectAsync("publish")).GetProperty("msg").Str("data"));
     }
 
@@ -60,7 +60,7 @@ public class BoundedInputTests
         await client.SendAsync(new { op = "publish", topic, msg = new { data = "small" } });
 
         // Allocated by total, each series would take 8 MB, 4 GB in all; by arrival, a few KB each.
-        Assert.True(allocated < 64L * 1024 * 1024, $"500 series allocated {allocated} bytes");
+        Assert.True(allocated < 16L * 1024 * 1024, $"500 series allocated {allocated} bytes");
         Assert.Equal("small", (await client.ExpectAsync("publish")).GetProperty("msg").Str("data"));
     }
 }

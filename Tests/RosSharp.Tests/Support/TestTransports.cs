@@ -31,11 +31,13 @@ public static class TestTransports
         }
     }
 
-    /// <summary>The transport called <paramref name="name"/> to <paramref name="uri"/>.</summary>
+    /// <summary>The transport called <paramref name="name"/> to <paramref name="uri"/>; <c>user</c> is one of the test's own around ClientWebSocket.</summary>
     public static IProtocol Create(string name, Uri uri) => name switch
     {
         "net" => new WebSocketNetProtocol(uri),
         "sharp" => new WebSocketSharpProtocol(uri),
+        // A user-written transport (not in Names): RosSocket cannot hand it its limits.
+        "user" => new CountingProtocol(new WebSocketNetProtocol(uri), "\u0000"),
         _ => throw new ArgumentException($"No transport is called '{name}'.", nameof(name)),
     };
 
