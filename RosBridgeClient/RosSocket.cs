@@ -88,6 +88,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
+        (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.WarnRepeated("Skipped an oversized message", text));
         if (options.AutoConnect)
         {
             Observe(ConnectAsync(CancellationToken.None));
