@@ -822,9 +822,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private void OnFragment(IncomingMessage message)
     {
-        if (FragmentFields.Read(message, out string? problem) is not { } fragment)
+        if (FragmentFields.Read(message, out string? problem, out string? field) is not { } fragment)
         {
-            log.WarnRepeated("Skipped a fragment", $"Skipped a fragment: {problem}.");
+            log.WarnRepeated($"Skipped a fragment with an unusable {field}", $"Skipped a fragment: {problem}.");
             return;
         }
 

@@ -13,10 +13,15 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </summary>
 internal readonly record struct FragmentFields(string Id, long Num, long Total, string Data)
 {
-    /// <summary>Reads the fields of <paramref name="message"/>; <c>null</c>, with <paramref name="problem"/> saying why, when they are unusable.</summary>
-    public static FragmentFields? Read(IncomingMessage message, out string? problem)
+    /// <summary>
+    /// Reads the fields of <paramref name="message"/>; <c>null</c> when they are unusable, with
+    /// <paramref name="problem"/> saying why and <paramref name="field"/> naming the field at fault
+    /// (<c>id</c>, <c>num</c> or <c>total</c>), so that warnings of one kind can be counted together.
+    /// </summary>
+    public static FragmentFields? Read(IncomingMessage message, out string? problem, out string? field)
     {
         problem = null;
+        field = null;
         string? id = message.KindOf("id") switch
         {
             FieldKind.String => message.GetString("id"),
@@ -27,6 +32,7 @@ internal readonly record struct FragmentFields(string Id, long Num, long Total, 
         if (id is null || data is null)
         {
             problem = "a fragment needs a string or integer 'id' and a string 'data'";
+            field = "id";
             return null;
         }
 
@@ -34,6 +40,7 @@ internal readonly record struct FragmentFields(string Id, long Num, long Total, 
         if (num is not double slice || !IsWhole(slice) || slice < 0)
         {
             problem = $"fragment '{id}' has num {Shown(message, "num")}; it must be a whole number from 0";
+            field = "num";
             return null;
         }
 
@@ -41,6 +48,7 @@ internal readonly record struct FragmentFields(string Id, long Num, long Total, 
         if (total is not double count || !(count >= 1) || double.IsInfinity(count))
         {
             problem = $"fragment '{id}' has total {Shown(message, "total")}; it must be a number of at least 1";
+            field = "total";
             return null;
         }
 

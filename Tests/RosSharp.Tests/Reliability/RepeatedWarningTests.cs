@@ -57,7 +57,7 @@ public class RepeatedWarningTests : LoopbackSocketTest
 
         await socket.CloseAsync();
 
-        Assert.Single(lines, l => l == $"Skipped a fragment: … and {Fragments - 1} more like it in the last 10 s.");
+        Assert.Single(lines, l => l == $"Skipped a fragment with an unusable id: … and {Fragments - 1} more like it in the last 10 s.");
         Assert.Single(lines, l => l == "Skipped a message with an unknown op: … and 2 more like it in the last 10 s.");
         Assert.InRange(lines.Count(l => l.Contains("fragment", StringComparison.Ordinal)), 2, 2);
     }

@@ -90,6 +90,8 @@ public class RealBridgeFragmentTests : LoopbackSocketTest
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
         await using RosSocket socket = await TestTransports.ConnectAsync("net", serializer, bridge.Uri, Output, options => options with
         {
+            // Every line, for their wording; RepeatedWarningTests check that repeats are counted.
+            RepeatedWarningInterval = TimeSpan.Zero,
             Log = line =>
             {
                 lines.Enqueue(line);
