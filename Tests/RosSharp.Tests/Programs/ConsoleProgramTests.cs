@@ -18,13 +18,9 @@ public class ConsoleProgramTests
     [InlineData("2")]
     public async Task Server_and_client_programs_complete_a_goal_through_the_console_bridge(string ros)
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
-        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", ros, "--uri", uri, "--action", action, "--step", "0");
-        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+        await using ConsoleRun run = await ConsoleRun.StartAsync(ros, "0");
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "5");
+        await using ProgramProcess client = run.StartClient(ros, "--order", "5");
         int exit = await client.ExitCodeAsync(Limit);
 
         Assert.True(exit == 0, client.AllText);
@@ -33,9 +29,9 @@ public class ConsoleProgramTests
         Assert.Contains($"Result received: {string.Join(separator, 0, 1, 1, 2, 3, 5)}", client.Output);
         Assert.Contains(client.Output, line => line.StartsWith("Status: ", StringComparison.Ordinal) && line.Contains("SUCCEEDED", StringComparison.Ordinal));
 
-        server.Terminate();
-        Assert.Equal(0, await server.ExitCodeAsync(Limit));
-        Assert.Contains("Fibonacci action server stopped.", server.Output);
+        run.Server!.Terminate();
+        Assert.Equal(0, await run.Server.ExitCodeAsync(Limit));
+        Assert.Contains("Fibonacci action server stopped.", run.Server.Output);
     }
 
     [Theory]
@@ -43,13 +39,9 @@ public class ConsoleProgramTests
     [InlineData("2", "STATUS_CANCELED")]
     public async Task The_client_program_cancels_on_request_and_exits_zero(string ros, string canceledStatuses)
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
-        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", ros, "--uri", uri, "--action", action, "--step", "200ms");
-        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+        await using ConsoleRun run = await ConsoleRun.StartAsync(ros, "200ms");
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "30", "--cancel-after", "700ms");
+        await using ProgramProcess client = run.StartClient(ros, "--order", "30", "--cancel-after", "700ms");
         int exit = await client.ExitCodeAsync(Limit);
 
         Assert.True(exit == 0, client.AllText);
@@ -63,13 +55,9 @@ public class ConsoleProgramTests
     [InlineData("2")]
     public async Task A_refused_order_makes_the_client_exit_one(string ros)
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
-        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", ros, "--uri", uri, "--action", action, "--step", "0");
-        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+        await using ConsoleRun run = await ConsoleRun.StartAsync(ros, "0");
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "0");
+        await using ProgramProcess client = run.StartClient(ros, "--order", "0");
 
         Assert.Equal(1, await client.ExitCodeAsync(Limit));
         Assert.Contains("The goal ended", client.AllText, StringComparison.Ordinal);
@@ -80,14 +68,12 @@ public class ConsoleProgramTests
     [InlineData("2")]
     public async Task With_no_action_server_the_client_says_so_in_one_line_and_exits_two(string ros)
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
+        await using ConsoleRun run = await ConsoleRun.StartAsync(serverRos: null);
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "5", "--server-timeout", "500ms");
+        await using ProgramProcess client = run.StartClient(ros, "--order", "5", "--server-timeout", "500ms");
 
         Assert.True(await client.ExitCodeAsync(Limit) == 2, client.AllText);
-        Assert.Equal($"no action server {action} answered within 0.5 s", Assert.Single(client.Errors));
+        Assert.Equal($"no action server {run.Action} answered within 0.5 s", Assert.Single(client.Errors));
         Assert.DoesNotContain(client.Output, line => line.StartsWith("Frame ID", StringComparison.Ordinal));
     }
 
@@ -96,33 +82,25 @@ public class ConsoleProgramTests
     [InlineData("2")]
     public async Task A_goal_that_gets_no_result_ends_at_the_timeout_saying_the_server_may_be_gone(string ros)
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
         // A server too slow to finish before the client's timeout stands for one that went away.
-        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", ros, "--uri", uri, "--action", action, "--step", "60s");
-        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+        await using ConsoleRun run = await ConsoleRun.StartAsync(ros, "60s");
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", ros, "--uri", uri, "--action", action, "--order", "5", "--timeout", "1s");
+        await using ProgramProcess client = run.StartClient(ros, "--order", "5", "--timeout", "1s");
 
         Assert.True(await client.ExitCodeAsync(Limit) == 2, client.AllText);
-        Assert.Equal($"error: the goal did not end within 1 s; the action server {action} may be gone.", Assert.Single(client.Errors));
+        Assert.Equal($"error: the goal did not end within 1 s; the action server {run.Action} may be gone.", Assert.Single(client.Errors));
     }
 
     [Fact]
     public async Task Without_rosapi_the_ROS_2_client_says_it_cannot_check_and_sends_the_goal_anyway()
     {
-        await using ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", "--port", "0", "--no-rosapi");
-        string uri = await BridgeUriAsync(bridge);
-        string action = BridgeSession.UniqueName("fibonacci");
-        await using ProgramProcess server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", "2", "--uri", uri, "--action", action, "--step", "0");
-        await server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+        await using ConsoleRun run = await ConsoleRun.StartAsync("2", "0", "--no-rosapi");
 
-        await using ProgramProcess client = ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", "--ros", "2", "--uri", uri, "--action", action, "--order", "5");
+        await using ProgramProcess client = run.StartClient("2", "--order", "5");
 
         Assert.True(await client.ExitCodeAsync(Limit) == 0, client.AllText);
         string warning = Assert.Single(client.Errors);
-        Assert.StartsWith($"warning: cannot know whether action {action} has a server: rosapi is not answering", warning, StringComparison.Ordinal);
+        Assert.StartsWith($"warning: cannot know whether action {run.Action} has a server: rosapi is not answering", warning, StringComparison.Ordinal);
         Assert.EndsWith("; sending the goal anyway", warning, StringComparison.Ordinal);
         Assert.Contains(client.Output, line => line.StartsWith("Status: ", StringComparison.Ordinal) && line.Contains("SUCCEEDED", StringComparison.Ordinal));
     }
@@ -194,5 +172,60 @@ public class ConsoleProgramTests
         using var listener = new TcpListener(IPAddress.Loopback, 0);
         listener.Start();
         return ((IPEndPoint)listener.LocalEndpoint).Port;
+    }
+
+    /// <summary>The console bridge on a free port and, unless <c>serverRos</c> is null, a FibonacciServer waiting for goals on a fresh action name.</summary>
+    private sealed class ConsoleRun : IAsyncDisposable
+    {
+        private readonly ProgramProcess bridge;
+
+        private ConsoleRun(ProgramProcess bridge, string uri)
+        {
+            this.bridge = bridge;
+            Uri = uri;
+        }
+
+        public string Uri { get; }
+
+        public string Action { get; } = BridgeSession.UniqueName("fibonacci");
+
+        public ProgramProcess? Server { get; private set; }
+
+        public static async Task<ConsoleRun> StartAsync(string? serverRos, string step = "0", params string[] bridgeFlags)
+        {
+            ProgramProcess bridge = ProgramProcess.Start("Bridge", "RosSharp.Bridge", new[] { "--port", "0" }.Concat(bridgeFlags).ToArray());
+            ConsoleRun? run = null;
+            try
+            {
+                run = new ConsoleRun(bridge, await BridgeUriAsync(bridge));
+                if (serverRos is not null)
+                {
+                    run.Server = ProgramProcess.Start("Samples/FibonacciServer", "FibonacciServer", "--ros", serverRos, "--uri", run.Uri, "--action", run.Action, "--step", step);
+                    await run.Server.WaitForLineAsync(line => line.Contains("Waiting for goals", StringComparison.Ordinal), Limit);
+                }
+
+                return run;
+            }
+            catch
+            {
+                // Nothing the test cannot dispose is left running.
+                await (run?.DisposeAsync() ?? bridge.DisposeAsync());
+                throw;
+            }
+        }
+
+        /// <summary>FibonacciClient of <paramref name="ros"/> on this bridge and action, with <paramref name="arguments"/> after.</summary>
+        public ProgramProcess StartClient(string ros, params string[] arguments) =>
+            ProgramProcess.Start("Samples/FibonacciClient", "FibonacciClient", new[] { "--ros", ros, "--uri", Uri, "--action", Action }.Concat(arguments).ToArray());
+
+        public async ValueTask DisposeAsync()
+        {
+            if (Server is not null)
+            {
+                await Server.DisposeAsync();
+            }
+
+            await bridge.DisposeAsync();
+        }
     }
 }
