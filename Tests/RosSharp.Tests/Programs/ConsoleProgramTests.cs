@@ -70,10 +70,12 @@ public class ConsoleProgramTests
     {
         await using ConsoleRun run = await ConsoleRun.StartAsync(serverRos: null);
 
-        await using ProgramProcess client = run.StartClient(ros, "--order", "5", "--server-timeout", "500ms");
+        // Long enough for a freshly started client to hear rosapi's first answer on a loaded machine:
+        // at 0.5 s the first call could time out, which reads as "rosapi is not answering".
+        await using ProgramProcess client = run.StartClient(ros, "--order", "5", "--server-timeout", "3s");
 
         Assert.True(await client.ExitCodeAsync(Limit) == 2, client.AllText);
-        Assert.Equal($"no action server {run.Action} answered within 0.5 s", Assert.Single(client.Errors));
+        Assert.Equal($"no action server {run.Action} answered within 3 s", Assert.Single(client.Errors));
         Assert.DoesNotContain(client.Output, line => line.StartsWith("Frame ID", StringComparison.Ordinal));
     }
 
