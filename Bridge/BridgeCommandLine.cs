@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c> and the connection limits (see <see cref="Usage"/>).</summary>
 internal sealed record BridgeCommandLine
 {
     /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
@@ -16,7 +16,7 @@ internal sealed record BridgeCommandLine
     public const string Usage = """
         Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N]
                                [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
-                               [--no-rosapi]
+                               [--no-rosapi] [connection limits]
 
         A rosbridge v2 protocol server that relays topics, services and ROS 2 actions
         between its WebSocket clients.
@@ -34,6 +34,22 @@ internal sealed record BridgeCommandLine
           --no-rosapi      Do not answer /rosapi/action_servers (as a bridge without rosapi)
           -h, --help       Show this help and exit
 
+        Connection limits (times in seconds, fractions allowed):
+          --auth-timeout S      With --auth-secret: close a connection that has not sent a
+                                valid 'auth' within S (default 5)
+          --max-pending-auth N  With --auth-secret: connections waiting to authenticate at
+                                once, not counted in --max-clients; the next is refused
+                                (default 64)
+          --idle-timeout S      Close a connection that sends nothing for S (default: never,
+                                as a subscriber may only listen)
+          --max-per-address N   Connections from one IP address at once; the next gets
+                                HTTP 429 (default 64; raise it behind a reverse proxy)
+          --max-http-connections N  Connections not yet WebSockets (sending their
+                                upgrade request) at once; the next is closed (default 256)
+          --header-timeout S    Time to send the HTTP upgrade request's headers (default 5)
+          --keep-alive-timeout S  Time a connection may stay open without a request,
+                                before it becomes a WebSocket (default 10)
+
         Prints 'Listening on ws://HOST:PORT' (wss:// with --cert) once it accepts connections;
         Ctrl+C stops it.
         """;
@@ -48,6 +64,19 @@ internal sealed record BridgeCommandLine
         ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
         ["--cert"] = (options, value) => options with { CertificatePath = value },
         ["--cert-password"] = (options, value) => options with { CertificatePassword = value },
+        ["--auth-timeout"] = (options, value) => Seconds(value) is { } time ? options with { AuthenticationTimeout = time } : null,
+        ["--max-pending-auth"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxPendingAuthentications = max } : null,
+        ["--idle-timeout"] = (options, value) => Seconds(value) is { } time ? options with { IdleTimeout = time } : null,
+        ["--max-per-address"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxConnectionsPerAddress = max } : null,
+        ["--max-http-connections"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxHttpConnections = max } : null,
+        ["--header-timeout"] = (options, value) => Seconds(value) is { } time ? options with { RequestHeadersTimeout = time } : null,
+        ["--keep-alive-timeout"] = (options, value) => Seconds(value) is { } time ? options with { KeepAliveTimeout = time } : null,
+    };
+
+    // The options whose value is a time in seconds.
+    private static readonly HashSet<string> TimeOptions = new(StringComparer.Ordinal)
+    {
+        "--auth-timeout", "--idle-timeout", "--header-timeout", "--keep-alive-timeout",
     };
 
     public RosBridgeServerOptions Options { get; init; } = RosBridgeServerOptions.Default;
@@ -111,8 +140,8 @@ internal sealed record BridgeCommandLine
             RosBridgeServerOptions? options = set(result.Options, value!);
             if (options is null)
             {
-                error = name == "--port"
-                    ? $"--port takes a number from 0 to 65535, not '{value}'"
+                error = name == "--port" ? $"--port takes a number from 0 to 65535, not '{value}'"
+                    : TimeOptions.Contains(name) ? $"{name} takes a positive number of seconds (at most {MaxSeconds}), not '{value}'"
                     : $"{name} takes a positive number, not '{value}'";
                 return null;
             }
@@ -122,6 +151,14 @@ internal sealed record BridgeCommandLine
 
         return result;
     }
+
+    // Timers take at most int.MaxValue milliseconds.
+    private const int MaxSeconds = int.MaxValue / 1000;
+
+    private static TimeSpan? Seconds(string value) =>
+        double.TryParse(value, NumberStyles.AllowDecimalPoint, CultureInfo.InvariantCulture, out double seconds) && seconds > 0 && seconds <= MaxSeconds
+            ? TimeSpan.FromSeconds(seconds)
+            : null;
 
     private static int? Number(string value, int min, int max) =>
         int.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out int number) && number >= min && number <= max ? number : null;

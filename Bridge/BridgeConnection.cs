@@ -2,6 +2,7 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
+using System.Globalization;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
@@ -35,8 +36,23 @@ internal sealed class BridgeConnection
     private readonly RepeatLimiter repeats;
 
     private readonly SendQueue outgoing;
+    private readonly ConnectionSlots slots;
+    private readonly TimeProvider clock;
+    private readonly TimeSpan authenticationTimeout;
+    private readonly TimeSpan? idleTimeout;
     private StatusLevel statusLevel = StatusLevel.Error;
     private int authenticated;
+
+    // Whether this connection holds a pending slot rather than a client slot, and whether its
+    // deadline to authenticate has passed; both under admission, which the deadline's timer and
+    // the read loop share.
+    private readonly object admission = new();
+    private bool pendingSlot;
+    private bool authenticationTimedOut;
+
+    // When the last frame came from the client (a TimeProvider timestamp); written by the read
+    // loop, read by the idle timer.
+    private long lastReceived;
 
     // 0 when messages go whole; set by the read loop, read by the writer.
     private int fragmentSize;
@@ -45,9 +61,21 @@ internal sealed class BridgeConnection
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
 
-    public BridgeConnection(long number, string remote, WebSocket socket, OperationDispatcher dispatcher, ISerializer serializer, RosBridgeServerOptions options, ILogger logger)
+    // The idle check's timer while the connection runs; it re-arms itself.
+    private volatile ITimer? idleTimer;
+
+    /// <summary>
+    /// A connection that already holds a slot in <paramref name="slots"/>: a pending one when
+    /// <paramref name="options"/> require authentication, a client slot otherwise.
+    /// </summary>
+    public BridgeConnection(long number, string remote, WebSocket socket, OperationDispatcher dispatcher, ISerializer serializer, RosBridgeServerOptions options, ConnectionSlots slots, ILogger logger, TimeProvider? clock = null)
     {
         Number = number;
+        this.slots = slots;
+        this.clock = clock ?? TimeProvider.System;
+        pendingSlot = options.AuthenticationSecret is not null;
+        authenticationTimeout = options.AuthenticationTimeout;
+        idleTimeout = options.IdleTimeout;
         Remote = remote;
         this.socket = socket;
         this.dispatcher = dispatcher;
@@ -119,8 +147,45 @@ internal sealed class BridgeConnection
     /// <summary>How many messages wait in this client's send queue now.</summary>
     public int QueuedMessages => outgoing.Count;
 
-    /// <summary>Records that the client passed the <c>auth</c> check.</summary>
-    public void MarkAuthenticated() => Volatile.Write(ref authenticated, 1);
+    /// <summary>Whether this connection holds a pending slot (it has to authenticate yet) rather than a client slot.</summary>
+    public bool HoldsPendingSlot
+    {
+        get
+        {
+            lock (admission)
+            {
+                return pendingSlot;
+            }
+        }
+    }
+
+    /// <summary>
+    /// Records that the client passed the <c>auth</c> check, trading its pending slot for a
+    /// client slot. <c>false</c> when it is being closed instead: its deadline passed first, or
+    /// the bridge already serves <see cref="RosBridgeServerOptions.MaxClients"/> clients (then it
+    /// is closed with 1013 and a warning is logged).
+    /// </summary>
+    public bool MarkAuthenticated()
+    {
+        lock (admission)
+        {
+            if (authenticationTimedOut)
+            {
+                return false;
+            }
+
+            if (pendingSlot && !slots.TryPromote())
+            {
+                logger.LogWarning("Refused client {Number} ({Remote}) after it authenticated: the bridge already serves its maximum of {MaxClients} clients.", Number, Remote, slots.MaxClients);
+                Close(ConnectionSlots.TryAgainLater, ConnectionSlots.FullReason(slots.MaxClients));
+                return false;
+            }
+
+            pendingSlot = false;
+            Volatile.Write(ref authenticated, 1);
+            return true;
+        }
+    }
 
     /// <summary>Serializes and queues one message that may be dropped under load (ROS 2 action feedback), as <see cref="SendDroppable(byte[])"/> does.</summary>
     public bool SendDroppable<T>(T envelope) => SendDroppable(serializer.Serialize(envelope));
@@ -196,10 +261,14 @@ internal sealed class BridgeConnection
     /// <summary>Serves the client until it leaves, the socket breaks or <paramref name="stopping"/> fires; then tells the routers it is gone.</summary>
     public async Task RunAsync(CancellationToken stopping)
     {
+        lastReceived = clock.GetTimestamp();
         Task writer = WriteLoopAsync();
         string reason;
         using (stopping.Register(static state => ((BridgeConnection)state!).outgoing.Complete(), this))
+        using (HoldsPendingSlot ? clock.CreateTimer(static state => ((BridgeConnection)state!).AuthenticationDeadlinePassed(), this, authenticationTimeout, Timeout.InfiniteTimeSpan) : null)
+        using (ITimer? idle = idleTimeout is { } timeout ? clock.CreateTimer(static state => ((BridgeConnection)state!).CheckIdle(), this, timeout, Timeout.InfiniteTimeSpan) : null)
         {
+            idleTimer = idle;
             try
             {
                 reason = await ReadLoopAsync().ConfigureAwait(false);
@@ -246,6 +315,7 @@ internal sealed class BridgeConnection
         {
             Memory<byte> space = tooLarge ? discard : message.GetMemory(ReceiveChunk);
             ValueWebSocketReceiveResult received = await socket.ReceiveAsync(space, abort.Token).ConfigureAwait(false);
+            Volatile.Write(ref lastReceived, clock.GetTimestamp());
             if (received.MessageType == WebSocketMessageType.Close)
             {
                 return refusal?.Description ?? "closed by the client";
@@ -352,6 +422,53 @@ internal sealed class BridgeConnection
         {
             await socket.SendAsync(fragment, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
         }
+    }
+
+    private void AuthenticationDeadlinePassed()
+    {
+        lock (admission)
+        {
+            if (!pendingSlot)
+            {
+                return;
+            }
+
+            authenticationTimedOut = true;
+        }
+
+        string seconds = authenticationTimeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture);
+        logger.LogWarning("Client {Number} ({Remote}) did not authenticate within {Seconds} s; disconnecting it.", Number, Remote, seconds);
+        Close(WebSocketCloseStatus.PolicyViolation, $"authentication timeout: no valid 'auth' within {seconds} s");
+    }
+
+    // Runs when the idle timeout may have passed: closes the connection if nothing came for that
+    // long, or looks again when it would have, counted from the last frame.
+    private void CheckIdle()
+    {
+        TimeSpan timeout = idleTimeout!.Value;
+        TimeSpan quiet = clock.GetElapsedTime(Volatile.Read(ref lastReceived));
+        if (quiet < timeout)
+        {
+            try
+            {
+                idleTimer?.Change(timeout - quiet, Timeout.InfiniteTimeSpan);
+            }
+            catch (ObjectDisposedException)
+            {
+                // The connection is over.
+            }
+
+            return;
+        }
+
+        if (refusal is not null)
+        {
+            return;
+        }
+
+        string seconds = timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture);
+        logger.LogInformation("Client {Number} ({Remote}) sent nothing for {Seconds} s; disconnecting it.", Number, Remote, seconds);
+        Close(WebSocketCloseStatus.PolicyViolation, $"idle: nothing received for {seconds} s");
     }
 
     private void TryCancel()

@@ -277,7 +277,12 @@ internal sealed class OperationDispatcher
 
         if (refusal is null)
         {
-            client.MarkAuthenticated();
+            if (!client.MarkAuthenticated())
+            {
+                // Too late or no room: it is being closed, and said why.
+                return;
+            }
+
             logger.LogInformation("Client {Number} ({Remote}) authenticated.", client.Number, client.Remote);
             return;
         }

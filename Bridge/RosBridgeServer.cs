@@ -19,6 +19,7 @@ using Microsoft.Extensions.DependencyInjection;
 using Microsoft.Extensions.Hosting;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
+using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
@@ -51,8 +52,9 @@ public sealed class RosBridgeServer : IAsyncDisposable
     private readonly X509Certificate2? ownedCertificate;
     private readonly CancellationTokenSource stopping = new();
     private readonly ConcurrentDictionary<long, (BridgeConnection Client, Task Run)> running = new();
+    private readonly ConnectionSlots slots;
+    private readonly RepeatLimiter refusals;
     private long nextClient;
-    private int admitted;
     private int disposed;
 
     private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger, X509Certificate2? ownedCertificate)
@@ -62,6 +64,8 @@ public sealed class RosBridgeServer : IAsyncDisposable
         this.options = options;
         this.logger = logger;
         serializer = MicrosoftSerializer.Instance;
+        slots = new ConnectionSlots(options.MaxClients, options.MaxPendingAuthentications, options.MaxConnectionsPerAddress);
+        refusals = new RepeatLimiter(options.RepeatedWarningInterval);
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
@@ -118,6 +122,19 @@ public sealed class RosBridgeServer : IAsyncDisposable
             throw new ArgumentException("MaxClients, MaxSendQueueLength and MaxSendQueueBytes must each be at least 1.", nameof(options));
         }
 
+        if (options.MaxPendingAuthentications < 1 || options.MaxConnectionsPerAddress < 1 || options.MaxHttpConnections < 1)
+        {
+            throw new ArgumentException("MaxPendingAuthentications, MaxConnectionsPerAddress and MaxHttpConnections must each be at least 1.", nameof(options));
+        }
+
+        RequirePositive(options.AuthenticationTimeout, nameof(options.AuthenticationTimeout));
+        RequirePositive(options.RequestHeadersTimeout, nameof(options.RequestHeadersTimeout));
+        RequirePositive(options.KeepAliveTimeout, nameof(options.KeepAliveTimeout));
+        if (options.IdleTimeout is { } idle)
+        {
+            RequirePositive(idle, nameof(options.IdleTimeout));
+        }
+
         if (options.AuthenticationSecret is { Length: 0 })
         {
             throw new ArgumentException("AuthenticationSecret is empty; leave it unset to run without authentication.", nameof(options));
@@ -130,6 +147,14 @@ public sealed class RosBridgeServer : IAsyncDisposable
         builder.WebHost.UseKestrelCore().ConfigureKestrel(kestrel =>
         {
             kestrel.AddServerHeader = false;
+
+            // Kestrel's defaults keep a half-sent request 30 s and a silent connection 130 s, and
+            // count no connections at all; each held socket costs the bridge little, but a flood
+            // of them costs descriptors and, unbounded, every later client its place.
+            kestrel.Limits.RequestHeadersTimeout = options.RequestHeadersTimeout;
+            kestrel.Limits.KeepAliveTimeout = options.KeepAliveTimeout;
+            kestrel.Limits.MaxConcurrentConnections = options.MaxHttpConnections;
+            kestrel.Limits.MaxConcurrentUpgradedConnections = options.MaxUpgradedConnections;
             kestrel.Listen(address, options.Port, listen =>
             {
                 if (certificate is not null)
@@ -180,6 +205,11 @@ public sealed class RosBridgeServer : IAsyncDisposable
         await app.DisposeAsync().ConfigureAwait(false);
         stopping.Dispose();
         ownedCertificate?.Dispose();
+        foreach (string summary in refusals.Flush())
+        {
+            logger.LogWarning("Refused connections: {Summary}", summary);
+        }
+
         logger.LogInformation("rosbridge on {Uri} stopped.", Uri);
     }
 
@@ -193,6 +223,15 @@ public sealed class RosBridgeServer : IAsyncDisposable
         return options.CertificatePath is { } path
             ? X509CertificateLoader.LoadPkcs12FromFile(path, options.CertificatePassword)
             : null;
+    }
+
+    private static void RequirePositive(TimeSpan value, string name)
+    {
+        // Timers take at most int.MaxValue milliseconds (about 24.8 days).
+        if (value <= TimeSpan.Zero || value.TotalMilliseconds > int.MaxValue)
+        {
+            throw new ArgumentException($"{name} is {value}; it must be positive and at most {TimeSpan.FromMilliseconds(int.MaxValue)}.", "options");
+        }
     }
 
     private static IPAddress ParseHost(string host)
@@ -222,26 +261,68 @@ public sealed class RosBridgeServer : IAsyncDisposable
             return;
         }
 
-        WebSocket socket = await context.WebSockets.AcceptWebSocketAsync().ConfigureAwait(false);
+        IPAddress? ip = context.Connection.RemoteIpAddress;
+        string address = (ip is { IsIPv4MappedToIPv6: true } ? ip.MapToIPv4() : ip)?.ToString() ?? "an unknown address";
         string remote = $"{context.Connection.RemoteIpAddress}:{context.Connection.RemotePort}";
-        if (Interlocked.Increment(ref admitted) > options.MaxClients)
-        {
-            try
-            {
-                await RefuseFullAsync(socket, remote).ConfigureAwait(false);
-            }
-            finally
-            {
-                Interlocked.Decrement(ref admitted);
-            }
 
+        // Refused before the upgrade: a plain HTTP answer costs less than a WebSocket and its close.
+        if (!slots.TryEnterAddress(address))
+        {
+            WarnRefused("Refused a connection from an address at its limit", "Refused a connection from {Remote}: {Address} already has its maximum of {MaxPerAddress} connections open.", remote, address, slots.MaxPerAddress);
+            context.Response.StatusCode = StatusCodes.Status429TooManyRequests;
+            await context.Response.WriteAsync($"{address} already has {slots.MaxPerAddress} connections to this bridge open.\n", context.RequestAborted).ConfigureAwait(false);
             return;
         }
 
         try
         {
-            long number = Interlocked.Increment(ref nextClient);
-            var client = new BridgeConnection(number, remote, socket, dispatcher, serializer, options, logger);
+            WebSocket socket;
+            try
+            {
+                socket = await context.WebSockets.AcceptWebSocketAsync().ConfigureAwait(false);
+            }
+            catch (InvalidOperationException) when (!context.Response.HasStarted)
+            {
+                // Kestrel's own cap on upgraded connections, above the bridge's slots: reached
+                // only while more refusals than it leaves room for are being closed.
+                WarnRefused("Refused a connection at Kestrel's limit", "Refused a connection from {Remote}: Kestrel already holds its maximum of {MaxUpgraded} WebSocket connections.", remote, options.MaxUpgradedConnections);
+                context.Response.StatusCode = StatusCodes.Status503ServiceUnavailable;
+                return;
+            }
+
+            await ServeAsync(socket, remote).ConfigureAwait(false);
+        }
+        finally
+        {
+            slots.LeaveAddress(address);
+        }
+    }
+
+    private async Task ServeAsync(WebSocket socket, string remote)
+    {
+        // With a secret, a connection waits to authenticate on a slot of its own, so sockets that
+        // never authenticate cannot hold the places of clients that can.
+        bool pending = options.AuthenticationSecret is not null;
+        if (!slots.TryTake(pending))
+        {
+            if (pending)
+            {
+                WarnRefused("Refused a connection while the authentication queue was full", "Refused a connection from {Remote}: {MaxPending} connections already wait to authenticate.", remote, slots.MaxPending);
+                await RefuseAsync(socket, $"too many connections waiting to authenticate: at most {slots.MaxPending}").ConfigureAwait(false);
+            }
+            else
+            {
+                WarnRefused("Refused a connection while the bridge was full", "Refused a connection from {Remote}: the bridge already serves its maximum of {MaxClients} clients.", remote, slots.MaxClients);
+                await RefuseAsync(socket, ConnectionSlots.FullReason(slots.MaxClients)).ConfigureAwait(false);
+            }
+
+            return;
+        }
+
+        long number = Interlocked.Increment(ref nextClient);
+        var client = new BridgeConnection(number, remote, socket, dispatcher, serializer, options, slots, logger);
+        try
+        {
             logger.LogInformation("Client {Number} ({Remote}) connected.", number, remote);
             Task run = client.RunAsync(stopping.Token);
             running[number] = (client, run);
@@ -256,20 +337,34 @@ public sealed class RosBridgeServer : IAsyncDisposable
         }
         finally
         {
-            Interlocked.Decrement(ref admitted);
+            slots.Release(client.HoldsPendingSlot);
         }
     }
 
-    private async Task RefuseFullAsync(WebSocket socket, string remote)
+    // A flood of refused connections gets one line per kind and interval (naming the first address), then a count of those held back.
+    private void WarnRefused(string kind, string message, params object?[] args)
     {
-        logger.LogWarning("Refused a connection from {Remote}: the bridge already serves its maximum of {MaxClients} clients.", remote, options.MaxClients);
+        if (!refusals.Admit(kind, out string? summary))
+        {
+            return;
+        }
 
-        // 1013 "try again later" says the refusal is about load, not about the client.
-        const WebSocketCloseStatus TryAgainLater = (WebSocketCloseStatus)1013;
+        if (summary is not null)
+        {
+            logger.LogWarning("Refused connections: {Summary}", summary);
+        }
+
+#pragma warning disable CA2254 // The templates are the constant ones above.
+        logger.LogWarning(message, args);
+#pragma warning restore CA2254
+    }
+
+    private static async Task RefuseAsync(WebSocket socket, string reason)
+    {
         using var timeout = new CancellationTokenSource(TimeSpan.FromSeconds(1));
         try
         {
-            await socket.CloseOutputAsync(TryAgainLater, $"the bridge is full: at most {options.MaxClients} clients", timeout.Token).ConfigureAwait(false);
+            await socket.CloseOutputAsync(ConnectionSlots.TryAgainLater, reason, timeout.Token).ConfigureAwait(false);
         }
         catch (Exception e) when (e is WebSocketException or OperationCanceledException)
         {

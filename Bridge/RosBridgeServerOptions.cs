@@ -30,9 +30,70 @@ public sealed record RosBridgeServerOptions
 
     /// <summary>
     /// How many clients may be connected at once; the next one is accepted only to be closed at
-    /// once with the reason (close status 1013, "try again later"), and a warning is logged.
+    /// once with the reason (close status 1013, "try again later"), and a warning is logged. When
+    /// <see cref="AuthenticationSecret"/> is set, only authenticated clients count: a connection
+    /// waiting to authenticate holds one of <see cref="MaxPendingAuthentications"/> instead, and
+    /// one that authenticates when all these are taken is closed the same way.
     /// </summary>
     public int MaxClients { get; init; } = 256;
+
+    /// <summary>
+    /// When <see cref="AuthenticationSecret"/> is set, how many connections may wait to
+    /// authenticate at once, apart from <see cref="MaxClients"/>; the next is closed at once with
+    /// status 1013 and the reason, and a warning is logged. Each waits at most
+    /// <see cref="AuthenticationTimeout"/>, so idle unauthenticated sockets cannot take the places
+    /// of clients that can authenticate.
+    /// </summary>
+    public int MaxPendingAuthentications { get; init; } = 64;
+
+    /// <summary>
+    /// When <see cref="AuthenticationSecret"/> is set, how long a connection may take to send a
+    /// valid <c>auth</c>; one that has not by then is closed (status 1008, "authentication
+    /// timeout") and a warning is logged. rosbridge_server has no such deadline.
+    /// </summary>
+    public TimeSpan AuthenticationTimeout { get; init; } = TimeSpan.FromSeconds(5);
+
+    /// <summary>
+    /// How long a connection may go without sending a frame before it is closed (status 1008,
+    /// "idle") with a log line; <c>null</c> (the default): never. Off by default because a
+    /// legitimate client may only listen: a subscriber sends nothing after its <c>subscribe</c>
+    /// (WebSocket pongs do not count). Unauthenticated connections are bounded by
+    /// <see cref="AuthenticationTimeout"/> anyway.
+    /// </summary>
+    public TimeSpan? IdleTimeout { get; init; }
+
+    /// <summary>
+    /// How many connections one IP address may have open at once, authenticated or not; the next
+    /// upgrade request from it is answered with HTTP 429 before it becomes a WebSocket, and a
+    /// warning naming the address is logged. Behind a reverse proxy every client has the proxy's
+    /// address: raise this to <see cref="MaxClients"/> there.
+    /// </summary>
+    public int MaxConnectionsPerAddress { get; init; } = 64;
+
+    /// <summary>
+    /// How many TCP connections may be open at once that are not WebSockets (yet): sending their
+    /// upgrade request or being answered (Kestrel's <c>MaxConcurrentConnections</c>, which stops
+    /// counting a connection once it is upgraded); past it, new ones are closed as soon as they
+    /// are accepted. Each is cut off by <see cref="RequestHeadersTimeout"/> or
+    /// <see cref="KeepAliveTimeout"/>, so a flood of them delays new clients for seconds at most
+    /// and never touches connected ones. Kestrel's limit on upgraded (WebSocket) connections is
+    /// set to <see cref="MaxClients"/> + <see cref="MaxPendingAuthentications"/> + 32, room for
+    /// refusals in flight, so that refusals below it are the bridge's own, with a reason.
+    /// </summary>
+    public int MaxHttpConnections { get; init; } = 256;
+
+    /// <summary>
+    /// How long a connection may take to send its HTTP upgrade request's headers (Kestrel's
+    /// <c>RequestHeadersTimeout</c>), so half-sent requests are cut off; Kestrel's own default is 30 s.
+    /// </summary>
+    public TimeSpan RequestHeadersTimeout { get; init; } = TimeSpan.FromSeconds(5);
+
+    /// <summary>
+    /// How long a TCP connection may stay open without a request (Kestrel's
+    /// <c>KeepAliveTimeout</c>), which also bounds one that connects and sends nothing; Kestrel's
+    /// own default is 130 s. WebSocket connections are not affected.
+    /// </summary>
+    public TimeSpan KeepAliveTimeout { get; init; } = TimeSpan.FromSeconds(10);
 
     /// <summary>
     /// How many messages may wait for one client that reads slower than they come. Past it, the
@@ -96,7 +157,9 @@ public sealed record RosBridgeServerOptions
     /// How long after a warning about a client's bad input (a malformed or refused operation, an
     /// oversized message) others of the same kind from that client are only counted; the next one
     /// after it is preceded by "… and N more like it", and counts still held back are logged when
-    /// the client disconnects. The client still gets a <c>status</c> for each. Zero logs every one.
+    /// the client disconnects. The client still gets a <c>status</c> for each. Warnings about
+    /// refused connections (the bridge full, too many waiting to authenticate, an address at its
+    /// limit) are limited alike, per kind for the whole bridge. Zero logs every one.
     /// </summary>
     public TimeSpan RepeatedWarningInterval { get; init; } = TimeSpan.FromSeconds(10);
 
@@ -106,11 +169,16 @@ public sealed record RosBridgeServerOptions
     /// <summary>A logger factory for the bridge and its web host (Kestrel); no logging unless set.</summary>
     public ILoggerFactory? LoggerFactory { get; init; }
 
+    /// <summary>Kestrel's limit on upgraded connections: room for every client and pending slot and for refusals in flight.</summary>
+    internal long MaxUpgradedConnections => (long)MaxClients + MaxPendingAuthentications + 32;
+
     // The generated ToString would print the secret and the certificate password into any log line that shows the options.
     private bool PrintMembers(System.Text.StringBuilder builder)
     {
         builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, FragmentSize = {FragmentSize}, MaxClients = {MaxClients}, ");
         builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueLength = {MaxSendQueueLength}, MaxSendQueueBytes = {MaxSendQueueBytes}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"MaxPendingAuthentications = {MaxPendingAuthentications}, AuthenticationTimeout = {AuthenticationTimeout}, IdleTimeout = {(IdleTimeout is { } idle ? idle.ToString() : "off")}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"MaxConnectionsPerAddress = {MaxConnectionsPerAddress}, MaxHttpConnections = {MaxHttpConnections}, RequestHeadersTimeout = {RequestHeadersTimeout}, KeepAliveTimeout = {KeepAliveTimeout}, ");
         builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}, Rosapi = {(Rosapi ? "on" : "off")}");
         return true;
     }
