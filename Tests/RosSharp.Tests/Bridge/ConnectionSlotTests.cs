@@ -157,8 +157,9 @@ public class ConnectionSlotTests
 
         Assert.Contains("429", refused.Message);
         Assert.Contains(bridge.Warnings, line => line.Contains("127.0.0.1 already has its maximum of 2 connections"));
-        Assert.Equal(2, bridge.Server.ConnectionCount);
         Assert.Empty(await first.CaughtUpAsync());
+        Assert.Empty(await second.CaughtUpAsync());
+        Assert.Equal(2, bridge.Server.ConnectionCount);
 
         await second.DisposeAsync();
         await Wait.UntilAsync(() => bridge.Server.ConnectionCount == 1, "the second client is gone");
