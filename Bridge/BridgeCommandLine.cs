@@ -141,7 +141,7 @@ internal sealed record BridgeCommandLine
             if (options is null)
             {
                 error = name == "--port" ? $"--port takes a number from 0 to 65535, not '{value}'"
-                    : TimeOptions.Contains(name) ? $"{name} takes a positive number of seconds (at most {MaxSeconds}), not '{value}'"
+                    : TimeOptions.Contains(name) ? $"{name} takes a number of seconds from 0.001 to {MaxSeconds}, not '{value}'"
                     : $"{name} takes a positive number, not '{value}'";
                 return null;
             }
@@ -152,11 +152,11 @@ internal sealed record BridgeCommandLine
         return result;
     }
 
-    // Timers take at most int.MaxValue milliseconds.
+    // Timers take at most int.MaxValue milliseconds; below a millisecond a time is none.
     private const int MaxSeconds = int.MaxValue / 1000;
 
     private static TimeSpan? Seconds(string value) =>
-        double.TryParse(value, NumberStyles.AllowDecimalPoint, CultureInfo.InvariantCulture, out double seconds) && seconds > 0 && seconds <= MaxSeconds
+        double.TryParse(value, NumberStyles.AllowDecimalPoint, CultureInfo.InvariantCulture, out double seconds) && seconds >= 0.001 && seconds <= MaxSeconds
             ? TimeSpan.FromSeconds(seconds)
             : null;
 

@@ -124,7 +124,7 @@ public class ConnectionSlotTests
     [Fact]
     public async Task A_connection_that_sends_nothing_for_the_idle_timeout_is_closed_and_an_active_one_is_not()
     {
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, IdleTimeout = TimeSpan.FromSeconds(1.5) });
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, IdleTimeout = TimeSpan.FromSeconds(2) });
         await using RawClient quiet = await RawClient.ConnectAsync(bridge.Uri);
         await using RawClient active = await RawClient.ConnectAsync(bridge.Uri);
 
@@ -140,7 +140,7 @@ public class ConnectionSlotTests
 
         (WebSocketCloseStatus? status, string? reason, _) = await closed;
         Assert.Equal(WebSocketCloseStatus.PolicyViolation, status);
-        Assert.Equal("idle: nothing received for 1.5 s", reason);
+        Assert.Equal("idle: nothing received for 2 s", reason);
         Assert.True(probes > 1, $"The active client sent only {probes} probes while the quiet one waited to be closed.");
         Assert.Empty(await active.CaughtUpAsync());
         await Wait.UntilAsync(() => bridge.ConnectionCount == 1, "the quiet connection is gone");
@@ -246,7 +246,7 @@ public class ConnectionSlotTests
         Assert.Equal(TimeSpan.FromSeconds(8), parsed.Options.KeepAliveTimeout);
         Assert.Null(BridgeCommandLine.Parse(Array.Empty<string>(), out _)!.Options.IdleTimeout);
         Assert.Null(BridgeCommandLine.Parse(new[] { "--idle-timeout", "0" }, out string? zero));
-        Assert.Equal("--idle-timeout takes a positive number of seconds (at most 2147483), not '0'", zero);
+        Assert.Equal("--idle-timeout takes a number of seconds from 0.001 to 2147483, not '0'", zero);
         Assert.Null(BridgeCommandLine.Parse(new[] { "--auth-timeout", "soon" }, out string? word));
         Assert.Contains("--auth-timeout", word);
         Assert.Contains("--max-per-address", BridgeCommandLine.Usage);
