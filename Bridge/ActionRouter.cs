@@ -180,7 +180,7 @@ internal sealed class ActionRouter
             Goal goal = RunningAt(client, action, id, "action_feedback");
             if (goal.FeedbackWanted && goal.Sender is { } sender)
             {
-                sender.SendDroppable(new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
+                sender.SendFeedback(goal.Action, new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
             }
         }
     }

@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c>.</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--send-queue-bytes N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c>.</summary>
 internal sealed record BridgeCommandLine
 {
     /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
@@ -15,6 +15,7 @@ internal sealed record BridgeCommandLine
 
     public const string Usage = """
         Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N]
+                               [--send-queue-bytes N]
                                [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
                                [--no-rosapi]
 
@@ -27,6 +28,10 @@ internal sealed record BridgeCommandLine
           --max-clients N  Clients served at once; the next is refused (default 256)
           --fragment-size N  Send messages longer than N characters as 'fragment's
                            of N, as rosbridge's --max_message_size (default 10000000)
+          --send-queue-bytes N  Bytes of topic messages that may wait for one slow
+                           client before they are dropped, each subscription keeping
+                           its newest (its queue_length); the client gets a 'status'
+                           warning with the count (default 67108864, 64 MiB)
           --auth-secret S  Require rosauth 'auth' first, checked with secret S
                            (or set ROSSHARP_BRIDGE_AUTH_SECRET)
           --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
@@ -45,6 +50,7 @@ internal sealed record BridgeCommandLine
         ["--port"] = (options, value) => Number(value, 0, 65535) is { } port ? options with { Port = port } : null,
         ["--max-clients"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxClients = max } : null,
         ["--fragment-size"] = (options, value) => Number(value, 1, int.MaxValue) is { } size ? options with { FragmentSize = size } : null,
+        ["--send-queue-bytes"] = (options, value) => long.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out long bytes) && bytes >= 1 ? options with { MaxSendQueueBytes = bytes } : null,
         ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
         ["--cert"] = (options, value) => options with { CertificatePath = value },
         ["--cert-password"] = (options, value) => options with { CertificatePassword = value },

@@ -2,6 +2,7 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
+using System.Collections.Concurrent;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
@@ -26,6 +27,13 @@ internal sealed class BridgeConnection
     // How long a closing connection may take to flush its queue and finish the close handshake.
     private static readonly TimeSpan CloseGrace = TimeSpan.FromSeconds(1);
 
+    // ROS 2 action feedback goes out on a topic with the default QoS, keep-last 10 (rcl_action's
+    // default feedback QoS is rmw_qos_profile_default): a lagging client keeps the newest 10 of
+    // each action's feedback, as a lagging ROS 2 subscriber would.
+    private const int FeedbackQueueLength = 10;
+
+    private const string DropReportKind = "Dropped messages for a client that does not keep up";
+
     private readonly WebSocket socket;
     private readonly OperationDispatcher dispatcher;
     private readonly ISerializer serializer;
@@ -35,12 +43,23 @@ internal sealed class BridgeConnection
     private readonly RepeatLimiter repeats;
 
     private readonly SendQueue outgoing;
+    private readonly long maxSendQueueBytes;
+    private readonly ConcurrentDictionary<string, SendQueue.Lane> feedbackLanes = new(StringComparer.Ordinal);
+
+    // Drops are told to the client and the log at most once per RepeatedWarningInterval; a drop
+    // inside the interval arms the timer, so the count left at the end of a burst is told too.
+    private readonly RepeatLimiter dropReports;
+    private readonly object dropGate = new();
+    private Timer? dropTimer;
+    private long reportedDrops;
+    private bool dropReportArmed;
     private StatusLevel statusLevel = StatusLevel.Error;
     private int authenticated;
 
     // 0 when messages go whole; set by the read loop, read by the writer.
     private int fragmentSize;
     private long fragmentedMessages;
+    private long sentMessages;
 
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
@@ -54,10 +73,12 @@ internal sealed class BridgeConnection
         this.serializer = serializer;
         this.logger = logger;
         maxMessageSize = options.MaxMessageSize;
-        outgoing = new SendQueue(options.MaxSendQueueLength, options.MaxSendQueueBytes);
+        outgoing = new SendQueue(options.MaxSendQueueBytes);
+        maxSendQueueBytes = options.MaxSendQueueBytes;
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
         fragmentSize = options.FragmentSize ?? 0;
         repeats = new RepeatLimiter(options.RepeatedWarningInterval);
+        dropReports = new RepeatLimiter(options.RepeatedWarningInterval);
     }
 
     /// <summary>
@@ -110,8 +131,14 @@ internal sealed class BridgeConnection
     /// <summary>Whether the client has passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</summary>
     public bool IsAuthenticated => Volatile.Read(ref authenticated) != 0;
 
-    /// <summary>How many topic messages this client lost because it did not keep up.</summary>
+    /// <summary>How many topic and feedback messages this client lost because it did not keep up.</summary>
     public long DroppedMessages => outgoing.Dropped;
+
+    /// <summary>How many messages the writer has handed to this client's socket so far.</summary>
+    public long SentMessages => Interlocked.Read(ref sentMessages);
+
+    /// <summary>How many bytes wait in this client's send queue now.</summary>
+    public long QueuedBytes => outgoing.Bytes;
 
     /// <summary>How many messages went to this client as <c>fragment</c> series.</summary>
     public long FragmentedMessages => Interlocked.Read(ref fragmentedMessages);
@@ -122,25 +149,23 @@ internal sealed class BridgeConnection
     /// <summary>Records that the client passed the <c>auth</c> check.</summary>
     public void MarkAuthenticated() => Volatile.Write(ref authenticated, 1);
 
-    /// <summary>Serializes and queues one message that may be dropped under load (ROS 2 action feedback), as <see cref="SendDroppable(byte[])"/> does.</summary>
-    public bool SendDroppable<T>(T envelope) => SendDroppable(serializer.Serialize(envelope));
+    /// <summary>Serializes and queues one ROS 2 action feedback message of <paramref name="action"/>, which may be dropped as topic traffic is (see <see cref="SendDroppable(byte[], SendQueue.Lane)"/>).</summary>
+    public bool SendFeedback<T>(string action, T envelope) =>
+        SendDroppable(serializer.Serialize(envelope), feedbackLanes.GetOrAdd(action, static _ => new SendQueue.Lane(FeedbackQueueLength)));
 
     /// <summary>
-    /// Queues one serialized message that may be dropped (topic traffic). When the client lags
-    /// past the queue's bounds, its oldest such messages are dropped: a slow subscriber must not
-    /// hold the bridge's memory.
+    /// Queues one serialized message of <paramref name="lane"/> (a subscription) that may be
+    /// dropped. Nothing is dropped while the send queue has room; when the client lags past its
+    /// bound, the lane's oldest messages go first and it keeps its newest <c>queue_length</c>
+    /// (see <see cref="SendQueue"/>): a slow subscriber must not hold the bridge's memory. Every
+    /// drop is counted and reported (see <see cref="ReportDrops"/>).
     /// </summary>
-    public bool SendDroppable(byte[] utf8Json)
+    public bool SendDroppable(byte[] utf8Json, SendQueue.Lane lane)
     {
-        SendOutcome outcome = outgoing.Enqueue(utf8Json, mayDrop: true);
-        if (outcome == SendOutcome.QueuedAfterDropping)
+        SendOutcome outcome = outgoing.EnqueueDroppable(utf8Json, lane);
+        if (outcome is SendOutcome.QueuedAfterDropping or SendOutcome.Dropped)
         {
-            long dropped = outgoing.Dropped;
-            // One line for the first loss and one per thousand after it, so a stalled client cannot flood the log.
-            if (dropped == 1 || dropped % 1000 == 0)
-            {
-                logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped its oldest topic and feedback messages, {Dropped} so far.", Number, Remote, dropped);
-            }
+            Dropped();
         }
 
         return outcome is SendOutcome.Queued or SendOutcome.QueuedAfterDropping;
@@ -156,7 +181,7 @@ internal sealed class BridgeConnection
     /// <summary>Queues one serialized message that must not be lost, as <see cref="Send{T}(T)"/> does.</summary>
     public bool SendKept(byte[] utf8Json)
     {
-        SendOutcome outcome = outgoing.Enqueue(utf8Json, mayDrop: false);
+        SendOutcome outcome = outgoing.EnqueueKept(utf8Json);
         if (outcome == SendOutcome.Overflow)
         {
             logger.LogWarning("Client {Number} ({Remote}) let too many replies pile up unread; disconnecting it.", Number, Remote);
@@ -228,12 +253,85 @@ internal sealed class BridgeConnection
         }
 
         abort.Dispose();
+        lock (dropGate)
+        {
+            dropTimer?.Dispose();
+            dropTimer = null;
+            dropReportArmed = true; // no more reports from the timer
+        }
+
+        ReportDrops(toClient: false);
         foreach (string summary in repeats.Flush())
         {
             logger.LogWarning("Client {Number}: {Summary}", Number, summary);
         }
 
         logger.LogInformation("Client {Number} ({Remote}) disconnected: {Reason}.", Number, Remote, reason);
+    }
+
+    private void Dropped()
+    {
+        if (dropReports.Admit(DropReportKind, out _))
+        {
+            ReportDrops(toClient: true);
+            return;
+        }
+
+        lock (dropGate)
+        {
+            if (dropReportArmed)
+            {
+                return;
+            }
+
+            dropReportArmed = true;
+            dropTimer ??= new Timer(static state => ((BridgeConnection)state!).DropReportDue(), this, Timeout.Infinite, Timeout.Infinite);
+            dropTimer.Change(dropReports.Interval, Timeout.InfiniteTimeSpan);
+        }
+    }
+
+    private void DropReportDue()
+    {
+        lock (dropGate)
+        {
+            if (dropTimer is null)
+            {
+                return; // Disconnected; the last count is logged there.
+            }
+
+            dropReportArmed = false;
+        }
+
+        // Admitted unless the timer fired a little early; then it is armed again.
+        Dropped();
+    }
+
+    /// <summary>
+    /// Tells the client (a <c>status</c> warning, if its <c>set_level</c> admits warnings) and
+    /// the log how many of its messages were dropped since the last report. Never blocks on
+    /// the client: the status is queued as a message that is not dropped.
+    /// </summary>
+    private void ReportDrops(bool toClient)
+    {
+        long total;
+        long count;
+        lock (dropGate)
+        {
+            total = outgoing.Dropped;
+            count = total - reportedDrops;
+            reportedDrops = total;
+        }
+
+        if (count <= 0)
+        {
+            return;
+        }
+
+        logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped {Count} topic and feedback messages ({Total} in all) as its send queue of {Bytes} bytes was full.", Number, Remote, count, total, maxSendQueueBytes);
+        if (toClient)
+        {
+            SendStatus(StatusLevel.Warning, string.Create(System.Globalization.CultureInfo.InvariantCulture, $"Dropped {count} topic and feedback messages to this client ({total} in all): it reads slower than they come and its send queue of {maxSendQueueBytes} bytes was full; each subscription kept its newest messages (no more than its queue_length, if it set one)."), null);
+        }
     }
 
     private async Task<string> ReadLoopAsync()
@@ -311,6 +409,7 @@ internal sealed class BridgeConnection
                 while (outgoing.TryDequeue(out byte[] item))
                 {
                     await SendWholeOrInFragmentsAsync(item).ConfigureAwait(false);
+                    Interlocked.Increment(ref sentMessages);
                 }
             }
 

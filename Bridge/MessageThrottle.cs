@@ -16,6 +16,7 @@ internal sealed class MessageThrottle : IDisposable
 {
     private readonly object gate = new();
     private readonly BridgeConnection client;
+    private readonly SendQueue.Lane lane;
     private readonly long intervalTicks;
     private readonly Queue<byte[]> waiting = new();
     private readonly Timer timer;
@@ -24,9 +25,10 @@ internal sealed class MessageThrottle : IDisposable
     private bool armed;
     private bool disposed;
 
-    public MessageThrottle(BridgeConnection client, int throttleRateMs, int queueLength)
+    public MessageThrottle(BridgeConnection client, SendQueue.Lane lane, int throttleRateMs, int queueLength)
     {
         this.client = client;
+        this.lane = lane;
         ThrottleRate = throttleRateMs;
         QueueLength = queueLength;
         intervalTicks = throttleRateMs * Stopwatch.Frequency / 1000;
@@ -109,7 +111,7 @@ internal sealed class MessageThrottle : IDisposable
 
     private void SendNow(byte[] message, long now)
     {
-        client.SendDroppable(message);
+        client.SendDroppable(message, lane);
         lastSent = now;
         sentAny = true;
     }

@@ -87,7 +87,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
     public IReadOnlyList<RosBridgeConnectionStatistics> GetConnectionStatistics() => running.Values
         .Select(entry => entry.Client)
         .OrderBy(client => client.Number)
-        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated, client.FragmentedMessages))
+        .Select(client => new RosBridgeConnectionStatistics(client.Number, client.Remote, client.QueuedMessages, client.DroppedMessages, client.IsAuthenticated, client.FragmentedMessages, client.QueuedBytes, client.SentMessages))
         .ToList();
 
     /// <summary>Starts a bridge and returns once it accepts connections.</summary>
@@ -113,9 +113,9 @@ public sealed class RosBridgeServer : IAsyncDisposable
             throw new ArgumentException("FragmentSize must be at least 1 character, or null.", nameof(options));
         }
 
-        if (options.MaxClients < 1 || options.MaxSendQueueLength < 1 || options.MaxSendQueueBytes < 1)
+        if (options.MaxClients < 1 || options.MaxSendQueueBytes < 1)
         {
-            throw new ArgumentException("MaxClients, MaxSendQueueLength and MaxSendQueueBytes must each be at least 1.", nameof(options));
+            throw new ArgumentException("MaxClients and MaxSendQueueBytes must each be at least 1.", nameof(options));
         }
 
         if (options.AuthenticationSecret is { Length: 0 })

@@ -35,16 +35,21 @@ public sealed record RosBridgeServerOptions
     public int MaxClients { get; init; } = 256;
 
     /// <summary>
-    /// How many messages may wait for one client that reads slower than they come. Past it, the
-    /// client's oldest topic messages are dropped (logged and counted in
-    /// <see cref="RosBridgeConnectionStatistics.DroppedMessages"/>); messages that must not be
-    /// lost — service calls and responses, action goals, cancels and results, status messages —
-    /// are never dropped (ROS 2 action feedback may be, like topic traffic): a client that lets that many of those pile up is disconnected.
+    /// How many bytes of topic messages and action feedback may wait for one client (64 MiB
+    /// unless set). Below it nothing is dropped, however many messages wait, so a burst to a
+    /// client that reads as fast as it can arrives whole. Once a message would not fit, the
+    /// queue is backed up until the client has taken everything that waited; meanwhile each
+    /// subscription keeps its newest <c>queue_length</c> messages (when it set one ≥ 1, as
+    /// rosbridge does), a message that does not fit takes the room of its own subscription's
+    /// oldest ones, and ROS 2 action feedback keeps its newest 10 per action (ROS 2's keep-last
+    /// 10). Drops are counted in <see cref="RosBridgeConnectionStatistics.DroppedMessages"/>,
+    /// logged and told to the client as a <c>status</c> warning with the count, at most once per
+    /// <see cref="RepeatedWarningInterval"/>. Messages that must not be lost — service calls and
+    /// responses, action goals, cancels and results (ROS 1's included), status messages — are
+    /// never dropped; they have an allowance of the same size of their own, and a client that
+    /// lets that much of them pile up unread is disconnected.
     /// </summary>
-    public int MaxSendQueueLength { get; init; } = 1000;
-
-    /// <summary>The most bytes that may wait for one client; beyond it the same rules as <see cref="MaxSendQueueLength"/> apply.</summary>
-    public long MaxSendQueueBytes { get; init; } = 16L * 1024 * 1024;
+    public long MaxSendQueueBytes { get; init; } = 64L * 1024 * 1024;
 
     /// <summary>
     /// The shared secret of the rosauth scheme. When set, every client must send a valid
@@ -97,6 +102,9 @@ public sealed record RosBridgeServerOptions
     /// oversized message) others of the same kind from that client are only counted; the next one
     /// after it is preceded by "… and N more like it", and counts still held back are logged when
     /// the client disconnects. The client still gets a <c>status</c> for each. Zero logs every one.
+    /// Messages dropped for a client (see <see cref="MaxSendQueueBytes"/>) are reported at most
+    /// once per this interval too, with the count since the last report; the count left at the
+    /// end of a burst is reported when the interval has passed.
     /// </summary>
     public TimeSpan RepeatedWarningInterval { get; init; } = TimeSpan.FromSeconds(10);
 
@@ -110,7 +118,7 @@ public sealed record RosBridgeServerOptions
     private bool PrintMembers(System.Text.StringBuilder builder)
     {
         builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, FragmentSize = {FragmentSize}, MaxClients = {MaxClients}, ");
-        builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueLength = {MaxSendQueueLength}, MaxSendQueueBytes = {MaxSendQueueBytes}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueBytes = {MaxSendQueueBytes}, ");
         builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}, Rosapi = {(Rosapi ? "on" : "off")}");
         return true;
     }

@@ -6,12 +6,15 @@ internal enum SendOutcome
     /// <summary>Queued.</summary>
     Queued,
 
-    /// <summary>Queued, and older topic messages were dropped to make room.</summary>
+    /// <summary>Queued, and older messages of its lane were dropped to make room or keep its <c>queue_length</c>.</summary>
     QueuedAfterDropping,
+
+    /// <summary>Not queued: the queue is backed up and its lane had nothing older to give up.</summary>
+    Dropped,
 
     /// <summary>Not queued: the connection is closing.</summary>
     Closed,
 
-    /// <summary>Not queued: too many messages that must not be dropped wait already.</summary>
+    /// <summary>Not queued: messages that must not be dropped fill their allowance already.</summary>
     Overflow,
 }

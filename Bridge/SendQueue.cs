@@ -6,35 +6,61 @@ using System.Threading.Channels;
 using System.Threading.Tasks;
 
 /// <summary>
-/// One client's bounded queue of outgoing messages, read by its single writer loop. Topic
-/// traffic and ROS 2 action feedback may be dropped, oldest first, when the bounds are reached
-/// (feedback is a stream like a topic, and ROS 1 feedback is a topic); everything else (service
-/// calls and responses, action goals, cancels and results, status messages) is kept, because
-/// losing one would leave a call or a goal hanging. Messages leave in the order they came.
+/// One client's queue of outgoing messages, bounded by bytes and read by its single writer loop.
+/// Messages leave in the order they came.
 /// </summary>
+/// <remarks>
+/// <para>
+/// Messages that must not be lost (service calls and responses, action goals, cancels and
+/// results, status messages) are queued as <em>kept</em>: never dropped, with an allowance of
+/// their own of the same size; past it the queue reports an overflow (the client is then
+/// disconnected rather than left waiting for a reply that was thrown away).
+/// </para>
+/// <para>
+/// Topic messages and action feedback are queued in a <see cref="Lane"/>, one per subscription.
+/// While they fit in the bound nothing is dropped, however many they are, so a burst to a client
+/// that reads as fast as it can arrives whole. Once one would not fit the queue is <em>backed
+/// up</em> until its writer has sent every droppable message — the state in which rosbridge's
+/// socket stops taking messages and each subscription's <c>queue_length</c> buffer fills. While
+/// backed up, a lane with a <see cref="Lane.QueueLength"/> of N ≥ 1 keeps only its newest N
+/// messages waiting, as rosbridge's queue handler does; and a message that does not fit takes
+/// the room of the oldest messages of the lane that holds the most bytes, itself included, so
+/// one busy topic cannot crowd out a quiet one (every lane keeps its share, and its newest
+/// messages). When its own lane is that one and has nothing older to give up, the message is
+/// dropped itself. A message larger than the whole bound is still sent when no other droppable
+/// message waits, so a big one is not lost to its own size.
+/// </para>
+/// </remarks>
 internal sealed class SendQueue
 {
+    // Dropped entries stay in the order queue as holes until the writer passes them; past this
+    // many (and more holes than live entries) the queue is rebuilt, so a stalled writer cannot
+    // let the holes grow without bound.
+    private const int CompactAfter = 4096;
+
     private readonly object gate = new();
-    private readonly Queue<Entry> droppable = new();
+    private Queue<Entry> droppable = new();
     private readonly Queue<Entry> kept = new();
+    private readonly HashSet<Lane> active = new();
 
     // Rung after every change; capacity 1 is enough because the reader looks at both queues after each ring.
     private readonly Channel<bool> doorbell = Channel.CreateBounded<bool>(new BoundedChannelOptions(1) { FullMode = BoundedChannelFullMode.DropWrite, SingleReader = true });
-    private readonly int maxMessages;
     private readonly long maxBytes;
     private long droppableBytes;
+    private int droppableCount;
+    private int holes;
     private long keptBytes;
     private long sequence;
     private long dropped;
+    private bool backedUp;
     private bool completed;
 
-    public SendQueue(int maxMessages, long maxBytes)
+    public SendQueue(long maxBytes)
     {
-        this.maxMessages = maxMessages;
         this.maxBytes = maxBytes;
     }
 
-    /// <summary>How many droppable messages were dropped so far to keep within the bounds.</summary>
+    /// <summary>How many droppable messages were dropped so far to keep within the bound.</summary>
     public long Dropped => Interlocked.Read(ref dropped);
 
     /// <summary>How many messages wait now.</summary>
@@ -44,15 +70,26 @@ internal sealed class SendQueue
         {
             lock (gate)
             {
-                return droppable.Count + kept.Count;
+                return droppableCount + kept.Count;
             }
         }
     }
 
-    /// <summary>Queues one message; with <paramref name="mayDrop"/>, older droppable messages make room for it.</summary>
-    public SendOutcome Enqueue(byte[] message, bool mayDrop)
+    /// <summary>How many bytes wait now.</summary>
+    public long Bytes
     {
-        int droppedNow = 0;
+        get
+        {
+            lock (gate)
+            {
+                return droppableBytes + keptBytes;
+            }
+        }
+    }
+
+    /// <summary>Queues one message that must not be lost; <see cref="SendOutcome.Overflow"/> when such messages already fill their allowance.</summary>
+    public SendOutcome EnqueueKept(byte[] message)
+    {
         lock (gate)
         {
             if (completed)
@@ -60,34 +97,69 @@ internal sealed class SendQueue
                 return SendOutcome.Closed;
             }
 
-            if (mayDrop)
+            if (kept.Count > 0 && keptBytes + message.Length > maxBytes)
             {
-                droppable.Enqueue(new Entry(sequence++, message));
-                droppableBytes += message.Length;
-
-                // The newest message always stays, however large, so a big one is not lost to its own size.
-                while (droppable.Count > 1 && (droppable.Count > maxMessages || droppableBytes > maxBytes))
-                {
-                    droppableBytes -= droppable.Dequeue().Bytes.Length;
-                    droppedNow++;
-                }
-
-                dropped += droppedNow;
+                return SendOutcome.Overflow;
             }
-            else
-            {
-                if (kept.Count > 0 && (kept.Count >= maxMessages || keptBytes + message.Length > maxBytes))
-                {
-                    return SendOutcome.Overflow;
-                }
 
-                kept.Enqueue(new Entry(sequence++, message));
-                keptBytes += message.Length;
-            }
+            kept.Enqueue(new Entry(sequence++, message, null));
+            keptBytes += message.Length;
         }
 
         doorbell.Writer.TryWrite(true);
-        return droppedNow > 0 ? SendOutcome.QueuedAfterDropping : SendOutcome.Queued;
+        return SendOutcome.Queued;
+    }
+
+    /// <summary>Queues one message of <paramref name="lane"/>, dropping by the rules above when the queue is backed up.</summary>
+    public SendOutcome EnqueueDroppable(byte[] message, Lane lane)
+    {
+        bool droppedOthers = false;
+        lock (gate)
+        {
+            if (completed)
+            {
+                return SendOutcome.Closed;
+            }
+
+            if (droppableBytes + message.Length > maxBytes)
+            {
+                backedUp = true;
+            }
+
+            if (backedUp)
+            {
+                int queueLength = lane.QueueLength;
+                while (queueLength > 0 && lane.Waiting.Count >= queueLength)
+                {
+                    DropOldest(lane);
+                    droppedOthers = true;
+                }
+
+                while (droppableBytes + message.Length > maxBytes && droppableCount > 0)
+                {
+                    Lane largest = Largest(lane, message.Length);
+                    if (largest == lane && lane.Waiting.Count == 0)
+                    {
+                        Interlocked.Increment(ref dropped);
+                        return SendOutcome.Dropped;
+                    }
+
+                    DropOldest(largest);
+                    droppedOthers = true;
+                }
+            }
+
+            var entry = new Entry(sequence++, message, lane);
+            droppable.Enqueue(entry);
+            lane.Waiting.Enqueue(entry);
+            lane.Bytes += message.Length;
+            active.Add(lane);
+            droppableBytes += message.Length;
+            droppableCount++;
+        }
+
+        doorbell.Writer.TryWrite(true);
+        return droppedOthers ? SendOutcome.QueuedAfterDropping : SendOutcome.Queued;
     }
 
     /// <summary>The oldest waiting message, if any.</summary>
@@ -95,18 +167,34 @@ internal sealed class SendQueue
     {
         lock (gate)
         {
+            while (droppable.Count > 0 && droppable.Peek().Bytes is null)
+            {
+                droppable.Dequeue();
+                holes--;
+            }
+
             bool fromKept = kept.Count > 0 && (droppable.Count == 0 || kept.Peek().Sequence < droppable.Peek().Sequence);
             if (fromKept)
             {
-                message = kept.Dequeue().Bytes;
+                message = kept.Dequeue().Bytes!;
                 keptBytes -= message.Length;
                 return true;
             }
 
             if (droppable.Count > 0)
             {
-                message = droppable.Dequeue().Bytes;
+                Entry entry = droppable.Dequeue();
+
+                // The oldest live entry of all is the oldest of its lane too.
+                message = entry.Bytes!;
+                Left(entry.Lane!, message.Length);
                 droppableBytes -= message.Length;
+                if (--droppableCount == 0)
+                {
+                    // Everything that was waiting is out: as rosbridge's socket taking messages again.
+                    backedUp = false;
+                }
+
                 return true;
             }
 
@@ -122,7 +210,7 @@ internal sealed class SendQueue
         {
             lock (gate)
             {
-                if (droppable.Count + kept.Count > 0)
+                if (droppableCount + kept.Count > 0)
                 {
                     return true;
                 }
@@ -148,5 +236,91 @@ internal sealed class SendQueue
         doorbell.Writer.TryWrite(true);
     }
 
-    private readonly record struct Entry(long Sequence, byte[] Bytes);
+    // The lane with the most bytes waiting, counting the new message into its own lane's.
+    private Lane Largest(Lane own, int incoming)
+    {
+        Lane largest = own;
+        long most = own.Bytes + incoming;
+        foreach (Lane other in active)
+        {
+            if (other.Bytes > most)
+            {
+                largest = other;
+                most = other.Bytes;
+            }
+        }
+
+        return largest;
+    }
+
+    // Takes the oldest message of `lane` out of its accounting (the writer sent it, or it is dropped).
+    private void Left(Lane lane, int length)
+    {
+        lane.Waiting.Dequeue();
+        lane.Bytes -= length;
+        if (lane.Waiting.Count == 0)
+        {
+            active.Remove(lane);
+        }
+    }
+
+    private void DropOldest(Lane lane)
+    {
+        Entry entry = lane.Waiting.Peek();
+        Left(lane, entry.Bytes!.Length);
+        droppableBytes -= entry.Bytes!.Length;
+        droppableCount--;
+        entry.Bytes = null;
+        holes++;
+        Interlocked.Increment(ref dropped);
+        if (holes > CompactAfter && holes > droppableCount)
+        {
+            var live = new Queue<Entry>(droppableCount);
+            foreach (Entry waiting in droppable)
+            {
+                if (waiting.Bytes is not null)
+                {
+                    live.Enqueue(waiting);
+                }
+            }
+
+            droppable = live;
+            holes = 0;
+        }
+    }
+
+    /// <summary>
+    /// The messages of one subscription (or one stream of action feedback) in a client's queue.
+    /// Touched only under its queue's lock, except <see cref="QueueLength"/>.
+    /// </summary>
+    public sealed class Lane
+    {
+        private int queueLength;
+
+        public Lane(int queueLength = 0)
+        {
+            this.queueLength = queueLength;
+        }
+
+        /// <summary>How many of its messages may wait while the queue is backed up; 0 bounds them only by bytes.</summary>
+        public int QueueLength
+        {
+            get => Volatile.Read(ref queueLength);
+            set => Volatile.Write(ref queueLength, value);
+        }
+
+        internal Queue<Entry> Waiting { get; } = new();
+
+        internal long Bytes { get; set; }
+    }
+
+    internal sealed class Entry(long sequence, byte[]? bytes, Lane? lane)
+    {
+        public long Sequence { get; } = sequence;
+
+        /// <summary>The message; <c>null</c> once dropped.</summary>
+        public byte[]? Bytes { get; set; } = bytes;
+
+        public Lane? Lane { get; } = lane;
+    }
 }

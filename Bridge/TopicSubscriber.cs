@@ -10,13 +10,18 @@ using RosSharp.Bridge.Compression;
 /// makes to a topic, it gets each message once, as rosbridge does; like rosbridge, the client's
 /// subscriptions share the smallest <c>throttle_rate</c> and the smallest <c>queue_length</c>
 /// (rosbridge_library's subscribe.py takes the minimum of both),
-/// and the strongest <c>compression</c> (see <see cref="TopicCompression"/>).
+/// and the strongest <c>compression</c> (see <see cref="TopicCompression"/>). As rosbridge's
+/// queue handler does, a <c>queue_length</c> of N ≥ 1 applies whatever the <c>throttle_rate</c>:
+/// while the client's send queue is backed up, its newest N messages on this topic wait and
+/// older ones are dropped (see <see cref="SendQueue"/>); with a <c>throttle_rate</c> they also
+/// wait out the interval in <see cref="MessageThrottle"/>.
 /// </summary>
 /// <remarks>Used only under <see cref="TopicRouter"/>'s lock.</remarks>
 internal sealed class TopicSubscriber : IDisposable
 {
     // A subscribe without an id is kept under the empty key, as rosbridge keeps it under None.
     private readonly Dictionary<string, (int ThrottleRate, int QueueLength, TopicCompression Compression)> subscriptions = new(StringComparer.Ordinal);
+    private readonly SendQueue.Lane lane = new();
     private MessageThrottle? throttle;
 
     public TopicSubscriber(BridgeConnection client)
@@ -72,7 +77,7 @@ internal sealed class TopicSubscriber : IDisposable
         }
         else if (throttle is null)
         {
-            Client.SendDroppable(publish);
+            Client.SendDroppable(publish, lane);
         }
         else
         {
@@ -91,6 +96,7 @@ internal sealed class TopicSubscriber : IDisposable
         int rate = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.ThrottleRate);
         int queue = subscriptions.Count == 0 ? 0 : subscriptions.Values.Min(s => s.QueueLength);
         Compression = subscriptions.Count == 0 ? TopicCompression.None : subscriptions.Values.Max(s => s.Compression);
+        lane.QueueLength = queue;
         if (throttle is not null && throttle.ThrottleRate == rate && throttle.QueueLength == queue)
         {
             return;
@@ -98,6 +104,6 @@ internal sealed class TopicSubscriber : IDisposable
 
         throttle?.Dispose();
         // Without a throttle rate, messages go straight to the client's send queue.
-        throttle = rate > 0 ? new MessageThrottle(Client, rate, queue) : null;
+        throttle = rate > 0 ? new MessageThrottle(Client, lane, rate, queue) : null;
     }
 }

@@ -23,6 +23,7 @@ public class BridgeProgramTests
         Assert.Contains("--host", output);
         Assert.Contains("--port", output);
         Assert.Contains("--fragment-size", output);
+        Assert.Contains("--send-queue-bytes", output);
     }
 
     [Theory]
@@ -85,7 +86,7 @@ public class BridgeProgramTests
     [Fact]
     public void The_command_line_reads_limits_secret_and_certificate_and_takes_secrets_from_the_environment()
     {
-        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--fragment-size", "4096", "--cert", "bridge.pfx" }, out string? error, name => name switch
+        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--fragment-size", "4096", "--send-queue-bytes", "5000000000", "--cert", "bridge.pfx" }, out string? error, name => name switch
         {
             BridgeCommandLine.SecretVariable => "from the environment",
             BridgeCommandLine.CertificatePasswordVariable => "pfx password",
@@ -96,6 +97,8 @@ public class BridgeProgramTests
         Assert.Null(error);
         Assert.Equal(3, parsed!.Options.MaxClients);
         Assert.Equal(4096, parsed.Options.FragmentSize);
+        Assert.Equal(5_000_000_000, parsed.Options.MaxSendQueueBytes);
+        Assert.Equal(64L * 1024 * 1024, overridden!.Options.MaxSendQueueBytes);
         Assert.Equal("bridge.pfx", parsed.Options.CertificatePath);
         Assert.Equal("from the environment", parsed.Options.AuthenticationSecret);
         Assert.Equal("pfx password", parsed.Options.CertificatePassword);
@@ -106,6 +109,8 @@ public class BridgeProgramTests
         Assert.Contains("--max-clients", refused);
         Assert.Null(BridgeCommandLine.Parse(new[] { "--fragment-size", "0" }, out string? noSize));
         Assert.Contains("--fragment-size", noSize);
+        Assert.Null(BridgeCommandLine.Parse(new[] { "--send-queue-bytes", "0" }, out string? noQueue));
+        Assert.Contains("--send-queue-bytes takes a positive number", noQueue);
     }
 
     private static string[] CommandLine(string[] args) =>

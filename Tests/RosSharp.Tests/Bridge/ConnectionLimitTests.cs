@@ -19,10 +19,10 @@ public class ConnectionLimitTests
     {
         const int Total = 100_000;
         const int Batch = 500;
-        const int QueueLength = 1000;
+        const long QueueBytes = 256 * 1024;
         const long HeapBound = 8L * 1024 * 1024;
         string payload = new('p', 200);
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueLength = QueueLength });
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueBytes = QueueBytes });
         string topic = Names.Unique("/flood");
 
         // Never calls ReceiveAsync: the kernel's buffers fill, then the bridge's queue for it.
@@ -61,7 +61,7 @@ public class ConnectionLimitTests
 
         Assert.Equal(Total, inOrder);
         Assert.True(slow.DroppedMessages > 0, "The stalled subscriber dropped nothing.");
-        Assert.True(slow.QueuedMessages <= QueueLength, $"The stalled subscriber's queue holds {slow.QueuedMessages} messages, over the bound of {QueueLength}.");
+        Assert.True(slow.QueuedBytes <= QueueBytes, $"The stalled subscriber's queue holds {slow.QueuedBytes} bytes, over the bound of {QueueBytes}.");
         Assert.True(heapGrowth < HeapBound, $"The heap grew by {heapGrowth / 1024} KiB while a subscriber stalled; the bound is {HeapBound / 1024} KiB (unbounded, the 100,000 messages would take over 20 MiB).");
         Assert.Equal(1, bridge.GetConnectionStatistics().Count(c => c.DroppedMessages > 0));
     }
