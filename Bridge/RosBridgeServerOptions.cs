@@ -104,7 +104,8 @@ public sealed record RosBridgeServerOptions
     /// the client disconnects. The client still gets a <c>status</c> for each. Zero logs every one.
     /// Messages dropped for a client (see <see cref="MaxSendQueueBytes"/>) are reported at most
     /// once per this interval too, with the count since the last report; the count left at the
-    /// end of a burst is reported when the interval has passed.
+    /// end of a burst is reported when the interval has passed (with zero, every drop is reported
+    /// at once: to a client that has stopped reading, each report is one more message kept for it).
     /// </summary>
     public TimeSpan RepeatedWarningInterval { get; init; } = TimeSpan.FromSeconds(10);
 

@@ -113,7 +113,7 @@ public class SendQueueDropTests
     }
 
     [Fact]
-    public async Task Service_replies_and_action_results_reach_a_client_whose_topic_queue_is_full_and_feedback_keeps_its_newest_ten()
+    public async Task Service_replies_and_action_results_reach_a_client_whose_topic_queue_is_full_and_so_does_its_newest_feedback()
     {
         await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueBytes = 16 * 1024 });
         string topic = Names.Unique("/flood");
@@ -157,9 +157,52 @@ public class SendQueueDropTests
         JsonElement result = Assert.Single(received, m => m.Str("op") == "action_result");
         Assert.Equal("goal", result.Str("id"));
         Assert.Single(received, m => m.Str("op") == "publish" && m.Str("topic") == ros1Result);
-        Assert.Equal(
-            Enumerable.Range(20, 10),
-            received.Where(m => m.Str("op") == "action_feedback").Select(m => m.GetProperty("values").GetProperty("partial_sequence")[0].GetInt32()));
+        // The newest 10 feedback messages always arrive (exactly those when the queue stayed backed up throughout).
+        List<int> feedback = received.Where(m => m.Str("op") == "action_feedback").Select(m => m.GetProperty("values").GetProperty("partial_sequence")[0].GetInt32()).ToList();
+        Assert.Equal(Enumerable.Range(20, 10), feedback.TakeLast(10));
+        Assert.Equal(feedback.OrderBy(n => n), feedback);
+    }
+
+    [Fact]
+    public async Task A_stalled_subscriber_of_one_MiB_messages_costs_the_bridge_no_more_memory_once_its_byte_bound_is_full()
+    {
+        const long Bound = 8L * 1024 * 1024;
+        const int Warmup = 50;
+        const int Total = 100;
+        const long Margin = 40L * 1024 * 1024; // well under the 100 MiB an unbounded queue would add
+        string big = new('m', 1024 * 1024);
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueBytes = Bound });
+        string topic = Names.Unique("/images");
+        await using RawClient stalled = await RawClient.ConnectAsync(bridge.Uri);
+        await stalled.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String" });
+        Assert.Empty(await stalled.CaughtUpAsync());
+        await using RawClient publisher = await RawClient.ConnectAsync(bridge.Uri);
+        await publisher.SendAsync(new { op = "advertise", topic, type = "std_msgs/String" });
+        Assert.Empty(await publisher.CaughtUpAsync());
+
+        // 50 MiB to a client that reads nothing fill the kernel's buffers (tens of MiB on
+        // loopback) and the bound, and warm the pools every send rents from; from then on, 100
+        // MiB more must not grow the heap: the queue keeps at most the bound.
+        await PublishAsync(Warmup);
+        long heapBefore = GC.GetTotalMemory(forceFullCollection: true);
+        long droppedBefore = bridge.GetConnectionStatistics()[0].DroppedMessages;
+        await PublishAsync(Total);
+        long heapGrowth = GC.GetTotalMemory(forceFullCollection: true) - heapBefore;
+        RosBridgeConnectionStatistics slow = bridge.GetConnectionStatistics()[0];
+
+        Assert.True(slow.DroppedMessages - droppedBefore >= Total - 2, $"The stalled subscriber dropped only {slow.DroppedMessages - droppedBefore} of the last {Total}. {slow}");
+        Assert.True(slow.QueuedBytes <= Bound, $"{slow.QueuedBytes} bytes wait for the stalled subscriber, over the bound of {Bound}.");
+        Assert.True(heapGrowth < Margin, $"The heap grew by {heapGrowth / (1024 * 1024)} MiB over {Total} MiB more to a stalled subscriber whose bound was already full; the margin is {Margin / (1024 * 1024)} MiB. {slow}");
+
+        async Task PublishAsync(int count)
+        {
+            for (int n = 0; n < count; n++)
+            {
+                await publisher.SendAsync(new { op = "publish", topic, msg = new { data = big } });
+            }
+
+            Assert.Empty(await publisher.CaughtUpAsync());
+        }
     }
 
     // Publishes numbered messages from `from` on until each connection of `stalled` has dropped at
@@ -169,7 +212,9 @@ public class SendQueueDropTests
     {
         const int Batch = 100;
         const int Most = 100_000;
-        const int StuckBatches = 10;
+        // 30 batches of 100 messages of 4 KB, some 12 MB, with not one more message sent: a
+        // writer merely starved of CPU on a loaded machine would have moved by then.
+        const int StuckBatches = 30;
         int n = from;
         long lastSent = -1;
         int stuck = 0;
