@@ -100,7 +100,7 @@ public sealed class RosMessageGenerator : IIncrementalGenerator
         try
         {
             InterfaceDefinition definition = InterfaceParser.Parse(package, file.Path, file.Text, dialect);
-            ImmutableArray<GeneratedSource> sources = CSharpEmitter.Emit(definition, settings.OptionsFor(dialect))
+            ImmutableArray<GeneratedSource> sources = CSharpEmitter.Emit(definition, settings.Options())
                 .Select(emitted => new GeneratedSource($"{emitted.Namespace}.{emitted.ClassName}.g.cs", emitted.Text))
                 .ToImmutableArray();
             return new GenerationResult(file.Path, new EquatableArray<GeneratedSource>(sources), null);

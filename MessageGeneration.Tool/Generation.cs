@@ -94,7 +94,7 @@ internal sealed class Generation
         Definitions++;
     }
 
-    /// <summary>The folder of a namespace: its part under the root namespace, one folder per dot (<c>Geometry</c>, <c>Ros2/Std</c>).</summary>
+    /// <summary>The folder of a namespace: its part under the root namespace, one folder per dot (<c>Geometry</c>, <c>Nav2</c>; <c>My/Robot</c> for <c>…MessageTypes.My.Robot</c>).</summary>
     private string NamespaceFolder(string space)
     {
         string root = options.RootNamespace + ".";

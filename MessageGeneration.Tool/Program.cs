@@ -29,7 +29,7 @@ internal static class Program
         Files are written as DIR/<Package>/<msg|srv|action>/<Class>.cs, in the namespace
         RosSharp.RosBridgeClient.MessageTypes.<Package> (ROS#'s: geometry_msgs -> Geometry), with
         an action's wrappers (<Name>ActionGoal, ...) beside its goal, result and feedback. ROS 1's
-        std_msgs/Time and Duration are left out: RosSharp.MessageTypes has them by hand.
+        std_msgs/Time and Duration are left out: RosSharp.MessageTypes.Ros1 has them by hand.
 
         All or nothing: every definition is read and emitted before any file is written. On any
         problem each is printed to standard error as file:line: problem, nothing is written, and
@@ -139,7 +139,7 @@ internal static class Program
 
         if (generation.Skipped.Count > 0)
         {
-            Console.WriteLine($"Left out {string.Join(", ", generation.Skipped)}: RosSharp.MessageTypes has them by hand.");
+            Console.WriteLine($"Left out {string.Join(", ", generation.Skipped)}: RosSharp.MessageTypes.Ros1 has them by hand.");
         }
 
         Console.WriteLine($"Wrote {Count(generation.Files.Count, "file")} from {Count(generation.Definitions, "definition")} in {Count(inputs.PackageCount, "package")} to {output}.");

@@ -14,8 +14,8 @@ public sealed class CSharpEmitterOptions
     public string RootNamespace { get; init; } = "RosSharp.RosBridgeClient.MessageTypes";
 
     /// <summary>
-    /// Whole namespaces for some packages, in place of ROS#'s rule: for example <c>std_msgs</c> to
-    /// <c>RosSharp.RosBridgeClient.MessageTypes.Ros2.Std</c>, where RosSharp.MessageTypes keeps ROS 2's std_msgs.
+    /// Whole namespaces for some packages, in place of ROS#'s rule: for example <c>my_robot_msgs</c>
+    /// to <c>MyCompany.Robot.Messages</c>.
     /// </summary>
     public IReadOnlyDictionary<string, string> PackageNamespaces { get; init; } = new Dictionary<string, string>();
 

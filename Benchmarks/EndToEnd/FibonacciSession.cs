@@ -1,5 +1,7 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
@@ -12,8 +14,8 @@ using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.Ros2;
 using Ros1 = RosSharp.RosBridgeClient.Actions.Ros1;
 using Ros1Types = RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
-using Ros2 = RosSharp.RosBridgeClient.Actions.Ros2;
-using Ros2Types = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Ros2 = ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using Ros2Types = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>A bridge, a Fibonacci action server with no step delay on one socket, and a client on another.</summary>
 public sealed class FibonacciSession : IAsyncDisposable

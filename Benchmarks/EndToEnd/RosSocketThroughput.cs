@@ -1,13 +1,15 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
+extern alias ros2;
+
 using System;
 using System.Threading.Tasks;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
-using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
+using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
 /// <summary>Publisher → our bridge → subscriber, each a <see cref="RosSocket"/> on its own connection.</summary>
 public static class RosSocketThroughput

@@ -1,8 +1,10 @@
 namespace RosSharp.Benchmarks.Micro;
 
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+extern alias ros2;
+
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.RosBridgeClient.Operations;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
 
 /// <summary>The envelopes the micro benchmarks and the end-to-end runs send: the same shapes a robot sends.</summary>
 public static class SamplePayloads

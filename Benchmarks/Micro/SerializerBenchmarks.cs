@@ -1,10 +1,12 @@
 namespace RosSharp.Benchmarks.Micro;
 
+extern alias ros2;
+
 using BenchmarkDotNet.Attributes;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
 
 /// <summary>
 /// Serialize and deserialize, with each serializer, the envelopes that dominate real traffic.

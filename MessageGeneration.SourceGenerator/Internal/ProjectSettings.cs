@@ -38,21 +38,10 @@ internal sealed record ProjectSettings(EquatableArray<PackageNamespace> Namespac
         return new ProjectSettings(new EquatableArray<PackageNamespace>(namespaces.ToImmutable()), invalid);
     }
 
-    /// <summary>
-    /// The emitter's options for a definition of <paramref name="dialect"/>: for ROS 2, std_msgs and
-    /// sensor_msgs where RosSharp.MessageTypes keeps ROS 2's (<c>…MessageTypes.Ros2.Std</c>,
-    /// <c>…Ros2.Sensor</c>; the default layout has ROS 1's there); then the project's entries.
-    /// </summary>
-    public CSharpEmitterOptions OptionsFor(RosDialect dialect)
+    /// <summary>The emitter's options: ROS#'s layout, with the project's entries in place of its rule for their packages.</summary>
+    public CSharpEmitterOptions Options()
     {
         var map = new Dictionary<string, string>(StringComparer.Ordinal);
-        if (dialect == RosDialect.Ros2)
-        {
-            string root = CSharpEmitterOptions.Default.RootNamespace;
-            map["std_msgs"] = root + ".Ros2.Std";
-            map["sensor_msgs"] = root + ".Ros2.Sensor";
-        }
-
         foreach (PackageNamespace entry in Namespaces)
         {
             map[entry.Package] = entry.Namespace;

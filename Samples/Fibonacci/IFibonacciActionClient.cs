@@ -10,7 +10,7 @@ public interface IFibonacciActionClient
     /// <summary>
     /// Waits up to <paramref name="timeout"/> for the action server: its status array (ROS 1), or
     /// its name in rosapi's <c>/rosapi/action_servers</c> (ROS 2; throws
-    /// <see cref="RosSharp.RosBridgeClient.Actions.Ros2.RosapiUnavailableException"/> when rosapi
+    /// <c>RosapiUnavailableException</c> (ROS 2) when rosapi
     /// is not answering).
     /// </summary>
     /// <returns>Whether a server answered in time.</returns>

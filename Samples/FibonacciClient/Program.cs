@@ -1,3 +1,5 @@
+extern alias ros2;
+
 // The Fibonacci action client: sends one goal to a rosbridge, prints the feedback and the result.
 // Exit codes: 0 the goal ended as asked (succeeded; canceled with --cancel-after), 1 it ended
 // otherwise, 2 usage error, unreachable bridge, no action server, or timeout.
@@ -7,7 +9,7 @@ using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
 

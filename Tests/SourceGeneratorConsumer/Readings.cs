@@ -13,7 +13,7 @@ public static class Readings
     public static CountdownGoal Goal(int from) => new() { from = from };
 
     /// <summary>A ROS 1 message, with its constant.</summary>
-    public static Legacy Labelled(string label) => new() { label = label, header = new RosSharp.RosBridgeClient.MessageTypes.Std.Header { frame_id = "map" } };
+    public static Legacy Labelled(string label) => new() { label = label };
 
     /// <summary>The ROS 1 message's constant.</summary>
     public const byte Level = Legacy.LEVEL;

@@ -7,6 +7,7 @@ using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
+using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The ROS 1 Fibonacci client of the reference; it also prints feedback and the result as they arrive.</summary>
 public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionClient

@@ -8,6 +8,7 @@ using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
+using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>
 /// The ROS 1 Fibonacci server of the reference, with its defects fixed: each goal has its own

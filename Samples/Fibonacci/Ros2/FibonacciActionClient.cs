@@ -1,12 +1,15 @@
 namespace RosSharp.Samples.Fibonacci.Ros2;
 
+extern alias ros2;
+
 using System;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The ROS 2 Fibonacci client of the reference, printing feedback and the result as they arrive.</summary>
 public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionClient

@@ -1,10 +1,12 @@
 namespace RosSharp.Samples.Fibonacci.Ros2;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>
 /// The Fibonacci work for the async face, <see cref="ActionServer{TGoal, TFeedback, TResult}"/>:

@@ -6,6 +6,7 @@ using System.Threading;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
+using RosSharp.RosBridgeClient.Actionlib;
 
 namespace RosSharp.RosBridgeClient.ReferenceSnippets.Ros1
 {

@@ -1,7 +1,9 @@
+extern alias ros2;
+
 // The reference's ROS 2 console examples, verbatim inside the smallest class that holds them.
 // The "..." of the reference (what a program does between start and end) is a parameter here.
 using System;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 namespace RosSharp.RosBridgeClient.ReferenceSnippets.Ros2
 {

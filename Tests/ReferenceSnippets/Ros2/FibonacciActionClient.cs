@@ -1,9 +1,12 @@
+extern alias ros2;
+
 // Verbatim from the reference (ROS2 Humble, FibonacciActionClient); only usings and the namespace added.
 // The flattened text of the reference lost the line break after each // comment; it is restored, nothing else.
 using System;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 namespace RosSharp.RosBridgeClient.ReferenceSnippets.Ros2
 {

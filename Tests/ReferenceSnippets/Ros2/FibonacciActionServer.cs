@@ -1,11 +1,14 @@
+extern alias ros2;
+
 // Verbatim from the reference (ROS2 Humble, FibonacciActionServer); only usings and the namespace added.
 // The flattened text of the reference lost the line break after each // comment; it is restored, nothing else.
 using System;
 using System.Collections.Generic;
 using System.Threading;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 namespace RosSharp.RosBridgeClient.ReferenceSnippets.Ros2
 {

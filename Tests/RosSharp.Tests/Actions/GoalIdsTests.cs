@@ -2,7 +2,7 @@ namespace RosSharp.Tests.Actions;
 
 using System;
 using System.Text.RegularExpressions;
-using RosSharp.RosBridgeClient.Actions.Internal;
+using RosSharp.RosBridgeClient.Actions.Core;
 using Xunit;
 
 public class GoalIdsTests

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Bridge;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -8,7 +10,7 @@ using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using Xunit;
 
 public class ActionRelayTests : IClassFixture<BridgeFixture>

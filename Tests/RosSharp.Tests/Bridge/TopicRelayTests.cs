@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Bridge;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -201,13 +203,13 @@ public class TopicRelayTests : IClassFixture<BridgeFixture>
     {
         string topic = Names.Unique("/spelling");
         await using RosSocket talker = await BridgeClient.ConnectAsync(bridge.Uri);
-        string id = talker.Advertise<RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String>(topic);
+        string id = talker.Advertise<ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String>(topic);
         await talker.CaughtUpAsync();
         await using RawClient listener = await RawClient.ConnectAsync(bridge.Uri);
         await listener.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String" });
         Assert.Empty(await listener.CaughtUpAsync());
 
-        talker.Publish(id, new RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String { data = "hello" });
+        talker.Publish(id, new ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String { data = "hello" });
 
         Assert.Equal("hello", (await listener.ExpectAsync("publish")).GetProperty("msg").Str("data"));
     }

@@ -1,16 +1,19 @@
 namespace RosSharp.Tests.EndToEnd;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.RosBridgeClient.Protocols;
 using Xunit;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 // The README's code, as written there, so the documentation cannot drift from the library.
 public class ReadmeExampleTests

@@ -1,12 +1,15 @@
 namespace RosSharp.Tests.EndToEnd;
 
+extern alias ros2;
+
 using System;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using Xunit;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 using ReferenceClient = RosSharp.RosBridgeClient.ReferenceSnippets.Ros2.FibonacciActionClient;
 using ReferenceServer = RosSharp.RosBridgeClient.ReferenceSnippets.Ros2.FibonacciActionServer;
 

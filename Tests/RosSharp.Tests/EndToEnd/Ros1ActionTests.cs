@@ -14,6 +14,7 @@ using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer;
 

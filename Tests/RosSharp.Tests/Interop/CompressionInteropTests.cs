@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Interop;
 
+extern alias ros2;
+
 using System;
 using System.Linq;
 using System.Text.Json;
@@ -8,8 +10,8 @@ using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Bridge;
 using Xunit;
 using Ros1Image = RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
-using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
+using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
 // roslibjs's Topic subscribing with compression through the embedded bridge: its own decoders
 // (cbor2 for the binary CBOR frames, fast-png for op png) must read what our bridge sends as

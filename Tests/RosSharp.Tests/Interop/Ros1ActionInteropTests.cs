@@ -13,6 +13,7 @@ using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Bridge;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer;
 

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Interop;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
@@ -7,12 +9,13 @@ using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Bridge;
 using Xunit;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer;
 

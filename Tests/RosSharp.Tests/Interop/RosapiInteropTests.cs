@@ -1,14 +1,17 @@
 namespace RosSharp.Tests.Interop;
 
+extern alias ros2;
+
 using System;
 using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Tests.Bridge;
 using Xunit;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer;
 
 // rosapi's /rosapi/action_servers between roslibjs and us through the embedded bridge: roslibjs

@@ -1,10 +1,13 @@
 namespace RosSharp.Tests.Interop;
 
+extern alias ros2;
+
 using System.Collections.Generic;
 using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Bridge;
 using Xunit;

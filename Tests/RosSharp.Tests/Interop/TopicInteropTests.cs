@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Interop;
 
+extern alias ros2;
+
 using System;
 using System.Text.Json;
 using System.Threading.Tasks;
@@ -7,8 +9,8 @@ using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Bridge;
 using Xunit;
 using Ros1Image = RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
-using Ros2String = RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
+using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
 // Topics both ways between roslibjs's Topic and our RosSocket, through the embedded bridge:
 // non-ASCII text, and a 1 MiB uint8[] (an image's data), which roslibjs sees as base64 text.

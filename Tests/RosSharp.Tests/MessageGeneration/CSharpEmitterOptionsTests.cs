@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.MessageGeneration;
 
+extern alias ros2;
+
 using System.Collections.Generic;
 using RosSharp.MessageGeneration;
 using Xunit;
@@ -32,10 +34,10 @@ public class CSharpEmitterOptionsTests
         var options = new CSharpEmitterOptions
         {
             RootNamespace = "My.Messages",
-            PackageNamespaces = new Dictionary<string, string> { ["std_msgs"] = "RosSharp.RosBridgeClient.MessageTypes.Ros2.Std" },
+            PackageNamespaces = new Dictionary<string, string> { ["std_msgs"] = "ros2::RosSharp.RosBridgeClient.MessageTypes.Std" },
         };
 
-        Assert.Equal("RosSharp.RosBridgeClient.MessageTypes.Ros2.Std", options.NamespaceOf("std_msgs"));
+        Assert.Equal("ros2::RosSharp.RosBridgeClient.MessageTypes.Std", options.NamespaceOf("std_msgs"));
         Assert.Equal("My.Messages.Geometry", options.NamespaceOf("geometry_msgs"));
     }
 }

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.MessageGeneration;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -46,7 +48,7 @@ public class GeneratedCodeTests
         Assert.All(((Array)Get(tricky, "inners")!).Cast<object?>(), inner => Assert.NotNull(inner));
         Assert.Equal(2, ((Array)Get(tricky, "inners")!).Length);
         Assert.NotNull(Get(tricky, "position"));
-        Assert.IsType<RosSharp.RosBridgeClient.MessageTypes.BuiltinInterfaces.Time>(Get(tricky, "stamp"));
+        Assert.IsType<ros2::RosSharp.RosBridgeClient.MessageTypes.BuiltinInterfaces.Time>(Get(tricky, "stamp"));
         Assert.Equal("a # b", tricky.GetType().GetField("GREETING")!.GetRawConstantValue());
         Assert.Equal(0.5f, tricky.GetType().GetField("RATIO")!.GetRawConstantValue());
         Assert.Equal("rossharp_test_msgs/msg/Tricky", Message.GetRosMessageName(tricky.GetType()));
@@ -77,8 +79,8 @@ public class GeneratedCodeTests
         Assembly compiled = await Task.Run(() => GeneratedAssembly.Compile("Ros2Namespaces", options, stamped));
 
         Type type = compiled.GetType(Space + "RossharpTest.Stamped", throwOnError: true)!;
-        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.Header), type.GetProperty("header")!.PropertyType);
-        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.String), type.GetProperty("text")!.PropertyType);
+        Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header), type.GetProperty("header")!.PropertyType);
+        Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String), type.GetProperty("text")!.PropertyType);
     }
 
     [Fact(Timeout = 120_000)]

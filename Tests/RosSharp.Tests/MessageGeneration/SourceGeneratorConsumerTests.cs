@@ -36,7 +36,7 @@ public class SourceGeneratorConsumerTests
         Assert.Equal("rossharp_legacy_msgs/Legacy", Message.GetRosMessageName(typeof(Legacy)));
         Assert.Equal(3, Readings.Level);
         Assert.Equal(
-            "{\"header\":{\"seq\":0,\"stamp\":{\"secs\":0,\"nsecs\":0},\"frame_id\":\"map\"},\"label\":\"x\"}",
+            "{\"label\":\"x\"}",
             Encoding.UTF8.GetString(MicrosoftSerializer.Instance.Serialize(Readings.Labelled("x"))));
     }
 }

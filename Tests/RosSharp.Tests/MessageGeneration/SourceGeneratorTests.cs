@@ -2,6 +2,8 @@ extern alias SourceGenerator;
 
 namespace RosSharp.Tests.MessageGeneration;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Collections.Immutable;
@@ -65,7 +67,7 @@ public class SourceGeneratorTests
 
         Assert.Empty(run.Diagnostics);
         Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGeneratedNamespaces", run.GeneratedTrees));
-        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Ros2.Std.Header), assembly.GetType("My.Demo.Stamped", throwOnError: true)!.GetProperty("header")!.PropertyType);
+        Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header), assembly.GetType("My.Demo.Stamped", throwOnError: true)!.GetProperty("header")!.PropertyType);
         Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header), assembly.GetType("My.Old.Old", throwOnError: true)!.GetProperty("header")!.PropertyType);
     }
 

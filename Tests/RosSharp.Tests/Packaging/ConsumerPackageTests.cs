@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Packaging;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -8,8 +10,8 @@ using System.Linq;
 using System.Text.RegularExpressions;
 using System.Threading.Tasks;
 using System.Xml.Linq;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.Ros2;
 using RosSharp.Tests.EndToEnd;

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Packaging;
 
+extern alias ros2;
+
 using System.IO;
 using System.Linq;
 using System.Xml.Linq;
@@ -18,8 +20,8 @@ internal static class ConsumerProject
         using System.Globalization;
         using System.Threading;
         using RosSharp.RosBridgeClient;
-        using RosSharp.RosBridgeClient.Actions.Ros2;
-        using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+        using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+        using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
         using RosSharp.RosBridgeClient.Protocols;
 
         using var limit = new CancellationTokenSource(TimeSpan.FromSeconds(30));

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Packaging;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -7,13 +9,12 @@ using System.Linq;
 using System.Reflection;
 using PublicApiGenerator;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.MessageTypes.Std;
 using Xunit;
 using Xunit.Abstractions;
-using ActionClient = RosSharp.RosBridgeClient.Actions.Ros2.ActionClient<
-    RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces.FibonacciGoal,
-    RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces.FibonacciFeedback,
-    RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces.FibonacciResult>;
+using Ros1Header = RosSharp.RosBridgeClient.MessageTypes.Std.Header;
+using Ros1Status = RosSharp.RosBridgeClient.Actionlib.ActionStatus;
+using Ros2Header = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header;
+using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 
 /// <summary>
 /// Each package's public API against the listing approved in <c>Packaging/Api/</c>, so that a
@@ -29,9 +30,13 @@ public class PublicApiTests
 
     private static readonly Dictionary<string, Assembly> Packages = new[]
     {
+        typeof(Message).Assembly,
         typeof(RosSocket).Assembly,
-        typeof(Header).Assembly,
-        typeof(ActionClient).Assembly,
+        typeof(Ros1Header).Assembly,
+        typeof(Ros2Header).Assembly,
+        typeof(RosSharp.RosBridgeClient.Actions.Core.GoalIds).Assembly,
+        typeof(Ros1Status).Assembly,
+        typeof(Ros2Status).Assembly,
         typeof(RosSharp.MessageGeneration.InterfaceParser).Assembly,
     }.ToDictionary(assembly => assembly.GetName().Name!);
 

@@ -14,6 +14,7 @@ using RosSharp.Tests.Support;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
 using Xunit.Abstractions;
+using RosSharp.RosBridgeClient.Actionlib;
 using FibonacciActionClient = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient;
 using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer;
 

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Reliability;
 
+extern alias ros2;
+
 using System;
 using System.Threading;
 using System.Threading.Tasks;
@@ -11,10 +13,10 @@ using Xunit;
 using Xunit.Abstractions;
 using Ros1 = RosSharp.RosBridgeClient.Actions.Ros1;
 using Ros1Fib = RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
-using Ros1Status = RosSharp.RosBridgeClient.MessageTypes.Actionlib.ActionStatus;
-using Ros2 = RosSharp.RosBridgeClient.Actions.Ros2;
-using Ros2Fib = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
-using Ros2Status = RosSharp.RosBridgeClient.MessageTypes.Action.ActionStatus;
+using Ros1Status = RosSharp.RosBridgeClient.Actionlib.ActionStatus;
+using Ros2 = ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using Ros2Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 
 /// <summary>
 /// The embedded bridge stopped and started again on the same port under a running client and

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.Reliability;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -11,9 +13,9 @@ using RosSharp.RosBridgeClient.Actions;
 using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
-using Fib = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
-using Ros2 = RosSharp.RosBridgeClient.Actions.Ros2;
-using Ros2Status = RosSharp.RosBridgeClient.MessageTypes.Action.ActionStatus;
+using Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Ros2 = ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
 /// <summary>A socket with reconnect on, against a scripted bridge that drops, stops and restarts.</summary>

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -7,6 +9,7 @@ using System.Reflection;
 using System.Text;
 using RosSharp.RosBridgeClient;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Tests.Support;
 using Xunit;
@@ -24,18 +27,18 @@ public class MessageJsonTests
     /// <summary>What <see cref="SampleMessages.Create"/> of each type must become; § stands for <see cref="S"/>.</summary>
     private static readonly Dictionary<Type, string> Golden = new Dictionary<Type, string>
     {
-        [typeof(M.Action.CancelGoalRequest)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}}""",
-        [typeof(M.Action.CancelGoalResponse)] = """{"return_code":-128,"goals_canceling":[{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}}]}""",
-        [typeof(M.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
-        [typeof(M.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
-        [typeof(M.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M2.Action.CancelGoalRequest)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}}""",
+        [typeof(M2.Action.CancelGoalResponse)] = """{"return_code":-128,"goals_canceling":[{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}}]}""",
+        [typeof(M2.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
+        [typeof(M2.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
+        [typeof(M2.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
         [typeof(M.Actionlib.GoalID)] = """{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§}""",
         [typeof(M.Actionlib.GoalStatus)] = """{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§}""",
         [typeof(M.Actionlib.GoalStatusArray)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status_list":[{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},{"goal_id":{"stamp":{"secs":0,"nsecs":0},"id":""},"status":0,"text":""}]}""",
@@ -46,20 +49,20 @@ public class MessageJsonTests
         [typeof(M.ActionlibTutorials.FibonacciFeedback)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
         [typeof(M.ActionlibTutorials.FibonacciGoal)] = """{"order":-2147483648}""",
         [typeof(M.ActionlibTutorials.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
-        [typeof(M.BuiltinInterfaces.Duration)] = """{"sec":-2147483648,"nanosec":4294967295}""",
-        [typeof(M.BuiltinInterfaces.Time)] = """{"sec":-2147483648,"nanosec":4294967295}""",
-        [typeof(M.Ros2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
-        [typeof(M.Ros2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
-        [typeof(M.Ros2.Std.String)] = """{"data":§}""",
-        [typeof(M.Rosapi.GetActionServersRequest)] = """{}""",
-        [typeof(M.Rosapi.GetActionServersResponse)] = """{"action_servers":[§,"","/a/b"]}""",
+        [typeof(M2.BuiltinInterfaces.Duration)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M2.BuiltinInterfaces.Time)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
+        [typeof(M2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
+        [typeof(M2.Std.String)] = """{"data":§}""",
+        [typeof(M2.Rosapi.GetActionServersRequest)] = """{}""",
+        [typeof(M2.Rosapi.GetActionServersResponse)] = """{"action_servers":[§,"","/a/b"]}""",
         [typeof(M.Sensor.Image)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
         [typeof(M.Std.Duration)] = """{"secs":-2147483648,"nsecs":-2147483648}""",
         [typeof(M.Std.Header)] = """{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§}""",
         [typeof(M.Std.Int32)] = """{"data":-2147483648}""",
         [typeof(M.Std.String)] = """{"data":§}""",
         [typeof(M.Std.Time)] = """{"secs":4294967295,"nsecs":4294967295}""",
-        [typeof(M.UniqueIdentifier.UUID)] = """{"uuid":"AAF/gP7/"}""",
+        [typeof(M2.UniqueIdentifier.UUID)] = """{"uuid":"AAF/gP7/"}""",
     }.ToDictionary(entry => entry.Key, entry => entry.Value.Replace("§", S, StringComparison.Ordinal));
 
     public static TheoryData<string> MessageTypeNames()
@@ -158,7 +161,7 @@ public class MessageJsonTests
 
     private static string Write(ISerializer serializer, object value) => Encoding.UTF8.GetString(serializer.Serialize(value));
 
-    private static IEnumerable<Type> AllMessageTypes() => SampleMessages.ConcreteMessageTypes(typeof(M.UniqueIdentifier.UUID).Assembly);
+    private static IEnumerable<Type> AllMessageTypes() => SampleMessages.ConcreteMessageTypes(typeof(M2.UniqueIdentifier.UUID).Assembly);
 
     private static Type TypeNamed(string name) => AllMessageTypes().Single(t => ShortName(t) == name);
 

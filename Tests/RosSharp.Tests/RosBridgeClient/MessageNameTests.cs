@@ -1,10 +1,12 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using RosSharp.RosBridgeClient;
 using Xunit;
 using Ros1Fibonacci = RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
-using Ros2Fibonacci = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Ros2Fibonacci = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 public class MessageNameTests
 {

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Concurrent;
 using System.Linq;
@@ -10,7 +12,7 @@ using RosSharp.RosBridgeClient.Actions;
 using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
-using Fib = RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>rosbridge's ROS 2 action operations as RosSocket speaks them (ROSBRIDGE-NOTES.md §3), over real WebSockets.</summary>
 public class RosSocketActionTests : LoopbackSocketTest

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -11,6 +13,7 @@ using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Opening and losing the connection, on both transports, against real sockets.</summary>
 public class RosSocketConnectionTests : LoopbackSocketTest
@@ -125,10 +128,10 @@ public class RosSocketConnectionTests : LoopbackSocketTest
     {
         LoopbackBridge bridge = await LoopbackBridge.StartAsync();
         await using RosSocket socket = await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output);
-        var result = new TaskCompletionSource<ActionResultReceived<M.ActionTutorialsInterfaces.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
+        var result = new TaskCompletionSource<ActionResultReceived<M2.ActionTutorialsInterfaces.FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
         Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>("/never_answered", new M.Std.String(), TimeSpan.FromSeconds(30));
-        socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
-            "/fibonacci", "action_tutorials_interfaces/action/Fibonacci", new M.ActionTutorialsInterfaces.FibonacciGoal { order = 5 }, null, r => result.TrySetResult(r));
+        socket.SendActionGoal<M2.ActionTutorialsInterfaces.FibonacciGoal, M2.ActionTutorialsInterfaces.FibonacciFeedback, M2.ActionTutorialsInterfaces.FibonacciResult>(
+            "/fibonacci", "action_tutorials_interfaces/action/Fibonacci", new M2.ActionTutorialsInterfaces.FibonacciGoal { order = 5 }, null, r => result.TrySetResult(r));
         await bridge.WaitForOpAsync("call_service");
         await bridge.WaitForOpAsync("send_action_goal");
 
@@ -146,7 +149,7 @@ public class RosSocketConnectionTests : LoopbackSocketTest
         }
 
         var error = await Assert.ThrowsAsync<RosConnectionException>(() => call.WaitAsync(Bound));
-        ActionResultReceived<M.ActionTutorialsInterfaces.FibonacciResult> ended = await result.Task.WaitAsync(Bound);
+        ActionResultReceived<M2.ActionTutorialsInterfaces.FibonacciResult> ended = await result.Task.WaitAsync(Bound);
         Assert.Equal(bridge.Uri, error.Uri);
         Assert.Equal(6, ended.Status);
         Assert.False(ended.Result);

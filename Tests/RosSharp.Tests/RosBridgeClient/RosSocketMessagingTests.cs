@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
@@ -11,6 +13,7 @@ using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Messages over real WebSockets, on both transports and with both serializers.</summary>
 public class RosSocketMessagingTests : LoopbackSocketTest
@@ -171,8 +174,8 @@ public class RosSocketMessagingTests : LoopbackSocketTest
             await socket.CallServiceAsync<M.Std.String, M.Std.String>(UniqueName.For("/service"), new M.Std.String()).WaitAsync(Bound);
         }
 
-        string[] goals = Enumerable.Range(0, 2).Select(order => socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
-            action, "action_tutorials_interfaces/action/Fibonacci", new M.ActionTutorialsInterfaces.FibonacciGoal { order = order }, null, r => results.Enqueue(r.Status))).ToArray();
+        string[] goals = Enumerable.Range(0, 2).Select(order => socket.SendActionGoal<M2.ActionTutorialsInterfaces.FibonacciGoal, M2.ActionTutorialsInterfaces.FibonacciFeedback, M2.ActionTutorialsInterfaces.FibonacciResult>(
+            action, "action_tutorials_interfaces/action/Fibonacci", new M2.ActionTutorialsInterfaces.FibonacciGoal { order = order }, null, r => results.Enqueue(r.Status))).ToArray();
         socket.CancelActionGoal(action, goals[0]);
         socket.SetLevel("warning");
         socket.SetLevel("warning");

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System.Collections.Concurrent;
 using System.Linq;
 using System.Text.Json;
@@ -10,6 +12,7 @@ using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>
 /// The frames a socket sends by default, as a real rosbridge_server reads them: seen by a
@@ -111,8 +114,8 @@ public class RosSocketWireDefaultsTests : LoopbackSocketTest
         (string Advertise, string Subscribe, string Goal)[] minted = sockets.Select(socket => (
             socket.Advertise<M.Std.String>(topic),
             socket.Subscribe<M.Std.String>(topic, _ => { }),
-            socket.SendActionGoal<M.ActionTutorialsInterfaces.FibonacciGoal, M.ActionTutorialsInterfaces.FibonacciFeedback, M.ActionTutorialsInterfaces.FibonacciResult>(
-                action, "action_tutorials_interfaces/action/Fibonacci", new M.ActionTutorialsInterfaces.FibonacciGoal { order = 1 }, null, _ => { }))).ToArray();
+            socket.SendActionGoal<M2.ActionTutorialsInterfaces.FibonacciGoal, M2.ActionTutorialsInterfaces.FibonacciFeedback, M2.ActionTutorialsInterfaces.FibonacciResult>(
+                action, "action_tutorials_interfaces/action/Fibonacci", new M2.ActionTutorialsInterfaces.FibonacciGoal { order = 1 }, null, _ => { }))).ToArray();
         await Task.WhenAll(sockets.Select(s => s.CallServiceAsync<M.Std.String, M.Std.String>(service, new M.Std.String()).WaitAsync(Bound)));
         string[] calls = bridge.ReceivedOps("call_service").Select(m => m.GetProperty("id").GetString()!).ToArray();
 

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Linq;
 using System.Text;
@@ -8,6 +10,7 @@ using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Tests.Support;
 using Xunit;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>
 /// The value rules of ROSBRIDGE-NOTES.md §1 in both serializers: numbers in their shortest exact
@@ -159,8 +162,8 @@ public class SerializerValueTests
     {
         ISerializer format = SerializerCases.ByName(serializer);
 
-        Assert.Equal("""{"uuid":"AAF/gP7/"}""", Write(format, new M.UniqueIdentifier.UUID { uuid = new byte[] { 0, 1, 127, 128, 254, 255 } }));
-        Assert.Equal("""{"uuid":""}""", Write(format, new M.UniqueIdentifier.UUID { uuid = Array.Empty<byte>() }));
+        Assert.Equal("""{"uuid":"AAF/gP7/"}""", Write(format, new M2.UniqueIdentifier.UUID { uuid = new byte[] { 0, 1, 127, 128, 254, 255 } }));
+        Assert.Equal("""{"uuid":""}""", Write(format, new M2.UniqueIdentifier.UUID { uuid = Array.Empty<byte>() }));
     }
 
     [Theory]
@@ -169,9 +172,9 @@ public class SerializerValueTests
     {
         ISerializer format = SerializerCases.ByName(serializer);
 
-        Assert.Equal(new byte[] { 0, 1, 127, 128, 254, 255 }, Read<M.UniqueIdentifier.UUID>(format, """{"uuid":"AAF/gP7/"}""").uuid);
-        Assert.Equal(new byte[] { 0, 1, 127, 128, 254, 255 }, Read<M.UniqueIdentifier.UUID>(format, """{"uuid":[0,1,127,128,254,255]}""").uuid);
-        Assert.Empty(Read<M.UniqueIdentifier.UUID>(format, """{"uuid":[]}""").uuid);
+        Assert.Equal(new byte[] { 0, 1, 127, 128, 254, 255 }, Read<M2.UniqueIdentifier.UUID>(format, """{"uuid":"AAF/gP7/"}""").uuid);
+        Assert.Equal(new byte[] { 0, 1, 127, 128, 254, 255 }, Read<M2.UniqueIdentifier.UUID>(format, """{"uuid":[0,1,127,128,254,255]}""").uuid);
+        Assert.Empty(Read<M2.UniqueIdentifier.UUID>(format, """{"uuid":[]}""").uuid);
     }
 
     [Theory]
@@ -212,7 +215,7 @@ public class SerializerValueTests
         ISerializer format = SerializerCases.ByName(serializer);
         Type target = type switch
         {
-            "uuid" => typeof(M.UniqueIdentifier.UUID),
+            "uuid" => typeof(M2.UniqueIdentifier.UUID),
             "int32" => typeof(M.Std.Int32),
             "string" => typeof(M.Std.String),
             "time" => typeof(M.Std.Time),

@@ -3,10 +3,11 @@ namespace RosSharp.Tests.Actions.Ros1;
 using System;
 using System.Collections.Generic;
 using System.Linq;
-using RosSharp.RosBridgeClient.Actions.Internal;
+using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 
 public class GoalTransitionsTests
 {

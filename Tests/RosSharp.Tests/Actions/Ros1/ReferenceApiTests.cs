@@ -7,6 +7,7 @@ using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 using SeedClient = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionClient;
 using SeedServer = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionServer;
 

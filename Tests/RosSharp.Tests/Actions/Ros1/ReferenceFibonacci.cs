@@ -8,6 +8,7 @@ using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
+using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>
 /// A Fibonacci server on the reference API, shaped like ROS#'s but driven by the test: the worker

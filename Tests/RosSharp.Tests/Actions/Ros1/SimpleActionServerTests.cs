@@ -10,6 +10,7 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
 public class SimpleActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixture>

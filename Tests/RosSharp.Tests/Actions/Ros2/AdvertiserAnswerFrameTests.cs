@@ -1,13 +1,15 @@
 namespace RosSharp.Tests.Actions.Ros2;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Concurrent;
 using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Support;
 using Xunit;

@@ -1,12 +1,15 @@
 namespace RosSharp.Tests.Actions.Ros2;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
 using System.Linq;
-using RosSharp.RosBridgeClient.Actions.Internal;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.Actions.Core;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
 using Xunit;
+using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 public class GoalTransitionTests
 {

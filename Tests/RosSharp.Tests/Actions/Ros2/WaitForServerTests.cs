@@ -1,13 +1,15 @@
 namespace RosSharp.Tests.Actions.Ros2;
 
+extern alias ros2;
+
 using System;
 using System.Diagnostics;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Actions.Ros2;
-using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
-using RosSharp.RosBridgeClient.MessageTypes.Rosapi;
+using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+using ros2::RosSharp.RosBridgeClient.MessageTypes.Rosapi;
 using RosSharp.Tests.Bridge;
 using RosSharp.Tests.EndToEnd;
 using Xunit;

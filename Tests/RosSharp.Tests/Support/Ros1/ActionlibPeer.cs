@@ -9,6 +9,7 @@ using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
+using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>
 /// A bare actionlib participant on the five Fibonacci topics, speaking the generated message

@@ -6,6 +6,7 @@ using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using Xunit;
+using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The modern ROS 1 client and server for the Fibonacci messages, and what their tests share.</summary>
 internal static class FibonacciActions
@@ -83,7 +84,7 @@ internal static class FibonacciActions
         await goal.CancelAsync();
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(limit);
 
-        Assert.Equal(RosSharp.RosBridgeClient.MessageTypes.Actionlib.ActionStatus.PREEMPTED, result.Status);
+        Assert.Equal(RosSharp.RosBridgeClient.Actionlib.ActionStatus.PREEMPTED, result.Status);
         int[] partial = result.Result!.sequence;
         Assert.InRange(partial.Length, 4, 40);
         Assert.Equal(RosSharp.Samples.Fibonacci.FibonacciSequence.Of(partial.Length - 1), partial);

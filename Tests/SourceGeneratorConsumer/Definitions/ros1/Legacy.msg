@@ -1,3 +1,2 @@
-Header header
 uint8 LEVEL=3
 string label

@@ -1,0 +1,113 @@
+namespace RosSharp.RosBridgeClient.Actions.Ros2;
+
+using System;
+using System.Collections.Generic;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions.Core;
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.Actionlib;
+
+/// <summary>
+/// One ROS 2 goal sent by an <see cref="ActionClient{TGoal, TFeedback, TResult}"/>: its id,
+/// where it stands, its feedback and its result.
+/// </summary>
+/// <typeparam name="TFeedback">The feedback message type.</typeparam>
+/// <typeparam name="TResult">The result message type.</typeparam>
+public sealed class GoalHandle<TFeedback, TResult>
+    where TResult : class
+{
+    private readonly GoalHandleCore<TFeedback, GoalResult<TResult>> core = new();
+    private readonly Action<string> cancel;
+    private readonly object gate = new();
+    private ActionStatus status = ActionStatus.STATUS_UNKNOWN;
+
+    internal GoalHandle(string goalId, Action<string> cancel)
+    {
+        GoalId = goalId;
+        this.cancel = cancel;
+    }
+
+    /// <summary>The goal's id, known from the moment it was sent.</summary>
+    public string GoalId { get; }
+
+    /// <summary>
+    /// Where the goal stands as far as the client can tell: unknown until the first feedback
+    /// (rosbridge sends no acceptance), then executing, canceling once a cancel was sent, and
+    /// finally the terminal status of the result.
+    /// </summary>
+    public ActionStatus Status
+    {
+        get
+        {
+            lock (gate)
+            {
+                return status;
+            }
+        }
+    }
+
+    /// <summary>Completes with the goal's end. It never fails: a refusal or a lost connection is an aborted result with an error.</summary>
+    public Task<GoalResult<TResult>> Result => core.Outcome;
+
+    /// <summary>Awaits the goal's end for at most <paramref name="timeout"/>.</summary>
+    /// <exception cref="RosTimeoutException">The goal had not ended by then; it goes on.</exception>
+    public Task<GoalResult<TResult>> GetResultAsync(TimeSpan timeout, CancellationToken cancellationToken = default) =>
+        core.WaitAsync(timeout, GoalId, cancellationToken);
+
+    /// <summary>
+    /// The feedback as it arrives, ending when the goal ends. Meant for one reader; a reader that
+    /// falls more than 1,024 messages behind loses the oldest.
+    /// </summary>
+    public IAsyncEnumerable<TFeedback> ReadFeedbackAsync(CancellationToken cancellationToken = default) =>
+        core.ReadFeedbackAsync(cancellationToken);
+
+    /// <summary>
+    /// Asks the server to cancel the goal. The goal then ends as canceled — or succeeded or
+    /// aborted, if it finished first; await <see cref="Result"/> for that.
+    /// </summary>
+    public Task CancelAsync(CancellationToken cancellationToken = default)
+    {
+        cancellationToken.ThrowIfCancellationRequested();
+        Cancel();
+        return Task.CompletedTask;
+    }
+
+    internal void Cancel()
+    {
+        lock (gate)
+        {
+            if (core.IsDone)
+            {
+                return;
+            }
+
+            status = ActionStatus.STATUS_CANCELING;
+        }
+
+        cancel(GoalId);
+    }
+
+    internal void OnFeedback(TFeedback feedback)
+    {
+        lock (gate)
+        {
+            if (status == ActionStatus.STATUS_UNKNOWN)
+            {
+                status = ActionStatus.STATUS_EXECUTING;
+            }
+        }
+
+        core.AddFeedback(feedback);
+    }
+
+    internal void OnResult(GoalResult<TResult> result)
+    {
+        lock (gate)
+        {
+            status = result.Status;
+        }
+
+        core.Complete(result);
+    }
+}

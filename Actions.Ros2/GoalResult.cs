@@ -1,0 +1,16 @@
+namespace RosSharp.RosBridgeClient.Actions.Ros2;
+
+using RosSharp.RosBridgeClient.MessageTypes.Action;
+using RosSharp.RosBridgeClient.Actionlib;
+
+/// <summary>How a ROS 2 goal ended.</summary>
+/// <typeparam name="TResult">The result message type.</typeparam>
+/// <param name="Status">The terminal status: succeeded, canceled or aborted (a refused goal, or a lost connection, ends as aborted).</param>
+/// <param name="Result">The result message, when the server sent one (also for canceled and most aborted goals).</param>
+/// <param name="Error">Why the goal failed, when it did: the bridge's or server's text, or the connection's end.</param>
+public sealed record GoalResult<TResult>(ActionStatus Status, TResult? Result, string? Error)
+    where TResult : class
+{
+    /// <summary>Whether the goal succeeded.</summary>
+    public bool Succeeded => Status == ActionStatus.STATUS_SUCCEEDED;
+}
