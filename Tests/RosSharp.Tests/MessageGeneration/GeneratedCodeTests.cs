@@ -71,14 +71,14 @@ public class GeneratedCodeTests
     }
 
     [Fact(Timeout = 120_000)]
-    public async Task A_package_can_be_given_its_own_namespace_such_as_ROS_2_std_msgs_in_RosSharp_MessageTypes()
+    public async Task A_package_can_be_given_its_own_namespace_while_standard_ones_keep_ROS_sharp_namespaces()
     {
-        var options = new CSharpEmitterOptions { PackageNamespaces = new Dictionary<string, string> { ["std_msgs"] = Space + "Ros2.Std" } };
+        var options = new CSharpEmitterOptions { PackageNamespaces = new Dictionary<string, string> { [Definitions.Package] = "My.Robot.Messages" } };
         InterfaceDefinition stamped = Definitions.Parse("Stamped.msg", "std_msgs/Header header\nstd_msgs/String text", RosDialect.Ros2);
 
-        Assembly compiled = await Task.Run(() => GeneratedAssembly.Compile("Ros2Namespaces", options, stamped));
+        Assembly compiled = await Task.Run(() => GeneratedAssembly.Compile("OwnNamespaces", options, stamped));
 
-        Type type = compiled.GetType(Space + "RossharpTest.Stamped", throwOnError: true)!;
+        Type type = compiled.GetType("My.Robot.Messages.Stamped", throwOnError: true)!;
         Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header), type.GetProperty("header")!.PropertyType);
         Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String), type.GetProperty("text")!.PropertyType);
     }
@@ -166,10 +166,12 @@ public class GeneratedCodeTests
     [InlineData("ActionTutorialsInterfaces", "FibonacciActionResult")]
     [InlineData("ActionTutorialsInterfaces", "FibonacciActionFeedback")]
     [InlineData("ActionTutorialsInterfaces", "FibonacciAction")]
-    public async Task A_generated_Fibonacci_type_has_the_members_of_the_hand_written_one(string package, string name)
+    public async Task A_Fibonacci_type_generated_here_has_the_members_of_the_shipped_one(string package, string name)
     {
-        Type generated = (await CreateAsync(package == "ActionlibTutorials" ? Ros1 : Ros2, package + "." + name)).GetType();
-        Type written = typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header).Assembly.GetType(Space + package + "." + name, throwOnError: true)!;
+        bool ros1 = package == "ActionlibTutorials";
+        Type generated = (await CreateAsync(ros1 ? Ros1 : Ros2, package + "." + name)).GetType();
+        Assembly shipped = ros1 ? typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header).Assembly : typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header).Assembly;
+        Type written = shipped.GetType(Space + package + "." + name, throwOnError: true)!;
 
         Assert.NotSame(written.Assembly, generated.Assembly);
         Assert.Equal(MessageShape.Describe(written.BaseType!), MessageShape.Describe(generated.BaseType!));

@@ -12,6 +12,7 @@ using System.Reflection;
 using System.Threading.Tasks;
 using Microsoft.CodeAnalysis;
 using Microsoft.CodeAnalysis.CSharp;
+using RosSharp.MessageGeneration;
 using RosSharp.RosBridgeClient;
 using Xunit;
 using RosMessageGenerator = SourceGenerator::RosSharp.MessageGeneration.SourceGenerator.RosMessageGenerator;
@@ -49,7 +50,7 @@ public class SourceGeneratorTests
         };
         Assert.Equal(expected, hints);
 
-        Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGenerated", run.GeneratedTrees));
+        Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGenerated", RosDialect.Ros2, run.GeneratedTrees));
         Type point = assembly.GetType(Space + "Demo.Point2", throwOnError: true)!;
         Assert.Equal("demo_msgs/msg/Point2", Message.GetRosMessageName(point));
         Assert.Equal(2.5, point.GetProperty("y")!.GetValue(Activator.CreateInstance(point)));
@@ -58,17 +59,17 @@ public class SourceGeneratorTests
     }
 
     [Fact(Timeout = 120_000)]
-    public async Task Ros2_standard_packages_are_MessageTypes_own_and_RosPackageNamespaces_places_any_package()
+    public async Task Standard_packages_keep_ROS_sharp_namespaces_and_RosPackageNamespaces_places_any_package()
     {
         (_, GeneratorDriverRunResult run, _) = await RunAsync(
             new() { ["RosDialect"] = "ros2", ["RosPackageNamespaces"] = "demo_msgs=My.Demo; old_msgs = My.Old" },
             ("/p/demo_msgs/msg/Stamped.msg", "std_msgs/Header header\nint32 v\n", null),
-            ("/p/old_msgs/msg/Old.msg", "Header header\n", new() { ["RosDialect"] = "ros1" }));
+            ("/p/old_msgs/msg/Old.msg", "int32 v\n", new() { ["RosDialect"] = "ros1" }));
 
         Assert.Empty(run.Diagnostics);
-        Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGeneratedNamespaces", run.GeneratedTrees));
+        Assembly assembly = await Task.Run(() => GeneratedAssembly.Compile("SourceGeneratedNamespaces", RosDialect.Ros2, run.GeneratedTrees));
         Assert.Equal(typeof(ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header), assembly.GetType("My.Demo.Stamped", throwOnError: true)!.GetProperty("header")!.PropertyType);
-        Assert.Equal(typeof(RosSharp.RosBridgeClient.MessageTypes.Std.Header), assembly.GetType("My.Old.Old", throwOnError: true)!.GetProperty("header")!.PropertyType);
+        Assert.Equal("old_msgs/Old", Message.GetRosMessageName(assembly.GetType("My.Old.Old", throwOnError: true)!));
     }
 
     [Fact(Timeout = 120_000)]
@@ -191,7 +192,7 @@ public class SourceGeneratorTests
     private static TestAnalyzerConfigOptionsProvider Options(Dictionary<string, string> properties, Dictionary<string, Dictionary<string, string>>? metadata = null) =>
         new(properties, metadata ?? new Dictionary<string, Dictionary<string, string>>());
 
-    private static CSharpCompilation Compilation() => GeneratedAssembly.Compilation("Empty", Array.Empty<SyntaxTree>());
+    private static CSharpCompilation Compilation() => GeneratedAssembly.Compilation("Empty", RosDialect.Ros2, Array.Empty<SyntaxTree>());
 
     /// <summary>Runs the generator on the files off the test thread (Roslyn takes seconds at first), so the timeout holds.</summary>
     private static Task<(GeneratorDriver Driver, GeneratorDriverRunResult Run, ImmutableArray<AdditionalText> Texts)> RunAsync(

@@ -241,7 +241,7 @@ public class ToolTests
         Assert.True(await tool.ExitCodeAsync(Limit) == 0, tool.AllText);
         Assert.True(messages.Length >= 29, $"only {messages.Length} messages in {package}");
         Assert.Contains($"Wrote {messages.Length} files from {messages.Length} definitions in 1 package to {output}.", tool.Output);
-        Assert.Equal(ros == "1", tool.Output.Contains("Left out std_msgs/Duration, std_msgs/Time: RosSharp.MessageTypes has them by hand."));
+        Assert.Equal(ros == "1", tool.Output.Contains("Left out std_msgs/Duration, std_msgs/Time: RosSharp.MessageTypes.Ros1 has them by hand."));
         Assert.Equal(messages, FilesUnder(output));
         Assert.Contains($"public const string RosMessageName = \"{header}\";", File.ReadAllText(Path.Combine(output, "Std", "msg", "Header.cs")), StringComparison.Ordinal);
     }

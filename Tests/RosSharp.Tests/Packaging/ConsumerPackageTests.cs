@@ -10,22 +10,35 @@ using System.Linq;
 using System.Text.RegularExpressions;
 using System.Threading.Tasks;
 using System.Xml.Linq;
-using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
-using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.Ros2;
 using RosSharp.Tests.EndToEnd;
 using Xunit;
 using Xunit.Abstractions;
+using Ros1Sample = RosSharp.Samples.Fibonacci.Ros1;
+using Ros2 = ros2::RosSharp.RosBridgeClient.Actions.Ros2;
+using Ros2Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>
 /// The packages as a user gets them: packed from this tree into a folder, referenced by version
-/// from a console project outside the repository, built and run against the embedded bridge.
-/// Slow (pack, restore and two builds: about a minute), so it is one test.
+/// from console projects outside the repository (one per dialect, each with one package reference
+/// and ROS#'s own Fibonacci files unmodified), built and run against the embedded bridge.
+/// Slow (pack, restore and three builds: a minute or two), so it is one test.
 /// </summary>
 public class ConsumerPackageTests
 {
-    private static readonly string[] Packages = { "RosSharp.RosBridgeClient", "RosSharp.MessageTypes", "RosSharp.Actions" };
+    /// <summary>Each package and the RosSharp packages it depends on.</summary>
+    private static readonly Dictionary<string, string[]> Packages = new()
+    {
+        ["RosSharp.Messages"] = Array.Empty<string>(),
+        ["RosSharp.RosBridgeClient"] = new[] { "RosSharp.Messages" },
+        ["RosSharp.MessageTypes.Ros1"] = new[] { "RosSharp.Messages" },
+        ["RosSharp.MessageTypes.Ros2"] = new[] { "RosSharp.Messages" },
+        ["RosSharp.Actions"] = new[] { "RosSharp.RosBridgeClient" },
+        ["RosSharp.Actions.Ros1"] = new[] { "RosSharp.Actions", "RosSharp.MessageTypes.Ros1" },
+        ["RosSharp.Actions.Ros2"] = new[] { "RosSharp.Actions", "RosSharp.MessageTypes.Ros2" },
+    };
+
     private static readonly TimeSpan BuildLimit = TimeSpan.FromMinutes(5);
     private static readonly TimeSpan QuickLimit = TimeSpan.FromMinutes(1);
 
@@ -37,58 +50,88 @@ public class ConsumerPackageTests
     }
 
     [Fact]
-    public async Task A_console_project_referencing_RosSharp_Actions_by_version_from_the_packed_folder_gets_a_Fibonacci_result_through_the_bridge()
+    public async Task Console_projects_referencing_one_dialect_package_by_version_compile_ROS_sharp_code_unmodified_and_get_Fibonacci_results_through_the_bridge()
     {
         using TemporaryFolder work = TemporaryFolder.Create("rossharp-consumer");
         string feed = work.PathOf("feed");
-        string consumer = work.PathOf("consumer");
-        Directory.CreateDirectory(consumer);
 
-        // Pack: the three libraries only, built in the work folder (ArtifactsPath) so the
-        // repository's bin/ and obj/ are neither used nor touched; a unique version so that no
-        // package cached by an earlier run can stand in for this one.
+        // Pack: the libraries only, built in the work folder (ArtifactsPath) so the repository's
+        // bin/ and obj/ are neither used nor touched; a unique version so that no package cached
+        // by an earlier run can stand in for this one.
         string suffix = "consumer-" + Guid.NewGuid().ToString("N")[..12];
         File.WriteAllText(work.PathOf("packages.slnx"), new XElement("Solution",
-            Packages.Select(name => new XElement("Project", new XAttribute("Path", SourceTree.PathOf(name["RosSharp.".Length..], name["RosSharp.".Length..] + ".csproj"))))).ToString());
+            Packages.Keys.Select(name => new XElement("Project", new XAttribute("Path", SourceTree.PathOf(name["RosSharp.".Length..], name["RosSharp.".Length..] + ".csproj"))))).ToString());
         await DotnetAsync(work.Path, BuildLimit, null, "pack", "packages.slnx", "-c", "Release", "-o", feed, "--version-suffix", suffix, "-p:ArtifactsPath=" + work.PathOf("artifacts"), "-nodeReuse:false");
 
-        string version = Regex.Match(Path.GetFileName(Directory.GetFiles(feed, "RosSharp.Actions.*.nupkg").Single()), @"^RosSharp\.Actions\.(.+)\.nupkg$").Groups[1].Value;
+        string version = Regex.Match(Path.GetFileName(Directory.GetFiles(feed, "RosSharp.Messages.*.nupkg").Single()), @"^RosSharp\.Messages\.(.+)\.nupkg$").Groups[1].Value;
         Assert.EndsWith("-" + suffix, version);
-        foreach (string package in Packages)
+        foreach ((string package, string[] dependencies) in Packages)
         {
-            AssertPackageContents(Path.Combine(feed, $"{package}.{version}.nupkg"), package, version);
+            AssertPackageContents(Path.Combine(feed, $"{package}.{version}.nupkg"), package, version, dependencies);
             Assert.True(File.Exists(Path.Combine(feed, $"{package}.{version}.snupkg")), $"{package} has no symbol package.");
         }
 
         // Consume: the machine's sources for everything but RosSharp.*, which only the feed may serve.
-        ChildProcessResult sources = await DotnetAsync(consumer, QuickLimit, null, "nuget", "list", "source", "--format", "detailed");
+        ChildProcessResult sources = await DotnetAsync(work.Path, QuickLimit, null, "nuget", "list", "source", "--format", "detailed");
         string[] machineSources = Regex.Matches(sources.Output, @"^\s*\d+\.\s+(?<name>.+?)\s+\[Enabled\]\s*$", RegexOptions.Multiline).Select(match => match.Groups["name"].Value).ToArray();
-        string machinePackages = Regex.Match((await DotnetAsync(consumer, QuickLimit, null, "nuget", "locals", "global-packages", "--list")).Output, @"global-packages:\s*(?<path>.+?)\s*$", RegexOptions.Multiline).Groups["path"].Value;
-        ConsumerProject.Write(consumer, version, feed, work.PathOf("packages"), machinePackages, machineSources);
+        string machinePackages = Regex.Match((await DotnetAsync(work.Path, QuickLimit, null, "nuget", "locals", "global-packages", "--list")).Output, @"global-packages:\s*(?<path>.+?)\s*$", RegexOptions.Multiline).Groups["path"].Value;
 
-        // NUGET_PACKAGES would override the consumer's own packages folder.
+        // NUGET_PACKAGES would override the consumers' own packages folder.
         var isolated = new Dictionary<string, string?> { ["NUGET_PACKAGES"] = null };
-        await DotnetAsync(consumer, BuildLimit, isolated, "build", "-c", "Release", "-nodeReuse:false");
-        Assert.True(Directory.Exists(work.PathOf("packages", "rossharp.actions", version.ToLowerInvariant())), "RosSharp.Actions was not restored from the packed folder.");
+        var consumers = new Dictionary<int, string>();
+        foreach (int dialect in new[] { 1, 2 })
+        {
+            string consumer = work.PathOf("consumer-ros" + dialect);
+            Directory.CreateDirectory(consumer);
+            ConsumerProject.Write(consumer, "RosSharp.Actions.Ros" + dialect, version, feed, work.PathOf("packages"), machinePackages, machineSources);
+            await DotnetAsync(consumer, BuildLimit, isolated, "build", "-c", "Release", "-nodeReuse:false");
+            Assert.True(Directory.Exists(work.PathOf("packages", "rossharp.actions.ros" + dialect, version.ToLowerInvariant())), $"RosSharp.Actions.Ros{dialect} was not restored from the packed folder.");
+            consumers[dialect] = Path.Combine(consumer, "bin", "Release", "net10.0", "Consumer.dll");
+        }
 
-        // Run: against the embedded bridge, with the repository's ROS 2 Fibonacci server on the async face.
-        await using BridgeSession session = await BridgeSession.StartAsync();
-        string actionName = BridgeSession.UniqueName("fibonacci");
-        await using var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
-            await session.ConnectAsync(), actionName, new FibonacciExecutor(TimeSpan.Zero).ExecuteAsync, validate: FibonacciExecutor.Validate);
-        await server.StartAsync();
+        // One package per dialect: the ROS 1 program has none of ROS 2's assemblies, and the other way round.
+        Assert.False(File.Exists(work.PathOf("consumer-ros1", "bin", "Release", "net10.0", "RosSharp.MessageTypes.Ros2.dll")));
+        Assert.False(File.Exists(work.PathOf("consumer-ros2", "bin", "Release", "net10.0", "RosSharp.MessageTypes.Ros1.dll")));
 
+        // Run: against the embedded bridge, with the repository's Fibonacci servers.
         const int Order = 10;
-        ChildProcessResult run = await DotnetAsync(consumer, QuickLimit, isolated, Path.Combine(consumer, "bin", "Release", "net10.0", "Consumer.dll"), session.Bridge.Uri.ToString(), actionName, Order.ToString(System.Globalization.CultureInfo.InvariantCulture));
-        string[] lines = run.Output.Split('\n', StringSplitOptions.RemoveEmptyEntries);
+        await using BridgeSession session = await BridgeSession.StartAsync();
+        string ros2Action = BridgeSession.UniqueName("fibonacci");
+        await using var ros2Server = new Ros2.ActionServer<Ros2Fib.FibonacciGoal, Ros2Fib.FibonacciFeedback, Ros2Fib.FibonacciResult>(
+            await session.ConnectAsync(), ros2Action, new FibonacciExecutor(TimeSpan.Zero).ExecuteAsync, validate: FibonacciExecutor.Validate);
+        await ros2Server.StartAsync();
+        string[] ros2 = await RunAsync(consumers[2], session, ros2Action, Order);
         string expected = string.Join(", ", FibonacciSequence.Of(Order));
-        Assert.Contains("Status: STATUS_SUCCEEDED", lines);
-        Assert.Contains("Result: " + expected, lines);
-        Assert.Equal("Feedback: " + expected, lines.Last(line => line.StartsWith("Feedback: ", StringComparison.Ordinal)));
+        Assert.Contains("ROS# status: STATUS_SUCCEEDED", ros2);
+        Assert.Contains("ROS# result: " + expected, ros2);
+        Assert.Contains("Status: STATUS_SUCCEEDED", ros2);
+        Assert.Contains("Result: " + expected, ros2);
+        Assert.Equal("Feedback: " + expected, ros2.Last(line => line.StartsWith("Feedback: ", StringComparison.Ordinal)));
+
+        string ros1Action = BridgeSession.UniqueName("fibonacci");
+        var ros1Server = new Ros1Sample.FibonacciActionServer(ros1Action, await session.ConnectAsync(), _ => { }) { StepDelay = TimeSpan.Zero };
+        ros1Server.Initialize();
+        try
+        {
+            string[] ros1 = await RunAsync(consumers[1], session, ros1Action, Order);
+            Assert.Contains("ROS# status: SUCCEEDED", ros1);
+            Assert.Contains("ROS# result: " + string.Join(",", FibonacciSequence.Of(Order)), ros1);
+        }
+        finally
+        {
+            ros1Server.Terminate();
+        }
     }
 
-    /// <summary>What the issue asks of each package: the readme, the license, XML docs next to each assembly, and Actions' dependencies.</summary>
-    private static void AssertPackageContents(string nupkg, string package, string version)
+    private async Task<string[]> RunAsync(string program, BridgeSession session, string actionName, int order)
+    {
+        var isolated = new Dictionary<string, string?> { ["NUGET_PACKAGES"] = null };
+        ChildProcessResult run = await DotnetAsync(Path.GetDirectoryName(program)!, QuickLimit, isolated, program, session.Bridge.Uri.ToString(), actionName, order.ToString(System.Globalization.CultureInfo.InvariantCulture));
+        return run.Output.Split('\n', StringSplitOptions.RemoveEmptyEntries).Select(line => line.TrimEnd('\r')).ToArray();
+    }
+
+    /// <summary>What the issue asks of each package: the readme, the license, XML docs next to each assembly, and its dependencies.</summary>
+    private static void AssertPackageContents(string nupkg, string package, string version, string[] dependsOn)
     {
         using ZipArchive archive = ZipFile.OpenRead(nupkg);
         string[] entries = archive.Entries.Select(entry => entry.FullName).ToArray();
@@ -109,12 +152,13 @@ public class ConsumerPackageTests
             .Distinct()
             .OrderBy(text => text, StringComparer.Ordinal)
             .ToArray();
-        string[] expected = package switch
+        string[] expected = dependsOn.Select(dependency => $"{dependency} {version}").OrderBy(text => text, StringComparer.Ordinal).ToArray();
+        if (package == "RosSharp.Actions.Ros2")
         {
-            "RosSharp.Actions" => new[] { $"RosSharp.MessageTypes {version}", $"RosSharp.RosBridgeClient {version}" },
-            "RosSharp.MessageTypes" => new[] { $"RosSharp.RosBridgeClient {version}" },
-            _ => Array.Empty<string>(),
-        };
+            // The targets that define ROS2 in a ROS 2 program, as ROS#'s ROS 2 package does.
+            Assert.Contains("build/RosSharp.Actions.Ros2.targets", entries);
+        }
+
         Assert.Equal(expected, dependencies);
     }
 

@@ -1,35 +1,60 @@
 namespace RosSharp.Tests.Packaging;
 
-extern alias ros2;
-
 using System.IO;
 using System.Linq;
 using System.Xml.Linq;
 
 /// <summary>
-/// The files of a tiny console program as a RosSharp user writes it: a project referencing
-/// RosSharp.Actions by version, and a nuget.config that lets RosSharp.* come only from the folder
-/// of freshly packed packages while every other package comes from the machine's own sources.
+/// The files of a tiny console program as a RosSharp user writes it: a project referencing one
+/// dialect's package by version (as a ROS# user references ROS#'s ROS1 or ROS2 package), ROS#'s own
+/// Fibonacci files copied in unmodified, and a nuget.config that lets RosSharp.* come only from the
+/// folder of freshly packed packages while every other package comes from the machine's own sources.
 /// </summary>
 internal static class ConsumerProject
 {
-    /// <summary>The program: connects, sends a Fibonacci goal with the async API, prints each feedback, the status and the result.</summary>
+    /// <summary>
+    /// The program: ROS#'s own <c>FibonacciActionClient</c> sends a goal and is polled, as ROS#'s
+    /// console example does, until its status is terminal; then, for ROS 2, the async API sends one too.
+    /// </summary>
     /// <remarks>Arguments: the bridge's address, the action's name, the order.</remarks>
     public const string Program = """
         using System;
+        using System.Diagnostics;
         using System.Globalization;
         using System.Threading;
+        using System.Threading.Tasks;
         using RosSharp.RosBridgeClient;
-        using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
-        using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+        using RosSharp.RosBridgeClient.Actionlib;
         using RosSharp.RosBridgeClient.Protocols;
+        #if ROS2
+        using RosSharp.RosBridgeClient.Actions.Ros2;
+        using RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
+        #endif
 
+        int order = int.Parse(args[2], CultureInfo.InvariantCulture);
+        var socket = new RosSocket(new WebSocketNetProtocol(args[0]));
+        var upstream = new FibonacciActionClient(args[1], socket);
+        upstream.Initialize();
+        #if ROS2
+        upstream.SetActionGoal(new FibonacciGoal { order = order });
+        string succeeded = "STATUS_SUCCEEDED";
+        #else
+        upstream.fibonacciOrder = order;
+        string succeeded = "SUCCEEDED";
+        #endif
+        upstream.SendGoal();
+        var clock = Stopwatch.StartNew();
+        while (upstream.GetStatusString() != succeeded && clock.Elapsed < TimeSpan.FromSeconds(30))
+        {
+            await Task.Delay(20);
+        }
+
+        Console.WriteLine("ROS# status: " + upstream.GetStatusString());
+        Console.WriteLine("ROS# result: " + upstream.GetResultString());
+        #if ROS2
         using var limit = new CancellationTokenSource(TimeSpan.FromSeconds(30));
-        await using var socket = new RosSocket(new WebSocketNetProtocol(args[0]), RosSocketOptions.Default with { AutoConnect = false });
-        await socket.ConnectAsync(limit.Token);
-
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, args[1]);
-        var goal = await client.SendGoalAsync(new FibonacciGoal { order = int.Parse(args[2], CultureInfo.InvariantCulture) }, limit.Token);
+        var goal = await client.SendGoalAsync(new FibonacciGoal { order = order }, limit.Token);
         await foreach (FibonacciFeedback feedback in goal.ReadFeedbackAsync(limit.Token))
         {
             Console.WriteLine("Feedback: " + string.Join(", ", feedback.partial_sequence));
@@ -38,36 +63,46 @@ internal static class ConsumerProject
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(30), limit.Token);
         Console.WriteLine("Status: " + result.Status);
         Console.WriteLine("Result: " + string.Join(", ", result.Result?.sequence ?? []));
+        #endif
         await socket.CloseAsync();
-        return result.Succeeded ? 0 : 1;
+        return upstream.GetStatusString() == succeeded ? 0 : 1;
         """;
 
     /// <summary>Writes the project into <paramref name="folder"/>.</summary>
     /// <param name="folder">An empty folder outside the repository.</param>
-    /// <param name="version">The RosSharp.Actions version to reference.</param>
+    /// <param name="package">The dialect's package: <c>RosSharp.Actions.Ros1</c> or <c>RosSharp.Actions.Ros2</c>.</param>
+    /// <param name="version">Its version.</param>
     /// <param name="feed">The folder holding the packed .nupkg files.</param>
     /// <param name="packagesFolder">Where restore extracts packages: a folder of the test's own, so no earlier run's packages are used.</param>
     /// <param name="machinePackagesFolder">The machine's packages folder, read-only, so third-party packages need no download.</param>
     /// <param name="machineSources">The names of the machine's enabled package sources.</param>
-    public static void Write(string folder, string version, string feed, string packagesFolder, string machinePackagesFolder, string[] machineSources)
+    public static void Write(string folder, string package, string version, string feed, string packagesFolder, string machinePackagesFolder, string[] machineSources)
     {
         // Empty files stop MSBuild from looking further up for a Directory.Build.* of someone else.
         File.WriteAllText(Path.Combine(folder, "Directory.Build.props"), "<Project />\n");
         File.WriteAllText(Path.Combine(folder, "Directory.Build.targets"), "<Project />\n");
         File.WriteAllText(Path.Combine(folder, "Program.cs"), Program);
+        foreach (string upstream in Directory.GetFiles(SourceTree.PathOf("Tests", "RosSharpUpstream"), "*.cs"))
+        {
+            File.Copy(upstream, Path.Combine(folder, Path.GetFileName(upstream)));
+        }
+
         new XDocument(
             new XElement("Project",
                 new XAttribute("Sdk", "Microsoft.NET.Sdk"),
                 new XElement("PropertyGroup",
                     new XElement("OutputType", "Exe"),
                     new XElement("TargetFramework", "net10.0"),
-                    new XElement("Nullable", "enable"),
                     new XElement("ImplicitUsings", "disable"),
                     new XElement("TreatWarningsAsErrors", "true"),
+                    // ROS#'s files predate nullable reference types, and each console example has a Main
+                    // beside this program's top-level statements (CS7022: that Main is not the entry point).
+                    new XElement("Nullable", "disable"),
+                    new XElement("NoWarn", "$(NoWarn);CS7022"),
                     // As in the repository: the registry copy here may serve a newer patch of a dependency.
                     new XElement("WarningsNotAsErrors", "NU1603")),
                 new XElement("ItemGroup",
-                    new XElement("PackageReference", new XAttribute("Include", "RosSharp.Actions"), new XAttribute("Version", version)))))
+                    new XElement("PackageReference", new XAttribute("Include", package), new XAttribute("Version", version)))))
             .Save(Path.Combine(folder, "Consumer.csproj"));
 
         const string Feed = "rossharp-under-test";

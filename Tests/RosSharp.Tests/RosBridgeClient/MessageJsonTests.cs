@@ -4,6 +4,7 @@ extern alias ros2;
 
 using System;
 using System.Collections.Generic;
+using System.IO;
 using System.Linq;
 using System.Reflection;
 using System.Text;
@@ -90,18 +91,45 @@ public class MessageJsonTests
         return data;
     }
 
-    [Fact]
-    public void Every_message_type_has_a_golden_json()
+    public static TheoryData<string, string> SerializerAndGoldenTypeNames()
     {
-        string[] missing = AllMessageTypes().Where(t => !Golden.ContainsKey(t)).Select(t => t.FullName!).ToArray();
+        var data = new TheoryData<string, string>();
+        foreach (string serializer in SerializerCases.Names)
+        {
+            foreach (Type type in Golden.Keys.OrderBy(ShortName, StringComparer.Ordinal))
+            {
+                data.Add(serializer, ShortName(type));
+            }
+        }
 
-        Assert.True(missing.Length == 0, "Message types without a golden JSON: " + string.Join(", ", missing));
-        Assert.True(AllMessageTypes().Count() >= 30, "Reflection found too few message types; is the assembly the right one?");
+        return data;
+    }
+
+    [Fact]
+    public void Both_dialects_generated_assemblies_hold_every_vendored_message()
+    {
+        // Every class is generated: one per .msg, two per .srv, seven per .action (goal, result,
+        // feedback and the four wrappers), less what the projects leave out (ROS 1's std_msgs Time
+        // and Duration, hand-written instead; ROS 2's actionlib_msgs). The goldens pin the wire shape
+        // of the standard types the engine and samples use; every type is held to the round trips below.
+        int Classes(string dialect, params string[] leftOut)
+        {
+            string[] files = Directory.GetFiles(RosSharp.Tests.Packaging.SourceTree.PathOf("MessageDefinitions", dialect), "*.*", SearchOption.AllDirectories)
+                .Where(file => !leftOut.Any(part => file.Replace('\\', '/').Contains(part, StringComparison.Ordinal)))
+                .ToArray();
+            return files.Count(file => file.EndsWith(".msg", StringComparison.Ordinal))
+                + (2 * files.Count(file => file.EndsWith(".srv", StringComparison.Ordinal)))
+                + (7 * files.Count(file => file.EndsWith(".action", StringComparison.Ordinal)));
+        }
+
+        int expected = Classes("ros1", "std_msgs/msg/Time.msg", "std_msgs/msg/Duration.msg") + 2 + Classes("ros2", "/actionlib_msgs/");
+        Assert.Equal(expected, AllMessageTypes().Count());
+        Assert.All(Golden.Keys, type => Assert.Contains(type, AllMessageTypes()));
     }
 
     [Theory]
-    [MemberData(nameof(SerializerAndMessageTypeNames))]
-    public void Each_message_type_is_written_exactly_as_its_golden_json(string serializer, string typeName)
+    [MemberData(nameof(SerializerAndGoldenTypeNames))]
+    public void Each_golden_message_type_is_written_exactly_as_its_golden_json(string serializer, string typeName)
     {
         Type type = TypeNamed(typeName);
 
@@ -137,9 +165,9 @@ public class MessageJsonTests
         Assert.IsType(type, direct);
         Assert.Equal(json, Write(writer, direct));
         Assert.Equal(json, Write(writer, fromPayload));
-        // A message with fields reads back the sample, not its defaults; one without fields (a
-        // request that takes no arguments) has nothing to tell apart.
-        if (type.GetProperties().Length > 0)
+        // A message with values reads back the sample, not its defaults; one without (a request
+        // that takes no arguments, a result that is an empty message) has nothing to tell apart.
+        if (SampleMessages.HasValues(type))
         {
             Assert.NotEqual(Write(writer, Activator.CreateInstance(type)!), Write(writer, direct));
         }
@@ -161,10 +189,15 @@ public class MessageJsonTests
 
     private static string Write(ISerializer serializer, object value) => Encoding.UTF8.GetString(serializer.Serialize(value));
 
-    private static IEnumerable<Type> AllMessageTypes() => SampleMessages.ConcreteMessageTypes(typeof(M2.UniqueIdentifier.UUID).Assembly);
+    private static readonly Lazy<Dictionary<string, Type>> Types = new(() => SampleMessages.ConcreteMessageTypes(typeof(M.Std.Header).Assembly)
+        .Concat(SampleMessages.ConcreteMessageTypes(typeof(M2.Std.Header).Assembly))
+        .ToDictionary(ShortName));
 
-    private static Type TypeNamed(string name) => AllMessageTypes().Single(t => ShortName(t) == name);
+    private static IEnumerable<Type> AllMessageTypes() => Types.Value.Values;
 
-    /// <summary>The name below the MessageTypes namespace (<c>Std.String</c>), short enough for a test's display name.</summary>
-    private static string ShortName(Type type) => type.FullName!.Substring(typeof(M.Std.String).Namespace!.Length - "Std".Length);
+    private static Type TypeNamed(string name) => Types.Value[name];
+
+    /// <summary>The dialect and the name below the MessageTypes namespace (<c>Ros1 Std.String</c>), short enough for a test's display name.</summary>
+    private static string ShortName(Type type) =>
+        (type.Assembly == typeof(M.Std.Header).Assembly ? "Ros1 " : "Ros2 ") + type.FullName!.Substring(typeof(M.Std.String).Namespace!.Length - "Std".Length);
 }

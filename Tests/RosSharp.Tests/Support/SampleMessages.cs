@@ -57,10 +57,23 @@ public static class SampleMessages
         _ when type == typeof(int[]) => new[] { int.MinValue, -1, 0, int.MaxValue },
         _ when type == typeof(string[]) => new[] { Text, "", "/a/b" },
         _ when type == typeof(double[]) => new[] { 0.1, -1e20, 0 },
+        _ when type == typeof(float[]) => new[] { 0.1f, -3e38f, 0f },
+        _ when type == typeof(bool[]) => new[] { true, false },
+        _ when type == typeof(sbyte[]) => new sbyte[] { sbyte.MinValue, 0, sbyte.MaxValue },
+        _ when type == typeof(short[]) => new short[] { short.MinValue, 0, short.MaxValue },
+        _ when type == typeof(ushort[]) => new ushort[] { 0, ushort.MaxValue },
+        _ when type == typeof(uint[]) => new uint[] { 0, uint.MaxValue },
+        _ when type == typeof(long[]) => new[] { long.MinValue, 0, long.MaxValue },
+        _ when type == typeof(ulong[]) => new ulong[] { 0, ulong.MaxValue },
         _ when type.IsArray && typeof(Message).IsAssignableFrom(type.GetElementType()) => SampleArray(type.GetElementType()!),
         _ when typeof(Message).IsAssignableFrom(type) => Create(type),
         _ => throw new NotSupportedException($"SampleMessages has no sample for fields of type {type}; add one."),
     };
+
+    /// <summary>Whether a message of <paramref name="type"/> holds any value of its own or its nested messages' (not only empty messages).</summary>
+    public static bool HasValues(Type type) =>
+        type.GetProperties(BindingFlags.Public | BindingFlags.Instance)
+            .Any(property => !typeof(Message).IsAssignableFrom(property.PropertyType) || HasValues(property.PropertyType));
 
     private static Array SampleArray(Type element)
     {
