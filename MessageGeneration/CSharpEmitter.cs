@@ -13,7 +13,7 @@ using RosSharp.MessageGeneration.Internal;
 /// <c>RosSharp.RosBridgeClient.Message</c> with its <c>RosMessageName</c>, constants, fields as
 /// properties named as defined, a constructor of defaults and one taking every field; for an action
 /// also its wrappers (<c>&lt;Name&gt;ActionGoal</c>, <c>…ActionResult</c>, <c>…ActionFeedback</c>,
-/// <c>&lt;Name&gt;Action</c>) on RosSharp.MessageTypes' bases of the definition's dialect.
+/// <c>&lt;Name&gt;Action</c>) on the action bases of the definition's dialect (RosSharp.MessageTypes.Ros1 or .Ros2).
 /// </summary>
 public static class CSharpEmitter
 {
@@ -138,7 +138,7 @@ public static class CSharpEmitter
 
         // ROS 1: the messages on the action's five topics (actionlib's generated ones). ROS 2: the
         // rosbridge operations' shapes that RosSharp's ROS 2 ActionClient and ActionServer take.
-        // A field type with a dot is RosSharp.MessageTypes' own: the base class fixes it, whatever
+        // A field type with a dot is the dialect's standard message: the base class fixes it, whatever
         // the options say of std_msgs; one without is this action's part.
         var wrappers = ros1
             ? new[]

@@ -45,7 +45,7 @@ internal static class Definitions
         float64 value
         """;
 
-    /// <summary>ROS 2: a stand-in for geometry_msgs/msg/Point, which RosSharp.MessageTypes does not carry.</summary>
+    /// <summary>ROS 2: a stand-in for geometry_msgs/msg/Point, of a package of the test's own.</summary>
     public const string Ros2Point = """
         float64 x
         float64 y

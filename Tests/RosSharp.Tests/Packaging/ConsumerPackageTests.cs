@@ -37,6 +37,7 @@ public class ConsumerPackageTests
         ["RosSharp.Actions"] = new[] { "RosSharp.RosBridgeClient" },
         ["RosSharp.Actions.Ros1"] = new[] { "RosSharp.Actions", "RosSharp.MessageTypes.Ros1" },
         ["RosSharp.Actions.Ros2"] = new[] { "RosSharp.Actions", "RosSharp.MessageTypes.Ros2" },
+        ["RosSharp.MessageGeneration.SourceGenerator"] = Array.Empty<string>(),
     };
 
     private static readonly TimeSpan BuildLimit = TimeSpan.FromMinutes(5);
@@ -68,7 +69,8 @@ public class ConsumerPackageTests
         foreach ((string package, string[] dependencies) in Packages)
         {
             AssertPackageContents(Path.Combine(feed, $"{package}.{version}.nupkg"), package, version, dependencies);
-            Assert.True(File.Exists(Path.Combine(feed, $"{package}.{version}.snupkg")), $"{package} has no symbol package.");
+            // The generator is no library a program links to, so it has no symbols to debug into.
+            Assert.True(package == "RosSharp.MessageGeneration.SourceGenerator" || File.Exists(Path.Combine(feed, $"{package}.{version}.snupkg")), $"{package} has no symbol package.");
         }
 
         // Consume: the machine's sources for everything but RosSharp.*, which only the feed may serve.
@@ -102,6 +104,7 @@ public class ConsumerPackageTests
         await ros2Server.StartAsync();
         string[] ros2 = await RunAsync(consumers[2], session, ros2Action, Order);
         string expected = string.Join(", ", FibonacciSequence.Of(Order));
+        Assert.Contains("Generated: consumer_msgs/msg/Ping frame map", ros2);
         Assert.Contains("ROS# status: STATUS_SUCCEEDED", ros2);
         Assert.Contains("ROS# result: " + expected, ros2);
         Assert.Contains("Status: STATUS_SUCCEEDED", ros2);
@@ -136,10 +139,20 @@ public class ConsumerPackageTests
         using ZipArchive archive = ZipFile.OpenRead(nupkg);
         string[] entries = archive.Entries.Select(entry => entry.FullName).ToArray();
         Assert.Contains("README.md", entries);
-        foreach (string framework in new[] { "netstandard2.1", "net10.0" })
+        if (package == "RosSharp.MessageGeneration.SourceGenerator")
         {
-            Assert.Contains($"lib/{framework}/{package}.dll", entries);
-            Assert.Contains($"lib/{framework}/{package}.xml", entries);
+            // Runs in the compiler only: the dll where analyzers go and the props that show it the metadata, no lib/.
+            Assert.Contains($"analyzers/dotnet/cs/{package}.dll", entries);
+            Assert.Contains($"build/{package}.props", entries);
+            Assert.DoesNotContain(entries, entry => entry.StartsWith("lib/", StringComparison.Ordinal));
+        }
+        else
+        {
+            foreach (string framework in new[] { "netstandard2.1", "net10.0" })
+            {
+                Assert.Contains($"lib/{framework}/{package}.dll", entries);
+                Assert.Contains($"lib/{framework}/{package}.xml", entries);
+            }
         }
 
         using Stream nuspecStream = archive.GetEntry(package + ".nuspec")!.Open();

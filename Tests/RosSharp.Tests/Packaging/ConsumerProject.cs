@@ -14,7 +14,8 @@ internal static class ConsumerProject
 {
     /// <summary>
     /// The program: ROS#'s own <c>FibonacciActionClient</c> sends a goal and is polled, as ROS#'s
-    /// console example does, until its status is terminal; then, for ROS 2, the async API sends one too.
+    /// console example does, until its status is terminal; then, for ROS 2, a class from the source
+    /// generator package is made and the async API sends a goal too.
     /// </summary>
     /// <remarks>Arguments: the bridge's address, the action's name, the order.</remarks>
     public const string Program = """
@@ -52,6 +53,9 @@ internal static class ConsumerProject
         Console.WriteLine("ROS# status: " + upstream.GetStatusString());
         Console.WriteLine("ROS# result: " + upstream.GetResultString());
         #if ROS2
+        // A class the source generator package made from consumer_msgs/msg/Ping.msg, with a standard Header inside.
+        var ping = new RosSharp.RosBridgeClient.MessageTypes.Consumer.Ping { header = new RosSharp.RosBridgeClient.MessageTypes.Std.Header { frame_id = "map" } };
+        Console.WriteLine("Generated: " + Message.GetRosMessageName<RosSharp.RosBridgeClient.MessageTypes.Consumer.Ping>() + " frame " + ping.header.frame_id);
         using var limit = new CancellationTokenSource(TimeSpan.FromSeconds(30));
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, args[1]);
         var goal = await client.SendGoalAsync(new FibonacciGoal { order = order }, limit.Token);
@@ -87,6 +91,13 @@ internal static class ConsumerProject
             File.Copy(upstream, Path.Combine(folder, Path.GetFileName(upstream)));
         }
 
+        bool ros2 = package.EndsWith("Ros2", System.StringComparison.Ordinal);
+        if (ros2)
+        {
+            Directory.CreateDirectory(Path.Combine(folder, "consumer_msgs", "msg"));
+            File.WriteAllText(Path.Combine(folder, "consumer_msgs", "msg", "Ping.msg"), "std_msgs/Header header\nstring text \"hi\"\n");
+        }
+
         new XDocument(
             new XElement("Project",
                 new XAttribute("Sdk", "Microsoft.NET.Sdk"),
@@ -102,7 +113,10 @@ internal static class ConsumerProject
                     // As in the repository: the registry copy here may serve a newer patch of a dependency.
                     new XElement("WarningsNotAsErrors", "NU1603")),
                 new XElement("ItemGroup",
-                    new XElement("PackageReference", new XAttribute("Include", package), new XAttribute("Version", version)))))
+                    new XElement("PackageReference", new XAttribute("Include", package), new XAttribute("Version", version)),
+                    ros2 ? new XElement("PackageReference", new XAttribute("Include", "RosSharp.MessageGeneration.SourceGenerator"), new XAttribute("Version", version), new XAttribute("PrivateAssets", "all")) : null),
+                ros2 ? new XElement("PropertyGroup", new XElement("RosDialect", "ros2")) : null,
+                ros2 ? new XElement("ItemGroup", new XElement("AdditionalFiles", new XAttribute("Include", "consumer_msgs/**/*.msg"))) : null))
             .Save(Path.Combine(folder, "Consumer.csproj"));
 
         const string Feed = "rossharp-under-test";
