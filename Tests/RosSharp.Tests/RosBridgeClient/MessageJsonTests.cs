@@ -1,12 +1,16 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Collections.Generic;
+using System.IO;
 using System.Linq;
 using System.Reflection;
 using System.Text;
 using RosSharp.RosBridgeClient;
 using M = RosSharp.RosBridgeClient.MessageTypes;
+using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Tests.Support;
 using Xunit;
@@ -24,18 +28,18 @@ public class MessageJsonTests
     /// <summary>What <see cref="SampleMessages.Create"/> of each type must become; § stands for <see cref="S"/>.</summary>
     private static readonly Dictionary<Type, string> Golden = new Dictionary<Type, string>
     {
-        [typeof(M.Action.CancelGoalRequest)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}}""",
-        [typeof(M.Action.CancelGoalResponse)] = """{"return_code":-128,"goals_canceling":[{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}}]}""",
-        [typeof(M.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
-        [typeof(M.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
-        [typeof(M.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
-        [typeof(M.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M2.Action.CancelGoalRequest)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}}""",
+        [typeof(M2.Action.CancelGoalResponse)] = """{"return_code":-128,"goals_canceling":[{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}}]}""",
+        [typeof(M2.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
+        [typeof(M2.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
+        [typeof(M2.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
         [typeof(M.Actionlib.GoalID)] = """{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§}""",
         [typeof(M.Actionlib.GoalStatus)] = """{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§}""",
         [typeof(M.Actionlib.GoalStatusArray)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"status_list":[{"goal_id":{"stamp":{"secs":4294967295,"nsecs":4294967295},"id":§},"status":255,"text":§},{"goal_id":{"stamp":{"secs":0,"nsecs":0},"id":""},"status":0,"text":""}]}""",
@@ -46,20 +50,20 @@ public class MessageJsonTests
         [typeof(M.ActionlibTutorials.FibonacciFeedback)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
         [typeof(M.ActionlibTutorials.FibonacciGoal)] = """{"order":-2147483648}""",
         [typeof(M.ActionlibTutorials.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
-        [typeof(M.BuiltinInterfaces.Duration)] = """{"sec":-2147483648,"nanosec":4294967295}""",
-        [typeof(M.BuiltinInterfaces.Time)] = """{"sec":-2147483648,"nanosec":4294967295}""",
-        [typeof(M.Ros2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
-        [typeof(M.Ros2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
-        [typeof(M.Ros2.Std.String)] = """{"data":§}""",
-        [typeof(M.Rosapi.GetActionServersRequest)] = """{}""",
-        [typeof(M.Rosapi.GetActionServersResponse)] = """{"action_servers":[§,"","/a/b"]}""",
+        [typeof(M2.BuiltinInterfaces.Duration)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M2.BuiltinInterfaces.Time)] = """{"sec":-2147483648,"nanosec":4294967295}""",
+        [typeof(M2.Sensor.Image)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
+        [typeof(M2.Std.Header)] = """{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§}""",
+        [typeof(M2.Std.String)] = """{"data":§}""",
+        [typeof(M2.Rosapi.GetActionServersRequest)] = """{}""",
+        [typeof(M2.Rosapi.GetActionServersResponse)] = """{"action_servers":[§,"","/a/b"]}""",
         [typeof(M.Sensor.Image)] = """{"header":{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§},"height":4294967295,"width":4294967295,"encoding":§,"is_bigendian":255,"step":4294967295,"data":"AAF/gP7/"}""",
         [typeof(M.Std.Duration)] = """{"secs":-2147483648,"nsecs":-2147483648}""",
         [typeof(M.Std.Header)] = """{"seq":4294967295,"stamp":{"secs":4294967295,"nsecs":4294967295},"frame_id":§}""",
         [typeof(M.Std.Int32)] = """{"data":-2147483648}""",
         [typeof(M.Std.String)] = """{"data":§}""",
         [typeof(M.Std.Time)] = """{"secs":4294967295,"nsecs":4294967295}""",
-        [typeof(M.UniqueIdentifier.UUID)] = """{"uuid":"AAF/gP7/"}""",
+        [typeof(M2.UniqueIdentifier.UUID)] = """{"uuid":"AAF/gP7/"}""",
     }.ToDictionary(entry => entry.Key, entry => entry.Value.Replace("§", S, StringComparison.Ordinal));
 
     public static TheoryData<string> MessageTypeNames()
@@ -87,18 +91,45 @@ public class MessageJsonTests
         return data;
     }
 
-    [Fact]
-    public void Every_message_type_has_a_golden_json()
+    public static TheoryData<string, string> SerializerAndGoldenTypeNames()
     {
-        string[] missing = AllMessageTypes().Where(t => !Golden.ContainsKey(t)).Select(t => t.FullName!).ToArray();
+        var data = new TheoryData<string, string>();
+        foreach (string serializer in SerializerCases.Names)
+        {
+            foreach (Type type in Golden.Keys.OrderBy(ShortName, StringComparer.Ordinal))
+            {
+                data.Add(serializer, ShortName(type));
+            }
+        }
 
-        Assert.True(missing.Length == 0, "Message types without a golden JSON: " + string.Join(", ", missing));
-        Assert.True(AllMessageTypes().Count() >= 30, "Reflection found too few message types; is the assembly the right one?");
+        return data;
+    }
+
+    [Fact]
+    public void Both_dialects_generated_assemblies_hold_every_vendored_message()
+    {
+        // Every class is generated: one per .msg, two per .srv, seven per .action (goal, result,
+        // feedback and the four wrappers), less what the projects leave out (ROS 1's std_msgs Time
+        // and Duration, hand-written instead; ROS 2's actionlib_msgs). The goldens pin the wire shape
+        // of the standard types the engine and samples use; every type is held to the round trips below.
+        int Classes(string dialect, params string[] leftOut)
+        {
+            string[] files = Directory.GetFiles(RosSharp.Tests.Packaging.SourceTree.PathOf("MessageDefinitions", dialect), "*.*", SearchOption.AllDirectories)
+                .Where(file => !leftOut.Any(part => file.Replace('\\', '/').Contains(part, StringComparison.Ordinal)))
+                .ToArray();
+            return files.Count(file => file.EndsWith(".msg", StringComparison.Ordinal))
+                + (2 * files.Count(file => file.EndsWith(".srv", StringComparison.Ordinal)))
+                + (7 * files.Count(file => file.EndsWith(".action", StringComparison.Ordinal)));
+        }
+
+        int expected = Classes("ros1", "std_msgs/msg/Time.msg", "std_msgs/msg/Duration.msg") + 2 + Classes("ros2", "/actionlib_msgs/");
+        Assert.Equal(expected, AllMessageTypes().Count());
+        Assert.All(Golden.Keys, type => Assert.Contains(type, AllMessageTypes()));
     }
 
     [Theory]
-    [MemberData(nameof(SerializerAndMessageTypeNames))]
-    public void Each_message_type_is_written_exactly_as_its_golden_json(string serializer, string typeName)
+    [MemberData(nameof(SerializerAndGoldenTypeNames))]
+    public void Each_golden_message_type_is_written_exactly_as_its_golden_json(string serializer, string typeName)
     {
         Type type = TypeNamed(typeName);
 
@@ -134,9 +165,9 @@ public class MessageJsonTests
         Assert.IsType(type, direct);
         Assert.Equal(json, Write(writer, direct));
         Assert.Equal(json, Write(writer, fromPayload));
-        // A message with fields reads back the sample, not its defaults; one without fields (a
-        // request that takes no arguments) has nothing to tell apart.
-        if (type.GetProperties().Length > 0)
+        // A message with values reads back the sample, not its defaults; one without (a request
+        // that takes no arguments, a result that is an empty message) has nothing to tell apart.
+        if (SampleMessages.HasValues(type))
         {
             Assert.NotEqual(Write(writer, Activator.CreateInstance(type)!), Write(writer, direct));
         }
@@ -158,10 +189,15 @@ public class MessageJsonTests
 
     private static string Write(ISerializer serializer, object value) => Encoding.UTF8.GetString(serializer.Serialize(value));
 
-    private static IEnumerable<Type> AllMessageTypes() => SampleMessages.ConcreteMessageTypes(typeof(M.UniqueIdentifier.UUID).Assembly);
+    private static readonly Lazy<Dictionary<string, Type>> Types = new(() => SampleMessages.ConcreteMessageTypes(typeof(M.Std.Header).Assembly)
+        .Concat(SampleMessages.ConcreteMessageTypes(typeof(M2.Std.Header).Assembly))
+        .ToDictionary(ShortName));
 
-    private static Type TypeNamed(string name) => AllMessageTypes().Single(t => ShortName(t) == name);
+    private static IEnumerable<Type> AllMessageTypes() => Types.Value.Values;
 
-    /// <summary>The name below the MessageTypes namespace (<c>Std.String</c>), short enough for a test's display name.</summary>
-    private static string ShortName(Type type) => type.FullName!.Substring(typeof(M.Std.String).Namespace!.Length - "Std".Length);
+    private static Type TypeNamed(string name) => Types.Value[name];
+
+    /// <summary>The dialect and the name below the MessageTypes namespace (<c>Ros1 Std.String</c>), short enough for a test's display name.</summary>
+    private static string ShortName(Type type) =>
+        (type.Assembly == typeof(M.Std.Header).Assembly ? "Ros1 " : "Ros2 ") + type.FullName!.Substring(typeof(M.Std.String).Namespace!.Length - "Std".Length);
 }
