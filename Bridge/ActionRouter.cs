@@ -3,13 +3,16 @@ namespace RosSharp.Bridge;
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// ROS 2 actions as rosbridge relays them: a client advertises an action, other clients'
 /// <c>send_action_goal</c>s reach it under the bridge's id <c>action_goal:&lt;action&gt;:&lt;n&gt;</c>,
-/// and its <c>action_feedback</c> and <c>action_result</c> go back under the sender's own id.
+/// and its <c>action_feedback</c> and <c>action_result</c> go back under the sender's own id. For an
+/// action type the bridge has a definition for, goals, feedback and results are checked and
+/// completed as rosbridge fills them (<see cref="TypeRegistry"/>).
 /// </summary>
 /// <remarks>
 /// Where the Python rosbridge falls short, this does better:
@@ -45,7 +48,13 @@ internal sealed class ActionRouter
     private readonly OfferRegistry advertisers = new("action");
     private readonly Dictionary<string, Goal> goals = new(StringComparer.Ordinal);
     private readonly Dictionary<(BridgeConnection Sender, string Id), Goal> goalsBySender = new();
+    private readonly TypeRegistry types;
     private long nextGoal;
+
+    public ActionRouter(TypeRegistry types)
+    {
+        this.types = types;
+    }
 
     public void Advertise(BridgeConnection client, string action, string type)
     {
@@ -94,7 +103,23 @@ internal sealed class ActionRouter
                 throw new OperationRefusedException($"send_action_goal: a goal with id '{id}' is already under way on this connection.");
             }
 
-            var goal = new Goal($"action_goal:{action}:{++nextGoal}", action, client, id, advertiser.Client, feedback);
+            ActionTypes? known = types.Action(actionType);
+            if (known is not null)
+            {
+                try
+                {
+                    args = known.Goal.ConformArguments(args);
+                }
+                catch (ConformanceException e)
+                {
+                    // As rosbridge: the goal ends at once for its sender with the reason, which also hears a status error.
+                    string reason = $"send_action_goal: {e.Message}; the goal was not passed on to the action.";
+                    Refuse(client, action, id, reason);
+                    throw new OperationRefusedException(reason);
+                }
+            }
+
+            var goal = new Goal($"action_goal:{action}:{++nextGoal}", action, client, id, advertiser.Client, feedback, known);
             goals[goal.BridgeId] = goal;
             if (id is not null)
             {
@@ -178,6 +203,18 @@ internal sealed class ActionRouter
         lock (gate)
         {
             Goal goal = RunningAt(client, action, id, "action_feedback");
+            if (goal.Types is { } known)
+            {
+                try
+                {
+                    values = known.Feedback.Conform(values);
+                }
+                catch (ConformanceException e)
+                {
+                    throw new OperationRefusedException($"action_feedback: {e.Message}; the feedback was not passed on.");
+                }
+            }
+
             if (goal.FeedbackWanted && goal.Sender is { } sender)
             {
                 sender.SendDroppable(new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
@@ -203,6 +240,18 @@ internal sealed class ActionRouter
             Forget(goal);
             string? refusal = valuesRefusal
                 ?? (result && values is null ? "action_result: the field 'values' is missing; with result true it must be the result object." : null);
+            if (refusal is null && result && goal.Types is { } known)
+            {
+                try
+                {
+                    values = known.Result.Conform(values!);
+                }
+                catch (ConformanceException e)
+                {
+                    refusal = $"action_result: {e.Message}.";
+                }
+            }
+
             if (refusal is not null || !result)
             {
                 Deliver(goal, StatusAborted, OperationReader.EmptyObject);
@@ -277,8 +326,9 @@ internal sealed class ActionRouter
 
     private sealed class Goal
     {
-        public Goal(string bridgeId, string action, BridgeConnection sender, string? senderId, BridgeConnection advertiser, bool feedbackWanted)
+        public Goal(string bridgeId, string action, BridgeConnection sender, string? senderId, BridgeConnection advertiser, bool feedbackWanted, ActionTypes? types)
         {
+            Types = types;
             BridgeId = bridgeId;
             Action = action;
             Sender = sender;
@@ -299,6 +349,9 @@ internal sealed class ActionRouter
         public BridgeConnection Advertiser { get; }
 
         public bool FeedbackWanted { get; }
+
+        /// <summary>The action type's goal, result and feedback, when the bridge has its definition.</summary>
+        public ActionTypes? Types { get; }
 
         /// <summary>Whether a cancel was relayed for the goal: only then may it end canceled, as in rclpy's state machine.</summary>
         public bool CancelRequested { get; set; }

@@ -65,12 +65,12 @@ public sealed class RosBridgeServer : IAsyncDisposable
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
-        var topics = new TopicRouter(serializer);
-        var actions = new ActionRouter();
+        var topics = new TopicRouter(serializer, Types.TypeRegistry.Standard);
+        var actions = new ActionRouter(Types.TypeRegistry.Standard);
         dispatcher = new OperationDispatcher(
             serializer,
             topics,
-            new ServiceRouter(),
+            new ServiceRouter(Types.TypeRegistry.Standard),
             actions,
             options.Rosapi ? new Rosapi.ActionServersService(actions, topics) : null,
             authentication,

@@ -3,13 +3,16 @@ namespace RosSharp.Bridge;
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// Services offered by clients (<c>advertise_service</c>) and the calls other clients make to
 /// them. The bridge calls the provider under its own id, <c>service_request:&lt;service&gt;:&lt;n&gt;</c>,
-/// and answers the caller under the caller's id, so callers' ids never meet.
+/// and answers the caller under the caller's id, so callers' ids never meet. For a service type the
+/// bridge has a definition for, the request and the response are checked and completed as rosbridge
+/// fills them (<see cref="TypeRegistry"/>).
 /// </summary>
 /// <remarks>
 /// Better than rosbridge's Python server: a call pending at a provider that unadvertises or
@@ -22,7 +25,13 @@ internal sealed class ServiceRouter
     private readonly object gate = new();
     private readonly OfferRegistry providers = new("service");
     private readonly Dictionary<string, PendingCall> pending = new(StringComparer.Ordinal);
+    private readonly TypeRegistry types;
     private long nextCall;
+
+    public ServiceRouter(TypeRegistry types)
+    {
+        this.types = types;
+    }
 
     public void Advertise(BridgeConnection client, string service, string type)
     {
@@ -60,8 +69,23 @@ internal sealed class ServiceRouter
                 return;
             }
 
+            if (types.Service(provider.Type) is { } known)
+            {
+                try
+                {
+                    args = known.Request.ConformArguments(args);
+                }
+                catch (ConformanceException e)
+                {
+                    // As rosbridge: the caller's call fails with the reason, and it hears a status error too.
+                    string reason = $"call_service: {e.Message}; the call was not passed on to the service.";
+                    client.Send(new ServiceResponse { id = id, service = service, values = reason, result = false });
+                    throw new OperationRefusedException(reason);
+                }
+            }
+
             string callId = $"service_request:{service}:{++nextCall}";
-            pending[callId] = new PendingCall(client, id, service, provider.Client);
+            pending[callId] = new PendingCall(client, id, service, provider.Client, provider.Type);
             provider.Client.Send(new ServiceCall { id = callId, service = service, args = args });
         }
     }
@@ -88,6 +112,17 @@ internal sealed class ServiceRouter
             pending.Remove(id);
             string? refusal = valuesRefusal
                 ?? (values is null ? "service_response: the field 'values' is missing; it must be the response object, with result true or false." : null);
+            if (refusal is null && types.Service(call.Type) is { } known)
+            {
+                try
+                {
+                    values = known.Response.Conform(values!);
+                }
+                catch (ConformanceException e)
+                {
+                    refusal = $"service_response: {e.Message}.";
+                }
+            }
             if (refusal is not null)
             {
                 call.Caller.Send(new ServiceResponse { id = call.CallerId, service = call.Service, values = $"service {call.Service} gave an answer rosbridge drops: {refusal}", result = false });
@@ -125,5 +160,5 @@ internal sealed class ServiceRouter
         }
     }
 
-    private sealed record PendingCall(BridgeConnection Caller, string? CallerId, string Service, BridgeConnection Provider);
+    private sealed record PendingCall(BridgeConnection Caller, string? CallerId, string Service, BridgeConnection Provider, string Type);
 }

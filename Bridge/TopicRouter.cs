@@ -1,16 +1,20 @@
 namespace RosSharp.Bridge;
 
 using System;
+using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Linq;
 using RosSharp.Bridge.Compression;
+using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// Topics among the bridge's clients: who advertises, who subscribes, each topic's type and its
 /// latched messages. A publish is serialized once and queued, in the publisher's order, to every
-/// client subscribed to the topic — the publisher itself included.
+/// client subscribed to the topic — the publisher itself included. A message of a type the bridge
+/// has a definition for is checked and completed first (<see cref="TypeRegistry"/>), as rosbridge
+/// does when it fills a ROS message from JSON.
 /// </summary>
 /// <remarks>
 /// One lock guards every topic. Work under it is only bookkeeping and enqueueing to clients'
@@ -22,10 +26,16 @@ internal sealed class TopicRouter
     private readonly object gate = new();
     private readonly Dictionary<string, Topic> topics = new(StringComparer.Ordinal);
     private readonly ISerializer serializer;
+    private readonly TypeRegistry types;
 
-    public TopicRouter(ISerializer serializer)
+    // The topics whose type has a definition, read without the lock on each publish: a topic of
+    // an unknown type costs one lookup more than before.
+    private readonly ConcurrentDictionary<string, MessageConformer> conformers = new(StringComparer.Ordinal);
+
+    public TopicRouter(ISerializer serializer, TypeRegistry types)
     {
         this.serializer = serializer;
+        this.types = types;
     }
 
     public void Advertise(BridgeConnection client, string topic, string type, string? id, bool latch)
@@ -88,6 +98,18 @@ internal sealed class TopicRouter
 
     public void Publish(BridgeConnection client, string topic, RawJson msg)
     {
+        if (conformers.TryGetValue(topic, out MessageConformer? conformer))
+        {
+            try
+            {
+                msg = conformer.Conform(msg);
+            }
+            catch (ConformanceException e)
+            {
+                throw new OperationRefusedException($"publish: {e.Message}; the message was not published on {topic}.");
+            }
+        }
+
         byte[] json = serializer.Serialize(new Publication { topic = topic, msg = msg });
         lock (gate)
         {
@@ -210,14 +232,21 @@ internal sealed class TopicRouter
         }
     }
 
-    private static void RequireType(Topic state, string topic, string type, string op)
+    private void RequireType(Topic state, string topic, string type, string op)
     {
         if (state.Type is { } established && !RosTypeName.AreSame(established, type))
         {
             throw new OperationRefusedException($"{op}: topic {topic} is already established with type {established}; refused {type}.");
         }
 
-        state.Type ??= type;
+        if (state.Type is null)
+        {
+            state.Type = type;
+            if (types.Message(type) is { } conformer)
+            {
+                conformers[topic] = conformer;
+            }
+        }
     }
 
     // cbor-raw sends the ROS-serialized message, which the bridge can make only for types whose
@@ -252,6 +281,7 @@ internal sealed class TopicRouter
         if (state.Publishers.Count == 0 && state.Subscribers.Count == 0)
         {
             topics.Remove(topic);
+            conformers.TryRemove(topic, out _);
         }
     }
 

@@ -14,6 +14,9 @@ using Xunit;
 public class ActionRelayTests : IClassFixture<BridgeFixture>
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";
+
+    // Fibonacci's shape under a name the bridge has no definition for: goals pass unchecked, as to a real server.
+    private const string UnknownFibonacciType = "rossharp_test_actions/action/Fibonacci";
     private readonly BridgeFixture bridge;
 
     public ActionRelayTests(BridgeFixture bridge)
@@ -54,9 +57,10 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
-    public async Task A_goal_without_args_reaches_the_advertiser_with_an_empty_goal_object()
+    public async Task A_goal_without_args_reaches_the_advertiser_as_a_whole_goal_object()
     {
-        // rosbridge hands an advertiser a whole goal; roslibjs's Action.advertise refuses one without args.
+        // rosbridge hands an advertiser a whole goal, its fields at their defaults; roslibjs's
+        // Action.advertise refuses one without args. The bridge knows Fibonacci's definition.
         string action = Names.Unique("/fibonacci");
         await using RawClient advertiser = await AdvertiseRawAsync(action);
         await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
@@ -64,8 +68,22 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         await sender.SendAsync(new { op = "send_action_goal", id = "bare", action, action_type = FibonacciType });
         JsonElement goal = await advertiser.ExpectAsync("send_action_goal");
 
-        Assert.Equal(JsonValueKind.Object, goal.GetProperty("args").ValueKind);
-        Assert.Empty(goal.GetProperty("args").EnumerateObject());
+        Assert.Equal("""{"order":0}""", goal.GetProperty("args").GetRawText());
+    }
+
+    [Fact]
+    public async Task A_goal_of_a_type_without_a_definition_and_without_args_reaches_the_advertiser_as_an_empty_object()
+    {
+        string action = Names.Unique("/unknown_action");
+        await using RawClient advertiser = await RawClient.ConnectAsync(bridge.Uri);
+        await advertiser.SendAsync(new { op = "advertise_action", action, type = UnknownFibonacciType });
+        await advertiser.CaughtUpAsync();
+        await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
+
+        await sender.SendAsync(new { op = "send_action_goal", id = "bare", action, action_type = UnknownFibonacciType });
+        JsonElement goal = await advertiser.ExpectAsync("send_action_goal");
+
+        Assert.Equal("{}", goal.GetProperty("args").GetRawText());
     }
 
     [Fact]
@@ -299,11 +317,12 @@ public class ActionRelayTests : IClassFixture<BridgeFixture>
         string action = Names.Unique("/fibonacci");
         await using RosSocket advertiser = await BridgeClient.ConnectAsync(bridge.Uri);
         var started = new Inbox<string>();
-        advertiser.AdvertiseAction<FibonacciGoal>(action, FibonacciType, goal => started.Add(goal.GoalId), _ => { });
+        // A type the bridge has no definition for, so the goal passes it unchecked (a known one is refused there).
+        advertiser.AdvertiseAction<FibonacciGoal>(action, UnknownFibonacciType, goal => started.Add(goal.GoalId), _ => { });
         await advertiser.CaughtUpAsync();
         await using RawClient sender = await RawClient.ConnectAsync(bridge.Uri);
 
-        await sender.SendAsync(new { op = "send_action_goal", id = "odd", action, action_type = FibonacciType, args = new { order = "seven" } });
+        await sender.SendAsync(new { op = "send_action_goal", id = "odd", action, action_type = UnknownFibonacciType, args = new { order = "seven" } });
         JsonElement result = await sender.ExpectAsync("action_result", TimeSpan.FromSeconds(1));
 
         // Our advertiser answered result:false without values, which the bridge ends as rosbridge does.

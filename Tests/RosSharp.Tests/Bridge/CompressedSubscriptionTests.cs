@@ -134,8 +134,9 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
-    public async Task A_message_that_does_not_fit_its_type_reaches_a_cbor_raw_subscriber_as_a_status_error_not_as_bytes()
+    public async Task A_message_that_does_not_fit_its_type_is_refused_to_its_publisher_and_never_reaches_a_cbor_raw_subscriber()
     {
+        // The bridge knows std_msgs/String's definition, so it refuses the misfit at publish, as rosbridge does.
         string topic = Names.Unique("/raw_misfit");
         await using RosSocket subscriber = await BridgeClient.ConnectAsync(bridge.Uri);
         var statuses = new Inbox<RosStatusMessage>();
@@ -146,16 +147,16 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
         await using RawClient publisher = await RawClient.ConnectAsync(bridge.Uri);
         await publisher.SendAsync(new { op = "advertise", topic, type = "std_msgs/String" });
         await publisher.SendAsync(new { op = "publish", topic, msg = new { data = 5 } });
+        JsonElement refusal = await publisher.ExpectAsync("status");
         await publisher.SendAsync(new { op = "publish", topic, msg = new { data = "fits" } });
 
-        RosStatusMessage refusal = await statuses.NextAsync();
         SerializedMessage fitting = await inbox.NextAsync();
 
-        Assert.Equal("error", refusal.Level);
-        Assert.Contains("cbor-raw", refusal.Text);
-        Assert.Contains("std_msgs/String", refusal.Text);
+        Assert.Equal("error", refusal.Str("level"));
+        Assert.Contains("std_msgs/String needs a string (string) for field 'data'", refusal.Str("msg"));
         Assert.Equal(new byte[] { 4, 0, 0, 0, (byte)'f', (byte)'i', (byte)'t', (byte)'s' }, fitting.bytes);
         Assert.False(inbox.TryTake(out _));
+        Assert.False(statuses.TryTake(out _));
     }
 
     [Fact]
@@ -184,7 +185,7 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
         await publisher.PublishAsync(publisher.Advertise<Sensor.Image>(images), new Sensor.Image { width = 2, height = 1, step = 2, encoding = "mono8", data = new byte[] { 7, 250 } });
         await using RawClient floatPublisher = await RawClient.ConnectAsync(bridge.Uri);
         await floatPublisher.SendAsync(new { op = "advertise", topic = floats, type = "std_msgs/Float32MultiArray" });
-        await floatPublisher.SendAsync(new { op = "publish", topic = floats, msg = new { layout = new { dim = Array.Empty<object>(), data_offset = 0 }, data = new double?[] { 1.5, -2, null } } });
+        await floatPublisher.SendAsync(new { op = "publish", topic = floats, msg = new { layout = new { dim = Array.Empty<object>(), data_offset = 0 }, data = new[] { 1.5, -2, 0.25 } } });
 
         (WebSocketMessageType imageKind, byte[] imageFrame) = await raw.ReceiveFrameAsync();
         (WebSocketMessageType floatKind, byte[] floatFrame) = await raw.ReceiveFrameAsync();
@@ -233,7 +234,7 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
         Assert.Equal(12, packed.Length);
         Assert.Equal(1.5f, BinaryPrimitives.ReadSingleLittleEndian(packed));
         Assert.Equal(-2f, BinaryPrimitives.ReadSingleLittleEndian(packed.AsSpan(4)));
-        Assert.True(float.IsNaN(BinaryPrimitives.ReadSingleLittleEndian(packed.AsSpan(8))));
+        Assert.Equal(0.25f, BinaryPrimitives.ReadSingleLittleEndian(packed.AsSpan(8)));
     }
 
     [Fact]

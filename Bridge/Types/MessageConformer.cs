@@ -1,0 +1,51 @@
+namespace RosSharp.Bridge.Types;
+
+using System.Collections.Generic;
+using System.Text.Json;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// Checks and completes the messages of one type the bridge has a definition for. A name of
+/// the short form <c>pkg/Name</c> may have a definition in each dialect (rosbridge's ROS 2
+/// branch takes the short form too): then a message is taken as ROS 1 if it fits there, else
+/// as ROS 2, and refused with ROS 1's reason when it fits neither.
+/// </summary>
+internal sealed class MessageConformer
+{
+    private readonly IReadOnlyList<MessageShape> candidates;
+
+    public MessageConformer(IReadOnlyList<MessageShape> candidates)
+    {
+        this.candidates = candidates;
+    }
+
+    /// <summary>The type's name as the first dialect that defines it writes it.</summary>
+    public string TypeName => candidates[0].TypeName;
+
+    /// <summary>A <c>msg</c> or <c>values</c>: checked, its missing fields filled, its fields in definition order.</summary>
+    /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
+    public RawJson Conform(RawJson message) => Apply(message, ShapeWriter.Write);
+
+    /// <summary>An <c>args</c> of a service call or goal, read as rosbridge reads it (an object, a list of the fields in order, or nothing).</summary>
+    /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
+    public RawJson ConformArguments(RawJson args) => Apply(args, ShapeWriter.WriteArguments);
+
+    private RawJson Apply(RawJson json, System.Func<MessageShape, JsonElement, string> write)
+    {
+        using JsonDocument document = JsonDocument.Parse(json.Text);
+        ConformanceException? first = null;
+        foreach (MessageShape shape in candidates)
+        {
+            try
+            {
+                return new RawJson(write(shape, document.RootElement));
+            }
+            catch (ConformanceException e)
+            {
+                first ??= e;
+            }
+        }
+
+        throw first!;
+    }
+}
