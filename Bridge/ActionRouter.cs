@@ -58,6 +58,8 @@ internal sealed class ActionRouter
 
     public void Advertise(BridgeConnection client, string action, string type)
     {
+        // Parsed now, outside the lock, so no goal waits on the first parse of the type's definitions.
+        types.Action(type);
         lock (gate)
         {
             advertisers.Add("advertise_action", client, action, type);

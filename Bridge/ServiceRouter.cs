@@ -35,6 +35,8 @@ internal sealed class ServiceRouter
 
     public void Advertise(BridgeConnection client, string service, string type)
     {
+        // Parsed now, outside the lock, so no call waits on the first parse of the type's definitions.
+        types.Service(type);
         lock (gate)
         {
             providers.Add("advertise_service", client, service, type);

@@ -40,12 +40,14 @@ internal sealed class TopicRouter
 
     public void Advertise(BridgeConnection client, string topic, string type, string? id, bool latch)
     {
+        // Looked up before the lock: the first use of a type parses its definitions.
+        MessageConformer? conformer = types.Message(type);
         lock (gate)
         {
             Topic state = Open(topic);
             try
             {
-                RequireType(state, topic, type, "advertise");
+                RequireType(state, topic, type, "advertise", conformer);
                 if (!state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements))
                 {
                     advertisements = new Dictionary<string, bool>(StringComparer.Ordinal);
@@ -143,6 +145,7 @@ internal sealed class TopicRouter
 
     public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength, TopicCompression compression = TopicCompression.None)
     {
+        MessageConformer? conformer = type is null ? null : types.Message(type);
         lock (gate)
         {
             Topic state = Open(topic);
@@ -150,7 +153,7 @@ internal sealed class TopicRouter
             {
                 if (type is not null)
                 {
-                    RequireType(state, topic, type, "subscribe");
+                    RequireType(state, topic, type, "subscribe", conformer);
                 }
 
                 if (compression == TopicCompression.CborRaw)
@@ -232,7 +235,7 @@ internal sealed class TopicRouter
         }
     }
 
-    private void RequireType(Topic state, string topic, string type, string op)
+    private void RequireType(Topic state, string topic, string type, string op, MessageConformer? conformer)
     {
         if (state.Type is { } established && !RosTypeName.AreSame(established, type))
         {
@@ -242,7 +245,7 @@ internal sealed class TopicRouter
         if (state.Type is null)
         {
             state.Type = type;
-            if (types.Message(type) is { } conformer)
+            if (conformer is not null)
             {
                 conformers[topic] = conformer;
             }

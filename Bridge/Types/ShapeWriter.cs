@@ -2,6 +2,7 @@ namespace RosSharp.Bridge.Types;
 
 using System;
 using System.Buffers;
+using System.Buffers.Text;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
@@ -157,9 +158,8 @@ internal sealed class ShapeWriter
 
         if (field.Binary && value.ValueKind == JsonValueKind.String)
         {
-            string text = value.GetString()!;
-            byte[] bytes = new byte[(text.Length / 4 * 3) + 3];
-            if (!Convert.TryFromBase64String(text, bytes, out int count))
+            // Checked without decoding: an image's data is large, and it goes on as text anyway.
+            if (!Base64.IsValid(value.GetString()!, out int count))
             {
                 throw Mismatch($"base64 text or a list of {field.Element.RosName} ({field.TypeText})", value, "a string that is not base64");
             }

@@ -42,7 +42,10 @@ internal sealed class TypeRegistry
     }
 
     /// <summary>The vendored definitions of both dialects.</summary>
-    public static TypeRegistry Standard { get; } = new(ReadResource);
+    public static TypeRegistry Standard { get; } = new(ReadEmbedded);
+
+    /// <summary>The paths of the embedded definitions, <c>ros2/std_msgs/msg/String.msg</c>.</summary>
+    public static IEnumerable<string> EmbeddedPaths => Resources.GetManifestResourceNames();
 
     /// <summary>The message type named <paramref name="type"/>, or <c>null</c> when the bridge has no definition of it (and of everything it nests).</summary>
     public MessageConformer? Message(string type) => Cached(messages, type, FindMessage);
@@ -70,7 +73,8 @@ internal sealed class TypeRegistry
         return found;
     }
 
-    private static string? ReadResource(string path)
+    /// <summary>An embedded definition's text by its path, or <c>null</c>.</summary>
+    public static string? ReadEmbedded(string path)
     {
         using Stream? stream = Resources.GetManifestResourceStream(path);
         if (stream is null)
