@@ -32,7 +32,17 @@ internal sealed class MessageConformer
 
     private RawJson Apply(RawJson json, System.Func<MessageShape, JsonElement, string> write)
     {
-        using JsonDocument document = JsonDocument.Parse(json.Text);
+        JsonDocument document;
+        try
+        {
+            document = JsonDocument.Parse(json.Text, new JsonDocumentOptions { MaxDepth = 256 });
+        }
+        catch (JsonException)
+        {
+            throw new ConformanceException($"the {TypeName} message is nested too deeply to be read");
+        }
+
+        using JsonDocument parsed = document;
         ConformanceException? first = null;
         foreach (MessageShape shape in candidates)
         {

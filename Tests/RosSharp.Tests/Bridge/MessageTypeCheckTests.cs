@@ -45,6 +45,9 @@ public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
     [InlineData("geometry_msgs/Polygon", """{"points":[{"x":1},{"z":true}]}""", "needs a number (float32) for field 'points[1].z', but got the boolean true")]
     [InlineData("geometry_msgs/Polygon", """{"points":{"x":1}}""", "needs a list (geometry_msgs/Point32[]) for field 'points', but got an object")]
     [InlineData("std_msgs/Int32", """{"data":1.5}""", "needs an integer from -2147483648 to 2147483647 (int32) for field 'data', but got the number 1.5")]
+    [InlineData("std_msgs/Int32", """{"data":1.0}""", "(int32) for field 'data', but got the number 1.0")]
+    [InlineData("std_msgs/Int64", """{"data":1e3}""", "(int64) for field 'data', but got the number 1e3")]
+    [InlineData("std_msgs/Int16", """{"data":"7"}""", "(int16) for field 'data', but got the string \"7\"")]
     [InlineData("std_msgs/Int8", """{"data":200}""", "needs an integer from -128 to 127 (int8) for field 'data', but got the number 200")]
     [InlineData("std_msgs/UInt64", """{"data":-1}""", "(uint64) for field 'data', but got the number -1")]
     [InlineData("std_msgs/Float32", """{"data":1e39}""", "float32's range")]
@@ -87,6 +90,9 @@ public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
     [InlineData("std_msgs/Header", """{"stamp":{"sec":5,"nanosec":6},"frame_id":"map"}""", """{"stamp":{"sec":5,"nanosec":6},"frame_id":"map"}""")]
     // rosbridge's ROS 2 branch also reads secs and nsecs; the subscriber gets ROS 2's names.
     [InlineData("std_msgs/msg/Header", """{"stamp":{"secs":5,"nsecs":6}}""", """{"stamp":{"sec":5,"nanosec":6},"frame_id":""}""")]
+    // An integer is taken for a float, as rosbridge casts it; a duration's seconds may be negative.
+    [InlineData("std_msgs/Duration", """{"data":{"secs":-2}}""", """{"data":{"secs":-2,"nsecs":0}}""")]
+    [InlineData("std_msgs/msg/ColorRGBA", """{"r":1,"a":0.5}""", """{"r":1,"g":0,"b":0,"a":0.5}""")]
     public async Task Missing_fields_arrive_filled_with_their_defaults_in_definition_order(string type, string msg, string expected)
     {
         await using Pair pair = await Pair.OpenAsync(bridge.Uri, type);
@@ -112,6 +118,24 @@ public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
         Assert.InRange(secs, before, after);
         Assert.Equal(0, msg.GetProperty("seq").GetInt64());
         Assert.Equal("map", msg.Str("frame_id"));
+    }
+
+    [Fact]
+    public async Task A_time_field_given_as_now_is_the_current_time_and_a_time_message_is_completed()
+    {
+        await using Pair pair = await Pair.OpenAsync(bridge.Uri, "builtin_interfaces/msg/Time");
+        long before = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
+
+        await pair.Talker.SendAsync(new { op = "publish", topic = pair.Topic, msg = new { sec = 3 } });
+        JsonElement given = (await pair.Listener.ExpectAsync("publish")).GetProperty("msg");
+        await using Pair stamped = await Pair.OpenAsync(bridge.Uri, "geometry_msgs/msg/PointStamped");
+        await stamped.Talker.SendAsync(new { op = "publish", topic = stamped.Topic, msg = new { header = new { stamp = "now" } } });
+        JsonElement now = (await stamped.Listener.ExpectAsync("publish")).GetProperty("msg").GetProperty("header").GetProperty("stamp");
+        long after = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
+
+        Assert.Equal("""{"sec":3,"nanosec":0}""", given.GetRawText());
+        Assert.InRange(now.GetProperty("sec").GetInt64(), before, after);
+        Assert.InRange(now.GetProperty("nanosec").GetInt64(), 0, 999_999_999);
     }
 
     [Fact]
