@@ -191,7 +191,11 @@ internal sealed class TypeRegistry
         if (!files.TryGetValue(path, out InterfaceDefinition? definition))
         {
             definition = Parse(package, path, read(path), dialect);
-            files[path] = definition;
+            // Misses come from names clients make up: remembered only while there are few.
+            if (definition is not null || files.Count < MaxCachedNames)
+            {
+                files[path] = definition;
+            }
         }
 
         return definition;
@@ -274,7 +278,15 @@ internal sealed class TypeRegistry
 
     private MessageShape? Remember(string key, MessageShape? shape)
     {
-        shapes[key] = shape;
+        if (shape is not null || shapes.Count < MaxCachedNames)
+        {
+            shapes[key] = shape;
+        }
+        else
+        {
+            shapes.Remove(key);
+        }
+
         return shape;
     }
 
@@ -289,6 +301,12 @@ internal sealed class TypeRegistry
 
         // Unknown while it compiles: a definition that nests itself ends as unknown, not in a loop.
         shapes[key] = null;
+        MessageShape? compiled = CompileFields(dialect, definition, typeName);
+        return Remember(key, compiled);
+    }
+
+    private MessageShape? CompileFields(RosDialect dialect, MessageDefinition definition, string typeName)
+    {
         var shape = new MessageShape(typeName, dialect);
         var fields = new FieldShape[definition.Fields.Count];
         for (int i = 0; i < fields.Length; i++)
@@ -303,7 +321,7 @@ internal sealed class TypeRegistry
         }
 
         shape.Complete(fields, Defaults.Message(fields));
-        return Remember(key, shape);
+        return shape;
     }
 
     // rosbridge reads base64 for uint8[] and char[] of any bound in ROS 1; in ROS 2 for the
