@@ -19,6 +19,15 @@ internal sealed class MessageShape
         Dialect = dialect;
         // rosbridge stamps every std_msgs/Header it fills from JSON with the current time first.
         IsHeader = RosTypeName.AreSame(typeName, "std_msgs/Header");
+
+        // rosbridge's ROS 2 branch reads builtin_interfaces' Time and Duration as times even as
+        // a whole message: "now", and secs/nsecs for sec/nanosec.
+        if (dialect == RosDialect.Ros2)
+        {
+            AsTime = RosTypeName.AreSame(typeName, "builtin_interfaces/Time") ? new ValueShape(ValueKind.Ros2Time, "builtin_interfaces/Time")
+                : RosTypeName.AreSame(typeName, "builtin_interfaces/Duration") ? new ValueShape(ValueKind.Ros2Duration, "builtin_interfaces/Duration")
+                : null;
+        }
     }
 
     /// <summary>The type's name in its dialect's form (<c>geometry_msgs/Twist</c>, <c>geometry_msgs/msg/Twist</c>).</summary>
@@ -27,6 +36,9 @@ internal sealed class MessageShape
     public RosDialect Dialect { get; }
 
     public bool IsHeader { get; }
+
+    /// <summary>For ROS 2's <c>builtin_interfaces/Time</c> and <c>Duration</c>: the time a whole message of it is read as.</summary>
+    public ValueShape? AsTime { get; }
 
     public IReadOnlyList<FieldShape> Fields => fields;
 

@@ -40,6 +40,11 @@ internal sealed class ShapeWriter
     /// <exception cref="ConformanceException">It does not fit; the text names the field.</exception>
     public static string Write(MessageShape shape, JsonElement message)
     {
+        if (shape.AsTime is { } time)
+        {
+            return Written(shape, writer => writer.Time(time, message));
+        }
+
         if (message.ValueKind != JsonValueKind.Object)
         {
             throw new ConformanceException($"{shape.TypeName} is a message: it must be a JSON object, not {Found(message)}");
@@ -382,7 +387,7 @@ internal sealed class ShapeWriter
     }
 
     private ConformanceException Mismatch(string expected, JsonElement value, string? found = null) =>
-        new($"{root.TypeName} needs {expected} for field '{Path()}', but got {found ?? Found(value)}");
+        new($"{root.TypeName} needs {expected}{(path.Count == 0 ? "" : $" for field '{Path()}'")}, but got {found ?? Found(value)}");
 
     private string Path()
     {

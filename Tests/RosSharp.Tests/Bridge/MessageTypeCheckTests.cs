@@ -121,19 +121,23 @@ public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
     }
 
     [Fact]
-    public async Task A_time_field_given_as_now_is_the_current_time_and_a_time_message_is_completed()
+    public async Task A_time_given_as_now_is_the_current_time_and_a_time_message_is_read_as_a_time()
     {
         await using Pair pair = await Pair.OpenAsync(bridge.Uri, "builtin_interfaces/msg/Time");
         long before = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
 
-        await pair.Talker.SendAsync(new { op = "publish", topic = pair.Topic, msg = new { sec = 3 } });
+        await pair.Talker.SendAsync(new { op = "publish", topic = pair.Topic, msg = new { secs = 3 } });
         JsonElement given = (await pair.Listener.ExpectAsync("publish")).GetProperty("msg");
+        await pair.Talker.SendTextAsync($$"""{"op":"publish","topic":"{{pair.Topic}}","msg":"now"}""");
+        JsonElement whole = (await pair.Listener.ExpectAsync("publish")).GetProperty("msg");
         await using Pair stamped = await Pair.OpenAsync(bridge.Uri, "geometry_msgs/msg/PointStamped");
         await stamped.Talker.SendAsync(new { op = "publish", topic = stamped.Topic, msg = new { header = new { stamp = "now" } } });
         JsonElement now = (await stamped.Listener.ExpectAsync("publish")).GetProperty("msg").GetProperty("header").GetProperty("stamp");
         long after = DateTimeOffset.UtcNow.ToUnixTimeSeconds();
 
+        // As rosbridge's ROS 2 branch: a Time message is read as a time, secs for sec, "now" for now.
         Assert.Equal("""{"sec":3,"nanosec":0}""", given.GetRawText());
+        Assert.InRange(whole.GetProperty("sec").GetInt64(), before, after);
         Assert.InRange(now.GetProperty("sec").GetInt64(), before, after);
         Assert.InRange(now.GetProperty("nanosec").GetInt64(), 0, 999_999_999);
     }
