@@ -168,8 +168,8 @@ public class SendQueueDropTests
     {
         const long Bound = 8L * 1024 * 1024;
         const int Warmup = 50;
-        const int Total = 100;
-        const long Margin = 40L * 1024 * 1024; // well under the 100 MiB an unbounded queue would add
+        const int Total = 200;
+        const long Margin = 60L * 1024 * 1024; // well under the 200 MiB an unbounded queue would add
         string big = new('m', 1024 * 1024);
         await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueBytes = Bound });
         string topic = Names.Unique("/images");
@@ -181,8 +181,8 @@ public class SendQueueDropTests
         Assert.Empty(await publisher.CaughtUpAsync());
 
         // 50 MiB to a client that reads nothing fill the kernel's buffers (tens of MiB on
-        // loopback) and the bound, and warm the pools every send rents from; from then on, 100
-        // MiB more must not grow the heap: the queue keeps at most the bound.
+        // loopback) and the bound, and warm the pools every send rents from; from then on, 200
+        // MiB more must not grow the heap by more than pooled buffers: the queue keeps at most the bound.
         await PublishAsync(Warmup);
         long heapBefore = GC.GetTotalMemory(forceFullCollection: true);
         long droppedBefore = bridge.GetConnectionStatistics()[0].DroppedMessages;
