@@ -43,9 +43,6 @@ public sealed class BridgeSession : IAsyncDisposable
     /// <summary>An action or topic name no other test uses.</summary>
     public static string UniqueName(string stem) => $"/{stem}_{Interlocked.Increment(ref nextName)}_{Guid.NewGuid().ToString("N").Substring(0, 8)}";
 
-    /// <summary>The serializer a test names in its data: <c>newtonsoft</c>, or System.Text.Json for anything else.</summary>
-    public static ISerializer SerializerNamed(string name) => name == "newtonsoft" ? NewtonsoftSerializer.Instance : MicrosoftSerializer.Instance;
-
     /// <summary>A socket to the bridge, connected; <paramref name="log"/>, if given, receives its log lines.</summary>
     public async Task<RosSocket> ConnectAsync(ISerializer? serializer = null, bool websocketSharp = false, Log? log = null)
     {

@@ -12,6 +12,7 @@ using ros2::RosSharp.RosBridgeClient.MessageTypes.BuiltinInterfaces;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.Geometry;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.Nav2;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.Std;
+using RosSharp.Tests.Support;
 using Xunit;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 using Ros2Action = ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
@@ -28,15 +29,14 @@ public class NavigateToPoseTests
     private const string BehaviorTree = "<root main_tree_to_execute=\"MainTree\">\n\t<BehaviorTree ID=\"MainTree\"><Wait wait_duration=\"1\"/></BehaviorTree>\n</root> <!-- süd -->";
 
     [Theory]
-    [InlineData("microsoft", "newtonsoft")]
-    [InlineData("newtonsoft", "microsoft")]
-    public async Task A_goal_with_a_nested_pose_gets_its_feedback_and_result_intact(string serverSerializer, string clientSerializer)
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task A_goal_with_a_nested_pose_gets_its_feedback_and_result_intact(string serverSerializer)
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("navigate_to_pose");
         var received = new TaskCompletionSource<NavigateToPoseGoal>(TaskCreationOptions.RunContinuationsAsynchronously);
         await using var server = new ActionServer<NavigateToPoseGoal, NavigateToPoseFeedback, NavigateToPoseResult>(
-            await session.ConnectAsync(BridgeSession.SerializerNamed(serverSerializer)),
+            await session.ConnectAsync(SerializerCases.ByName(serverSerializer)),
             name,
             goal =>
             {
@@ -51,7 +51,7 @@ public class NavigateToPoseTests
             });
         await server.StartAsync();
         Assert.Equal("nav2_msgs/action/NavigateToPose", server.ActionType);
-        var client = new ActionClient<NavigateToPoseGoal, NavigateToPoseFeedback, NavigateToPoseResult>(await session.ConnectAsync(BridgeSession.SerializerNamed(clientSerializer)), name);
+        var client = new ActionClient<NavigateToPoseGoal, NavigateToPoseFeedback, NavigateToPoseResult>(await session.ConnectAsync(SerializerCases.Other(serverSerializer)), name);
 
         var feedback = new ConcurrentQueue<NavigateToPoseFeedback>();
         GoalHandle<NavigateToPoseFeedback, NavigateToPoseResult> handle = await client.SendGoalAsync(Goal(), feedback.Enqueue);
@@ -72,25 +72,22 @@ public class NavigateToPoseTests
     }
 
     [Fact]
-    public async Task The_reference_face_client_takes_the_generated_wrappers_and_fills_them_from_one_goal()
+    public async Task The_reference_faces_take_the_generated_wrappers_and_fill_them_from_one_goal()
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("navigate_to_pose");
-        await using var server = new ActionServer<NavigateToPoseGoal, NavigateToPoseFeedback, NavigateToPoseResult>(
-            await session.ConnectAsync(),
-            name,
-            goal =>
-            {
-                goal.PublishFeedback(FeedbackFor(goal.Goal, 4));
-                return Task.FromResult(new NavigateToPoseResult());
-            });
-        await server.StartAsync();
+        RosSocket serverSocket = await session.ConnectAsync();
+        var server = new NavigateToPoseReferenceServer(name, serverSocket);
+        server.Initialize();
+        // A client's goal must not overtake the advertisement on its way through the bridge.
+        await serverSocket.PingAsync();
         var client = new NavigateToPoseReferenceClient(name, await session.ConnectAsync());
 
         client.SetActionGoal(Goal());
         client.SendGoal();
         await client.Ended.Task.WaitAsync(Limit);
 
+        AssertGoal(await server.Received.Task.WaitAsync(Limit));
         Assert.True(client.lastResultSuccess);
         Assert.Null(client.lastResultError);
         Assert.Equal((sbyte)ActionStatus.STATUS_SUCCEEDED, client.goalStatus.status);
@@ -165,6 +162,55 @@ public class NavigateToPoseTests
         Assert.Equal(1u, feedback.estimated_time_remaining.nanosec);
         Assert.Equal(step, feedback.number_of_recoveries);
         Assert.Equal(7.75f / step, feedback.distance_remaining);
+    }
+
+    // ROS#'s shape of a server: the hooks of the reference face over the generated wrappers,
+    // the work off the hook's queue as ROS#'s servers do it.
+    private sealed class NavigateToPoseReferenceServer
+        : ActionServer<NavigateToPoseAction, NavigateToPoseActionGoal, NavigateToPoseActionResult, NavigateToPoseActionFeedback, NavigateToPoseGoal, NavigateToPoseResult, NavigateToPoseFeedback>
+    {
+        public NavigateToPoseReferenceServer(string actionName, RosSocket rosSocket)
+        {
+            this.actionName = actionName;
+            this.rosSocket = rosSocket;
+            log = _ => { };
+            action = new NavigateToPoseAction();
+        }
+
+        public TaskCompletionSource<NavigateToPoseGoal> Received { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
+
+        protected override void OnGoalReceived()
+        {
+            Received.TrySetResult(action.action_goal.args);
+            SetExecuting();
+        }
+
+        protected override void OnGoalExecuting()
+        {
+            NavigateToPoseGoal goal = action.action_goal.args;
+            _ = Task.Run(() =>
+            {
+                action.action_feedback.values = FeedbackFor(goal, 4);
+                PublishFeedback();
+                SetSucceeded();
+            });
+        }
+
+        protected override void OnGoalCanceling()
+        {
+        }
+
+        protected override void OnGoalSucceeded()
+        {
+        }
+
+        protected override void OnGoalAborted()
+        {
+        }
+
+        protected override void OnGoalCanceled()
+        {
+        }
     }
 
     // ROS#'s shape of a client: a subclass of the reference face over the generated wrappers,

@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient.MessageTypes.Nav;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
 using RosSharp.RosBridgeClient.MessageTypes.Trajectory;
 using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.Tests.Support;
 using Xunit;
 using RosSharp.RosBridgeClient.Actionlib;
 
@@ -23,19 +24,18 @@ public class Ros1GeneratedActionTests
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
 
     [Theory]
-    [InlineData("microsoft", "newtonsoft")]
-    [InlineData("newtonsoft", "microsoft")]
-    public async Task GetMap_returns_the_whole_occupancy_grid_intact(string serverSerializer, string clientSerializer)
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task GetMap_returns_the_whole_occupancy_grid_intact(string serverSerializer)
     {
         await using var session = await BridgeSession.StartAsync();
         string name = BridgeSession.UniqueName("static_map");
         await using var server = new ActionServer<GetMapGoal, GetMapFeedback, GetMapResult>(
-            await session.ConnectAsync(BridgeSession.SerializerNamed(serverSerializer)),
+            await session.ConnectAsync(SerializerCases.ByName(serverSerializer)),
             name,
             _ => Task.FromResult(new GetMapResult { map = Map() }));
         server.Start();
         Assert.Equal("nav_msgs/GetMapAction", server.ActionType);
-        await using var client = new ActionClient<GetMapGoal, GetMapFeedback, GetMapResult>(await session.ConnectAsync(BridgeSession.SerializerNamed(clientSerializer)), name);
+        await using var client = new ActionClient<GetMapGoal, GetMapFeedback, GetMapResult>(await session.ConnectAsync(SerializerCases.Other(serverSerializer)), name);
         Assert.True(await client.WaitForServerAsync(Limit), "the action server never published its status");
 
         GoalResult<GetMapResult> result = await client.SendGoal(new GetMapGoal()).GetResultAsync(Limit);
