@@ -14,7 +14,7 @@ using RosSharp.Benchmarks.Leak;
 using RosSharp.Benchmarks.Micro;
 
 /// <summary>
-/// <c>micro</c>: BenchmarkDotNet serializer benchmarks. <c>e2e [--quick] [--output file]</c>: the
+/// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file]</c>: the
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// </summary>
 public static class Program
@@ -29,7 +29,8 @@ public static class Program
                 // A short job: enough for allocations (exact) and a stable-enough mean on a shared machine.
                 // In process: no generated project to build, so it runs wherever this program runs.
                 IConfig config = DefaultConfig.Instance.AddJob(Job.ShortRun.WithToolchain(InProcessEmitToolchain.Instance).WithId("short-inprocess"));
-                BenchmarkRunner.Run<SerializerBenchmarks>(config, args.Skip(1).ToArray());
+                // Both classes; BenchmarkDotNet's --filter picks among them (for example --filter '*LargeMessage*').
+                BenchmarkRunner.Run(new[] { typeof(SerializerBenchmarks), typeof(LargeMessageBenchmarks) }, config, args.Skip(1).ToArray());
                 return 0;
             case "e2e":
                 return await EndToEndAsync(quick, OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "latest.md"));
