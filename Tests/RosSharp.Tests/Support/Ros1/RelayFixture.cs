@@ -5,17 +5,18 @@ using System.Collections.Concurrent;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Protocols;
 using Xunit;
 
-/// <summary>One <see cref="TestTopicRelay"/> per test class, and connected sockets to it that are closed afterwards.</summary>
+/// <summary>One embedded bridge per test class (the real relay, with its type checks), and connected sockets to it that are closed afterwards.</summary>
 public sealed class RelayFixture : IAsyncLifetime
 {
     private static int nextAction;
     private readonly ConcurrentBag<RosSocket> sockets = new();
 
-    public TestTopicRelay Relay { get; private set; } = null!;
+    public RosBridgeServer Relay { get; private set; } = null!;
 
     /// <summary>Every line any socket of this fixture logged, errors included.</summary>
     public ConcurrentQueue<string> LogLines { get; } = new();
@@ -35,7 +36,7 @@ public sealed class RelayFixture : IAsyncLifetime
 
     public bool Logged(string text) => LogLines.Any(line => line.Contains(text, StringComparison.Ordinal));
 
-    public async Task InitializeAsync() => Relay = await TestTopicRelay.StartAsync();
+    public async Task InitializeAsync() => Relay = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 }, CancellationToken.None);
 
     public async Task DisposeAsync()
     {
