@@ -46,7 +46,22 @@ public static class CSharpEmitter
             string summary = definition.Kind == InterfaceKind.Message
                 ? $"The ROS message <c>{definition.RosTypeName}</c>."
                 : $"The {parts[i]} of the ROS {(definition.Kind == InterfaceKind.Service ? "service" : "action")} <c>{definition.RosTypeName}</c>.";
-            files.Add(new GeneratedFile(message.Name + ".cs", space, message.Name, EmitMessage(definition, message, space, summary, options)));
+            files.Add(new GeneratedFile(message.Name + ".cs", space, message.Name, EmitMessage(definition, message, message.Name, message.RosMessageName, space, summary, options)));
+        }
+
+        if (definition.Kind == InterfaceKind.Service && definition.Dialect == RosDialect.Ros2)
+        {
+            // ROS 2 names a service's two messages <Name>_Request and <Name>_Response (rosidl's
+            // pkg/srv/<Name>_Request), and ROS#'s ROS 2 library has a class of each name besides
+            // <Name>Request and <Name>Response; code written against either name compiles here.
+            for (int i = 0; i < definition.Messages.Count; i++)
+            {
+                MessageDefinition message = definition.Messages[i];
+                string name = definition.Name + "_" + (i == 0 ? "Request" : "Response");
+                string summary = $"The {parts[i]} of the ROS service <c>{definition.RosTypeName}</c> under ROS 2's own name for it, the same fields as <see cref=\"{message.Name}\"/>.";
+                string rosName = definition.RosTypeName + "_" + (i == 0 ? "Request" : "Response");
+                files.Add(new GeneratedFile(name + ".cs", space, name, EmitMessage(definition, message, name, rosName, space, summary, options)));
+            }
         }
 
         if (definition.Kind == InterfaceKind.Action)
@@ -57,23 +72,23 @@ public static class CSharpEmitter
         return files;
     }
 
-    private static string EmitMessage(InterfaceDefinition definition, MessageDefinition message, string space, string summary, CSharpEmitterOptions options)
+    private static string EmitMessage(InterfaceDefinition definition, MessageDefinition message, string className, string rosMessageName, string space, string summary, CSharpEmitterOptions options)
     {
         // Names ROS allows that a C# class cannot hold: its own name (CS0542) and the type-name constant.
         foreach ((string name, int line) in message.Constants.Select(constant => (constant.Name, constant.Line)).Concat(message.Fields.Select(field => (field.Name, field.Line))))
         {
-            if (name == message.Name || name == "RosMessageName")
+            if (name == className || name == "RosMessageName")
             {
-                throw new MessageDefinitionException(definition.FileName, line, $"'{name}' cannot be a member of the C# class {message.Name}: it is {(name == message.Name ? "the class's own name" : "the constant that holds the ROS type name")}");
+                throw new MessageDefinitionException(definition.FileName, line, $"'{name}' cannot be a member of the C# class {className}: it is {(name == className ? "the class's own name" : "the constant that holds the ROS type name")}");
             }
         }
 
         var code = new CodeWriter(definition, space);
         code.Summary(summary);
         code.Text("remarks", message.Comment);
-        code.Line($"public class {message.Name} : Message");
+        code.Line($"public class {className} : Message");
         code.Open();
-        code.RosMessageName(message.RosMessageName);
+        code.RosMessageName(rosMessageName);
         foreach (ConstantDefinition constant in message.Constants)
         {
             code.Blank();
@@ -91,7 +106,7 @@ public static class CSharpEmitter
 
         code.Blank();
         code.Summary("Creates the message with each field at its default: zero, empty, or the definition's default value; fixed-size arrays at their length.");
-        code.Line($"public {message.Name}()");
+        code.Line($"public {className}()");
         code.Open();
         foreach (FieldDefinition field in message.Fields)
         {
@@ -112,7 +127,7 @@ public static class CSharpEmitter
             code.Blank();
             code.Summary("Creates the message with each field given.");
             string parameters = string.Join(", ", message.Fields.Select(field => $"{TypeName(field.Type, options)} {CSharpNames.Identifier(field.Name)}"));
-            code.Line($"public {message.Name}({parameters})");
+            code.Line($"public {className}({parameters})");
             code.Open();
             foreach (FieldDefinition field in message.Fields)
             {

@@ -46,13 +46,14 @@ public class ToolTests
         await using ProgramProcess tool = ProgramProcess.Start(Project, Program, "--ros", "2", "--output", output, package);
 
         Assert.True(await tool.ExitCodeAsync(Limit) == 0, tool.AllText);
-        // A message, a service's two, an action's three and its four wrappers.
-        Assert.Contains($"Wrote 10 files from 3 definitions in 1 package to {output}.", tool.Output);
+        // A message, a service's two (four: ROS 2 names them <Name>_Request and _Response too), an action's three and its four wrappers.
+        Assert.Contains($"Wrote 12 files from 3 definitions in 1 package to {output}.", tool.Output);
         string[] expected =
         {
             "ToolTest/action/CountAction.cs", "ToolTest/action/CountActionFeedback.cs", "ToolTest/action/CountActionGoal.cs",
             "ToolTest/action/CountActionResult.cs", "ToolTest/action/CountFeedback.cs", "ToolTest/action/CountGoal.cs",
             "ToolTest/action/CountResult.cs", "ToolTest/msg/Point2.cs", "ToolTest/srv/AddTwoRequest.cs", "ToolTest/srv/AddTwoResponse.cs",
+            "ToolTest/srv/AddTwo_Request.cs", "ToolTest/srv/AddTwo_Response.cs",
         };
         // Exactly these: no temporary file is left beside them.
         Assert.Equal(expected, FilesUnder(output));

@@ -33,10 +33,10 @@ public class MessageJsonTests
         [typeof(M2.Action.GoalInfo)] = """{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}}""",
         [typeof(M2.Action.GoalStatus)] = """{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128}""",
         [typeof(M2.Action.GoalStatusArray)] = """{"status_list":[{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},{"goal_info":{"goal_id":{"uuid":"AAAAAAAAAAAAAAAAAAAAAA=="},"stamp":{"sec":0,"nanosec":0}},"status":0}]}""",
-        [typeof(M2.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§},"action_result":{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true},"action_feedback":{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}}""",
-        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"id":§,"action":§,"values":{"partial_sequence":[-2147483648,-1,0,2147483647]}}""",
-        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"action":§,"action_type":§,"args":{"order":-2147483648},"feedback":false,"fragment_size":-2147483648,"compression":§,"id":§}""",
-        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"id":§,"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"result":true}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciAction)] = """{"action_goal":{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"goalInfo":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"args":{"order":-2147483648},"id":§,"action":§,"action_type":§,"feedback":false,"fragment_size":-2147483648,"compression":§},"action_result":{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"goalStatus":{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},"result":true,"id":§},"action_feedback":{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"values":{"partial_sequence":[-2147483648,-1,0,2147483647]},"id":§,"action":§}}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionFeedback)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"values":{"partial_sequence":[-2147483648,-1,0,2147483647]},"id":§,"action":§}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionGoal)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"goalInfo":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"args":{"order":-2147483648},"id":§,"action":§,"action_type":§,"feedback":false,"fragment_size":-2147483648,"compression":§}""",
+        [typeof(M2.ActionTutorialsInterfaces.FibonacciActionResult)] = """{"header":{"stamp":{"sec":-2147483648,"nanosec":4294967295},"frame_id":§},"action":§,"values":{"sequence":[-2147483648,-1,0,2147483647]},"status":-128,"goalStatus":{"goal_info":{"goal_id":{"uuid":"AAF/gP7/"},"stamp":{"sec":-2147483648,"nanosec":4294967295}},"status":-128},"result":true,"id":§}""",
         [typeof(M2.ActionTutorialsInterfaces.FibonacciFeedback)] = """{"partial_sequence":[-2147483648,-1,0,2147483647]}""",
         [typeof(M2.ActionTutorialsInterfaces.FibonacciGoal)] = """{"order":-2147483648}""",
         [typeof(M2.ActionTutorialsInterfaces.FibonacciResult)] = """{"sequence":[-2147483648,-1,0,2147483647]}""",
@@ -108,21 +108,22 @@ public class MessageJsonTests
     [Fact]
     public void Both_dialects_generated_assemblies_hold_every_vendored_message()
     {
-        // Every class is generated: one per .msg, two per .srv, seven per .action (goal, result,
+        // Every class is generated: one per .msg, two per .srv (four in ROS 2: also <Name>_Request and
+        // <Name>_Response, ROS 2's names that ROS# has classes for too), seven per .action (goal, result,
         // feedback and the four wrappers), less what the projects leave out (ROS 1's std_msgs Time
         // and Duration, hand-written instead; ROS 2's actionlib_msgs). The goldens pin the wire shape
         // of the standard types the engine and samples use; every type is held to the round trips below.
-        int Classes(string dialect, params string[] leftOut)
+        int Classes(string dialect, int perService, params string[] leftOut)
         {
             string[] files = Directory.GetFiles(RosSharp.Tests.Packaging.SourceTree.PathOf("MessageDefinitions", dialect), "*.*", SearchOption.AllDirectories)
                 .Where(file => !leftOut.Any(part => file.Replace('\\', '/').Contains(part, StringComparison.Ordinal)))
                 .ToArray();
             return files.Count(file => file.EndsWith(".msg", StringComparison.Ordinal))
-                + (2 * files.Count(file => file.EndsWith(".srv", StringComparison.Ordinal)))
+                + (perService * files.Count(file => file.EndsWith(".srv", StringComparison.Ordinal)))
                 + (7 * files.Count(file => file.EndsWith(".action", StringComparison.Ordinal)));
         }
 
-        int expected = Classes("ros1", "std_msgs/msg/Time.msg", "std_msgs/msg/Duration.msg") + 2 + Classes("ros2", "/actionlib_msgs/");
+        int expected = Classes("ros1", 2, "std_msgs/msg/Time.msg", "std_msgs/msg/Duration.msg") + 2 + Classes("ros2", 4, "/actionlib_msgs/");
         Assert.Equal(expected, AllMessageTypes().Count());
         Assert.All(Golden.Keys, type => Assert.Contains(type, AllMessageTypes()));
     }
