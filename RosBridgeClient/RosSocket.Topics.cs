@@ -45,14 +45,79 @@ public sealed partial class RosSocket
         return id;
     }
 
-    /// <summary>Publishes <paramref name="message"/> under an advertisement made with <see cref="Advertise{T}"/>.</summary>
-    /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
-    public void Publish(string id, Message message) => _ = PublishAsync(id, message);
+    /// <summary>How many plain <see cref="Publish"/> messages were dropped, since this socket was made, because its outgoing queue was full (see <see cref="RosSocketOptions.PublishWaitWhenFull"/>).</summary>
+    public long DroppedPublishes => outgoing.Dropped;
 
-    /// <summary>Publishes <paramref name="message"/>; the task completes when it has been written to the connection.</summary>
+    /// <summary>The bytes of the publishes waiting now to be written, bounded by <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>.</summary>
+    public long QueuedPublishBytes => outgoing.QueuedBytes;
+
+    /// <summary>How many plain <see cref="Publish"/> calls are blocked now, waiting for room in the queue.</summary>
+    internal int PublishersWaiting => outgoing.Blocked;
+
+    /// <summary>
+    /// Publishes <paramref name="message"/> under an advertisement made with <see cref="Advertise{T}"/>,
+    /// without ever growing the outgoing queue past <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>:
+    /// when it is full, this waits (blocking the caller) at most <see cref="RosSocketOptions.PublishWaitWhenFull"/>
+    /// for room; if none comes, it drops the oldest plain publishes still queued to make room, counts them in
+    /// <see cref="DroppedPublishes"/> and logs a rate-limited warning. Until the writer sends again, later
+    /// publishes then drop at once instead of each waiting. Use <see cref="PublishAsync"/> to wait for room
+    /// without blocking and without loss.
+    /// </summary>
     /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
-    public Task PublishAsync(string id, Message message, CancellationToken cancellationToken = default)
+    public void Publish(string id, Message message)
+    {
+        Outgoing item = Publication(id, message, out long size);
+        QueueAdd added = outgoing.AddPublish(item, size, QueueLimitNow(), options.PublishWaitWhenFull, out int dropped);
+        Check(added);
+        if (dropped > 0)
+        {
+            log.WarnRepeated(
+                "Dropped publishes",
+                $"The outgoing queue to {Uri} is full ({options.MaxQueuedPublishBytes} bytes of publishes) and the connection is not taking them; dropped {dropped} publish(es), the oldest first ({outgoing.Dropped} since the socket was made).");
+        }
+    }
+
+    /// <summary>
+    /// Publishes <paramref name="message"/>, waiting asynchronously for room when the outgoing queue
+    /// holds <see cref="RosSocketOptions.MaxQueuedPublishBytes"/> already; it is never dropped. The task
+    /// completes once the message is queued (at once when there is room), not when it is written, so
+    /// awaiting each publish in a loop paces the loop to the connection with no message lost.
+    /// </summary>
+    /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
+    /// <exception cref="RosConnectionException">The socket is closed, or closes while this waits.</exception>
+    /// <exception cref="OperationCanceledException"><paramref name="cancellationToken"/> was canceled before there was room; the message was not queued.</exception>
+    public ValueTask PublishAsync(string id, Message message, CancellationToken cancellationToken = default)
+    {
+        Outgoing item = Publication(id, message, out long size);
+        cancellationToken.ThrowIfCancellationRequested();
+        ValueTask<QueueAdd> adding = outgoing.AddPublishAsync(item, size, QueueLimitNow(), cancellationToken);
+        if (adding.IsCompletedSuccessfully)
+        {
+            Check(adding.Result);
+            return default;
+        }
+
+        return AwaitRoomAsync(adding);
+    }
+
+    /// <summary>
+    /// Publishes outside the bound, for actionlib's goals, cancels and results, which must neither be
+    /// dropped nor keep their caller waiting; with <paramref name="track"/> the task completes when the
+    /// message is written, otherwise at once. Reconnect's <see cref="ReconnectOptions.WhileReconnecting"/> rules still apply.
+    /// </summary>
+    internal Task PublishExempt(string id, Message message, bool track = true)
+    {
+        TaskCompletionSource<bool>? sent = track ? new(TaskCreationOptions.RunContinuationsAsynchronously) : null;
+        Outgoing item = Publication(id, message, out long size, sent);
+        Check(outgoing.AddExemptPublish(item, size, QueueLimitNow()));
+        return sent?.Task ?? Task.CompletedTask;
+    }
+
+    private async ValueTask AwaitRoomAsync(ValueTask<QueueAdd> adding) => Check(await adding.ConfigureAwait(false));
+
+    /// <summary>The wire form of a publish; errors in the arguments or the message surface here, at the caller.</summary>
+    private Outgoing Publication(string id, Message message, out long size, TaskCompletionSource<bool>? sent = null)
     {
         if (message is null)
         {
@@ -64,11 +129,43 @@ public sealed partial class RosSocket
             throw new ArgumentException($"'{id}' is not an advertisement of this socket; call Advertise first.", nameof(id));
         }
 
-        cancellationToken.ThrowIfCancellationRequested();
         // The advertisement id is this socket's handle; on the wire each message gets its own
         // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
         byte[] bytes = serializer.Serialize(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message });
-        return SendRaw(bytes, track: true, publish: true);
+        size = bytes.Length;
+        return new Outgoing(bytes, sent, null);
+    }
+
+    /// <summary>
+    /// While reconnecting, the most publishes that may wait for the new connection
+    /// (<see cref="ReconnectOptions.MaxQueuedPublishes"/>); <c>null</c> otherwise.
+    /// </summary>
+    /// <exception cref="RosConnectionException">The socket is reconnecting and refuses publishes meanwhile.</exception>
+    private int? QueueLimitNow()
+    {
+        if (State != RosSocketState.Reconnecting)
+        {
+            return null;
+        }
+
+        ReconnectOptions policy = options.Reconnect;
+        if (policy.WhileReconnecting == PublishWhileReconnecting.Refuse)
+        {
+            throw new RosConnectionException(Uri, "the connection was lost and the socket is reconnecting");
+        }
+
+        return policy.MaxQueuedPublishes;
+    }
+
+    private void Check(QueueAdd added)
+    {
+        switch (added)
+        {
+            case QueueAdd.Closed:
+                throw Closed();
+            case QueueAdd.CountFull:
+                throw new RosSendQueueFullException(options.Reconnect.MaxQueuedPublishes);
+        }
     }
 
     /// <summary>Withdraws an advertisement.</summary>

@@ -9,7 +9,6 @@ using System.Linq;
 using System.Security.Cryptography;
 using System.Text;
 using System.Threading;
-using System.Threading.Channels;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Internal;
@@ -36,7 +35,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly LogSink log;
     private readonly SerialQueue events;
     private readonly FragmentAssembler fragments;
-    private readonly Channel<Outgoing> outgoing = Channel.CreateUnbounded<Outgoing>(new UnboundedChannelOptions { SingleReader = true });
+    private readonly OutgoingQueue<Outgoing> outgoing;
     private readonly CancellationTokenSource lifetime = new();
     private readonly object stateLock = new();
     private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -54,7 +53,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Task? reconnecting;
     private Exception? closeReason;
     private volatile bool closeRequested;
-    private int queuedPublishes;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -80,11 +78,22 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentException($"FragmentSize must be at least 1 character, not {options.FragmentSize}.", nameof(options));
         }
 
+        if (options.MaxQueuedPublishBytes < 1)
+        {
+            throw new ArgumentException($"MaxQueuedPublishBytes must be at least 1 byte, not {options.MaxQueuedPublishBytes}.", nameof(options));
+        }
+
+        if (options.PublishWaitWhenFull < TimeSpan.Zero || options.PublishWaitWhenFull.TotalMilliseconds > int.MaxValue)
+        {
+            throw new ArgumentException($"PublishWaitWhenFull must be zero or longer, and finite, not {options.PublishWaitWhenFull}.", nameof(options));
+        }
+
         if (options.KeepAlive is { Enabled: true } keepAlive && (keepAlive.Interval <= TimeSpan.Zero || keepAlive.Timeout <= TimeSpan.Zero))
         {
             throw new ArgumentException($"KeepAlive's Interval and Timeout must be longer than zero, not {keepAlive.Interval} and {keepAlive.Timeout}.", nameof(options));
         }
 
+        outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes);
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
@@ -188,19 +197,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <inheritdoc />
     public void Dispose() => Close();
 
-    private static async Task WaitAsync(Task task, CancellationToken cancellationToken)
-    {
-        var canceled = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        using (cancellationToken.Register(static s => ((TaskCompletionSource<bool>)s!).TrySetResult(true), canceled))
-        {
-            if (await Task.WhenAny(task, canceled.Task).ConfigureAwait(false) != task)
-            {
-                cancellationToken.ThrowIfCancellationRequested();
-            }
-        }
-
-        await task.ConfigureAwait(false);
-    }
+    private static Task WaitAsync(Task task, CancellationToken cancellationToken) => Waits.WaitAsync(task, cancellationToken);
 
     /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
     private static void Observe(Task task) => _ = task.ContinueWith(
@@ -416,7 +413,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         if (running is not null)
         {
             // Let the writer send what was queued before the close, then stop it.
-            outgoing.Writer.TryComplete();
+            outgoing.Complete();
             using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
             wait.CancelAfter(grace);
             try
@@ -500,11 +497,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         SetState(RosSocketState.Closed);
         lifetime.Cancel();
-        outgoing.Writer.TryComplete();
+        outgoing.Complete();
         var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
-        while (outgoing.Reader.TryRead(out Outgoing item))
+        while (outgoing.TryTake(out Outgoing item))
         {
-            Dequeued(item);
             item.Sent?.TrySetException(lost);
         }
 
@@ -573,56 +569,26 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <summary>Forgets what <see cref="Announce"/> kept under <paramref name="key"/>.</summary>
     private void Withdraw(string key) => announcements.TryRemove(key, out _);
 
-    /// <summary>Queues bytes for the writer.</summary>
+    /// <summary>Queues bytes that are no publish for the writer; they are exempt from <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>.</summary>
     /// <param name="bytes">The envelope's JSON.</param>
     /// <param name="track">Whether the returned task completes when the bytes are written, rather than at once.</param>
-    /// <param name="publish">Whether this counts against <see cref="ReconnectOptions.MaxQueuedPublishes"/>.</param>
     /// <param name="wanted">
     /// Asked just before the bytes are written: a call or goal that already failed, because the
     /// connection broke before it went out, must not reach the next connection as a stray.
     /// </param>
-    private Task SendRaw(byte[] bytes, bool track, bool publish = false, Func<bool>? wanted = null)
+    private Task SendRaw(byte[] bytes, bool track, Func<bool>? wanted = null)
     {
-        if (publish && State == RosSocketState.Reconnecting)
-        {
-            ReconnectOptions policy = options.Reconnect;
-            if (policy.WhileReconnecting == PublishWhileReconnecting.Refuse)
-            {
-                throw new RosConnectionException(Uri, "the connection was lost and the socket is reconnecting");
-            }
-
-            if (Interlocked.Increment(ref queuedPublishes) > policy.MaxQueuedPublishes)
-            {
-                Interlocked.Decrement(ref queuedPublishes);
-                throw new RosSendQueueFullException(policy.MaxQueuedPublishes);
-            }
-        }
-        else if (publish)
-        {
-            Interlocked.Increment(ref queuedPublishes);
-        }
-
         TaskCompletionSource<bool>? sent = track ? new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously) : null;
-        if (!outgoing.Writer.TryWrite(new Outgoing(bytes, sent, publish, wanted)))
+        if (!outgoing.TryAdd(new Outgoing(bytes, sent, wanted)))
         {
-            if (publish)
-            {
-                Interlocked.Decrement(ref queuedPublishes);
-            }
-
-            throw new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
+            throw Closed();
         }
 
         return sent?.Task ?? Task.CompletedTask;
     }
 
-    private void Dequeued(Outgoing item)
-    {
-        if (item.Publish)
-        {
-            Interlocked.Decrement(ref queuedPublishes);
-        }
-    }
+    /// <summary>Why nothing more can be sent: the socket is closed.</summary>
+    private RosConnectionException Closed() => new(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
 
     private async Task WriteLoopAsync(Connection connection)
     {
@@ -640,11 +606,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 }
             }
 
-            while (await outgoing.Reader.WaitToReadAsync(token).ConfigureAwait(false))
+            while (await outgoing.WaitToTakeAsync(token).ConfigureAwait(false))
             {
-                while (outgoing.Reader.TryRead(out Outgoing item))
+                while (outgoing.TryTake(out Outgoing item))
                 {
-                    Dequeued(item);
                     if (item.Wanted is { } wanted && !wanted())
                     {
                         item.Sent?.TrySetResult(true);
@@ -895,20 +860,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private readonly struct Outgoing
     {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, bool publish, Func<bool>? wanted)
+        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, Func<bool>? wanted)
         {
             Bytes = bytes;
             Sent = sent;
-            Publish = publish;
             Wanted = wanted;
         }
 
         public byte[] Bytes { get; }
 
         public TaskCompletionSource<bool>? Sent { get; }
-
-        /// <summary>Whether this is a publish, which counts against <see cref="ReconnectOptions.MaxQueuedPublishes"/>.</summary>
-        public bool Publish { get; }
 
         /// <summary>Whether the bytes are still to be written, asked just before writing them; always, when <c>null</c>.</summary>
         public Func<bool>? Wanted { get; }

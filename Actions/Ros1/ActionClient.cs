@@ -395,7 +395,8 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     {
         try
         {
-            socket.Publish(goalPublication!, goal.Message);
+            // Exempt from the publish bound: a goal must be neither dropped nor keep its caller waiting.
+            _ = socket.PublishExempt(goalPublication!, goal.Message, track: false);
         }
         catch (RosConnectionException e)
         {
@@ -441,7 +442,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             return Task.CompletedTask;
         }
 
-        return socket.PublishAsync(cancelPublication!, request);
+        return socket.PublishExempt(cancelPublication!, request);
     }
 
     private static bool Matches(GoalID request, GoalID goal) =>

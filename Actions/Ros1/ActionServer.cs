@@ -258,8 +258,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         ActionlibTopics.Withdraw(socket, Array.Empty<string?>(), new[] { status, feedbackPublication, resultPublication });
     }
 
+    // Exempt from the publish bound: a result must not be dropped; status and feedback are superseded by the next one.
     internal void PublishResult(GoalStatus status, TResult result) =>
-        TryPublish(resultPublication, new WireResult<TResult> { header = NextHeader(), status = status, result = result }, $"the result of goal {status.goal_id.id}");
+        TryPublish(resultPublication, new WireResult<TResult> { header = NextHeader(), status = status, result = result }, $"the result of goal {status.goal_id.id}", exempt: true);
 
     internal void PublishFeedback(GoalStatus status, TFeedback feedback) =>
         TryPublish(feedbackPublication, new WireFeedback<TFeedback> { header = NextHeader(), status = status, feedback = feedback }, $"feedback of goal {status.goal_id.id}");
@@ -598,7 +599,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     private Header NextHeader() => new() { seq = (uint)Interlocked.Increment(ref seq), stamp = RosTime.Now() };
 
-    private void TryPublish(string? publication, Message message, string what)
+    private void TryPublish(string? publication, Message message, string what, bool exempt = false)
     {
         if (publication is null)
         {
@@ -607,7 +608,14 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
         try
         {
-            socket.Publish(publication, message);
+            if (exempt)
+            {
+                _ = socket.PublishExempt(publication, message, track: false);
+            }
+            else
+            {
+                socket.Publish(publication, message);
+            }
         }
         catch (RosConnectionException e)
         {

@@ -151,7 +151,7 @@ public class FragmentTests
 
         foreach (string text in texts)
         {
-            await Wait.ForAsync(talker.PublishAsync(advertisement, new Std.String { data = text }), "a publish");
+            await Wait.ForAsync(talker.PublishAsync(advertisement, new Std.String { data = text }).AsTask(), "a publish");
         }
 
         Assert.Equal(texts, await received.TakeAsync(texts.Length));
@@ -172,7 +172,7 @@ public class FragmentTests
         string advertisement = talker.Advertise<Std.String>(topic);
         string text = new('x', 5000);
 
-        await Wait.ForAsync(talker.PublishAsync(advertisement, new Std.String { data = text }), "a publish");
+        await Wait.ForAsync(talker.PublishAsync(advertisement, new Std.String { data = text }).AsTask(), "a publish");
 
         Assert.Equal(text, await received.NextAsync());
         // Two series reached the listener, the probe's reply and the publish; none reached the talker.

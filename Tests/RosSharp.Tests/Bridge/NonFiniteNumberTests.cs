@@ -38,7 +38,7 @@ public class NonFiniteNumberTests
             maybe_d = double.NegativeInfinity,
             ds = new[] { 1.5, double.NaN, double.NegativeInfinity },
             fs = new[] { float.NaN },
-        }), "a publish");
+        }).AsTask(), "a publish");
         JsonElement relayed = (await raw.ExpectAsync("publish")).GetProperty("msg");
         SerializerValueTests.Numbers back = await received.NextAsync();
 

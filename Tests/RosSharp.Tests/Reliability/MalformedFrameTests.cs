@@ -68,7 +68,7 @@ public class MalformedFrameTests : LoopbackSocketTest
         Assert.False(connection.Ended.IsCompleted);
         // The connection also still carries traffic the other way.
         string publication = socket.Advertise<Std.String>(target);
-        await socket.PublishAsync(publication, new Std.String { data = "outbound" }).WaitAsync(Bound);
+        await socket.PublishAsync(publication, new Std.String { data = "outbound" }).AsTask().WaitAsync(Bound);
         await bridge.WaitForOpAsync("publish", m => m.GetProperty("msg").GetProperty("data").GetString() == "outbound");
     }
 

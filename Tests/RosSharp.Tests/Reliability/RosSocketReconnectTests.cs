@@ -58,7 +58,7 @@ public class RosSocketReconnectTests : LoopbackSocketTest
 
         await bridge.DisposeAsync();
         await Poll.UntilAsync(() => socket.State == RosSocketState.Reconnecting, "the socket to start reconnecting");
-        Task[] queued = Enumerable.Range(1, 3).Select(n => socket.PublishAsync(publication, new Std.String { data = "queued " + n })).ToArray();
+        Task[] queued = Enumerable.Range(1, 3).Select(n => socket.PublishAsync(publication, new Std.String { data = "queued " + n }).AsTask()).ToArray();
         await using LoopbackBridge restarted = await LoopbackBridge.StartAsync(port);
         await Task.WhenAll(queued).WaitAsync(Bound);
         await Poll.UntilAsync(() => restarted.CountOf("publish") == 3, "the queued publishes to arrive");
@@ -101,8 +101,8 @@ public class RosSocketReconnectTests : LoopbackSocketTest
         await bridge.DisposeAsync();
         await Poll.UntilAsync(() => socket.State == RosSocketState.Reconnecting, "the socket to start reconnecting");
 
-        Task first = socket.PublishAsync(publication, new Std.String { data = "1" });
-        Task second = socket.PublishAsync(publication, new Std.String { data = "2" });
+        Task first = socket.PublishAsync(publication, new Std.String { data = "1" }).AsTask();
+        Task second = socket.PublishAsync(publication, new Std.String { data = "2" }).AsTask();
         var full = Assert.Throws<RosSendQueueFullException>(() => socket.Publish(publication, new Std.String { data = "3" }));
 
         Assert.Equal(2, full.Limit);

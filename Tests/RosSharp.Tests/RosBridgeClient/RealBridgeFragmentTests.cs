@@ -162,9 +162,9 @@ public class RealBridgeFragmentTests : LoopbackSocketTest
         string advertisement = socket.Advertise<M.Std.String>(topic);
         string text = string.Concat(Enumerable.Repeat("héllo \"wörld\" ✓ 🤖 ", 20));
 
-        await socket.PublishAsync(advertisement, new M.Std.String { data = text }).WaitAsync(Bound);
-        await socket.PublishAsync(advertisement, new M.Std.String { data = text }).WaitAsync(Bound);
-        await socket.PublishAsync(advertisement, new M.Std.String { data = "short" }).WaitAsync(Bound);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = text }).AsTask().WaitAsync(Bound);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = text }).AsTask().WaitAsync(Bound);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = "short" }).AsTask().WaitAsync(Bound);
         await bridge.WaitForOpAsync("publish", p => p.GetProperty("msg").GetProperty("data").GetString() == "short");
 
         List<IGrouping<string, JsonElement>> series = bridge.ReceivedOps("fragment").GroupBy(f => f.GetProperty("id").GetString()!).ToList();

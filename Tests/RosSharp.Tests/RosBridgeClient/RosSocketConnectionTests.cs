@@ -210,7 +210,7 @@ public class RosSocketConnectionTests : LoopbackSocketTest
         // ROS#'s way: the constructor starts connecting, and the program publishes at once.
         await using var socket = new RosSocket(TestTransports.Create(transport, bridge.Uri), SerializerEnum.Newtonsoft_JSON);
         string advertisement = socket.Advertise<M.Std.String>(topic);
-        Task[] sent = Enumerable.Range(0, 50).Select(i => socket.PublishAsync(advertisement, new M.Std.String { data = i.ToString() })).ToArray();
+        Task[] sent = Enumerable.Range(0, 50).Select(i => socket.PublishAsync(advertisement, new M.Std.String { data = i.ToString() }).AsTask()).ToArray();
         await Task.WhenAll(sent).WaitAsync(Bound);
         await Poll.UntilAsync(() => bridge.CountOf("publish") == 50, "the early publishes");
 
@@ -225,12 +225,16 @@ public class RosSocketConnectionTests : LoopbackSocketTest
         Uri uri = SilentTcpServer.ClosedPortUri();
         await using var socket = new RosSocket(TestTransports.Create(transport, uri), TestTransports.Options("microsoft", Output));
         string advertisement = socket.Advertise<M.Std.String>(UniqueName.For("/doomed"));
-        Task publish = socket.PublishAsync(advertisement, new M.Std.String { data = "never sent" });
+        // A publish completes once queued, so the call is what reports the failure; later publishes are refused.
+        await socket.PublishAsync(advertisement, new M.Std.String { data = "never sent" });
+        Task<M.Std.String> call = socket.CallServiceAsync<M.Std.String, M.Std.String>(UniqueName.For("/doomed"), new M.Std.String());
 
         await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
 
-        var error = await Assert.ThrowsAsync<RosConnectionException>(() => publish.WaitAsync(Bound));
+        var error = await Assert.ThrowsAsync<RosConnectionException>(() => call.WaitAsync(Bound));
         Assert.Contains("connection refused", error.Message, StringComparison.Ordinal);
+        var refused = Assert.Throws<RosConnectionException>(() => socket.Publish(advertisement, new M.Std.String { data = "too late" }));
+        Assert.Contains("connection refused", refused.Message, StringComparison.Ordinal);
     }
 
     [Theory]

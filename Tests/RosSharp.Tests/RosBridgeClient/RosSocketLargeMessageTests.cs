@@ -34,7 +34,7 @@ public class RosSocketLargeMessageTests : LoopbackSocketTest
         string advertisement = socket.Advertise<M.Std.String>(topic);
         socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
 
-        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).WaitAsync(Generous);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = big }).AsTask().WaitAsync(Generous);
         JsonElement publish = await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic, Generous);
         await bridge.WaitForOpAsync("subscribe");
         await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = big } })).WaitAsync(Generous);

@@ -32,7 +32,7 @@ public class RosSocketMessagingTests : LoopbackSocketTest
         string advertisement = socket.Advertise<M.Std.String>(topic);
         socket.Subscribe<M.Std.String>(topic, message => received.TrySetResult(message.data));
 
-        await socket.PublishAsync(advertisement, new M.Std.String { data = NonAscii }).WaitAsync(Bound);
+        await socket.PublishAsync(advertisement, new M.Std.String { data = NonAscii }).AsTask().WaitAsync(Bound);
         JsonElement publish = await bridge.WaitForOpAsync("publish");
         await bridge.WaitForOpAsync("subscribe");
         await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = NonAscii } })).WaitAsync(Bound);

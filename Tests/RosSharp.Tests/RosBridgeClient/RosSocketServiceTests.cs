@@ -142,7 +142,7 @@ public class RosSocketServiceTests : LoopbackSocketTest
         string topic = UniqueName.For("/still_alive");
         var received = new TaskCompletionSource<string>(TaskCreationOptions.RunContinuationsAsynchronously);
         socket.Subscribe<M.Std.String>(topic, m => received.TrySetResult(m.data));
-        await socket.PublishAsync(socket.Advertise<M.Std.String>(topic), new M.Std.String { data = "out" }).WaitAsync(Bound);
+        await socket.PublishAsync(socket.Advertise<M.Std.String>(topic), new M.Std.String { data = "out" }).AsTask().WaitAsync(Bound);
         await bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == topic);
         await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = "in" } }));
 
