@@ -69,7 +69,7 @@ public sealed partial class RosSocket
     {
         Outgoing item = Publication(id, message, out long size);
         QueueAdd added = outgoing.AddPublish(item, size, QueueLimitNow(), options.PublishWaitWhenFull, out int dropped);
-        Check(added);
+        Check(added, item);
         if (dropped > 0)
         {
             log.WarnRepeated(
@@ -94,11 +94,11 @@ public sealed partial class RosSocket
         ValueTask<QueueAdd> adding = outgoing.AddPublishAsync(item, size, QueueLimitNow(), cancellationToken);
         if (adding.IsCompletedSuccessfully)
         {
-            Check(adding.Result);
+            Check(adding.Result, item);
             return default;
         }
 
-        return AwaitRoomAsync(adding);
+        return AwaitRoomAsync(adding, item);
     }
 
     /// <summary>
@@ -110,11 +110,11 @@ public sealed partial class RosSocket
     {
         TaskCompletionSource<bool>? sent = track ? new(TaskCreationOptions.RunContinuationsAsynchronously) : null;
         Outgoing item = Publication(id, message, out long size, sent);
-        Check(outgoing.AddExemptPublish(item, size, QueueLimitNow()));
+        Check(outgoing.AddExemptPublish(item, size, QueueLimitNow()), item);
         return sent?.Task ?? Task.CompletedTask;
     }
 
-    private async ValueTask AwaitRoomAsync(ValueTask<QueueAdd> adding) => Check(await adding.ConfigureAwait(false));
+    private async ValueTask AwaitRoomAsync(ValueTask<QueueAdd> adding, Outgoing item) => Check(await adding.ConfigureAwait(false), item);
 
     /// <summary>The wire form of a publish; errors in the arguments or the message surface here, at the caller.</summary>
     private Outgoing Publication(string id, Message message, out long size, TaskCompletionSource<bool>? sent = null)
@@ -131,7 +131,16 @@ public sealed partial class RosSocket
 
         // The advertisement id is this socket's handle; on the wire each message gets its own
         // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
-        byte[] bytes = serializer.Serialize(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message });
+        var publication = new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message };
+        if (pooledPublishes)
+        {
+            (byte[] rented, int length) = MicrosoftSerializer.SerializePooled(publication);
+            // What the queue holds is the whole rented array, so that is what counts against its bound.
+            size = rented.Length;
+            return new Outgoing(rented, sent, null, length);
+        }
+
+        byte[] bytes = serializer.Serialize(publication);
         size = bytes.Length;
         return new Outgoing(bytes, sent, null);
     }
@@ -157,8 +166,14 @@ public sealed partial class RosSocket
         return policy.MaxQueuedPublishes;
     }
 
-    private void Check(QueueAdd added)
+    /// <summary>Throws when <paramref name="item"/> was refused, after giving back its bytes.</summary>
+    private void Check(QueueAdd added, Outgoing item)
     {
+        if (added is QueueAdd.Closed or QueueAdd.CountFull)
+        {
+            item.Release();
+        }
+
         switch (added)
         {
             case QueueAdd.Closed:

@@ -36,6 +36,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly SerialQueue events;
     private readonly FragmentAssembler fragments;
     private readonly OutgoingQueue<Outgoing> outgoing;
+    private readonly bool pooledPublishes;
     private readonly CancellationTokenSource lifetime = new();
     private readonly object stateLock = new();
     private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -93,7 +94,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentException($"KeepAlive's Interval and Timeout must be longer than zero, not {keepAlive.Interval} and {keepAlive.Timeout}.", nameof(options));
         }
 
-        outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes);
+        outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes, dropped: item => item.Release());
+        // Only a built-in transport is known to be done with the bytes once its send completes;
+        // a user's own might keep them, so it gets arrays of its own.
+        pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
         fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
@@ -501,6 +505,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
         while (outgoing.TryTake(out Outgoing item))
         {
+            item.Release();
             item.Sent?.TrySetException(lost);
         }
 
@@ -610,21 +615,26 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             {
                 while (outgoing.TryTake(out Outgoing item))
                 {
-                    if (item.Wanted is { } wanted && !wanted())
-                    {
-                        item.Sent?.TrySetResult(true);
-                        continue;
-                    }
-
                     try
                     {
-                        await SendWholeOrInFragmentsAsync(item.Bytes, token).ConfigureAwait(false);
+                        if (item.Wanted is { } wanted && !wanted())
+                        {
+                            item.Sent?.TrySetResult(true);
+                            continue;
+                        }
+
+                        await SendWholeOrInFragmentsAsync(item.Json, token).ConfigureAwait(false);
                         item.Sent?.TrySetResult(true);
                     }
                     catch (Exception e)
                     {
                         item.Sent?.TrySetException(e);
                         throw;
+                    }
+                    finally
+                    {
+                        // The transport is done with the bytes once its send has completed, whichever way.
+                        item.Release();
                     }
                 }
             }
@@ -648,9 +658,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// series in arrival order and keys it by id across all its clients, so the slices go out in
     /// order, back to back on this one writer, under an id no other socket uses.
     /// </summary>
-    private async Task SendWholeOrInFragmentsAsync(byte[] json, CancellationToken token)
+    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, CancellationToken token)
     {
-        if (options.FragmentSize is not int size || FragmentSlicer.SliceIfLonger(json, size) is not { } slices)
+        if (options.FragmentSize is not int size || FragmentSlicer.SliceIfLonger(json.Span, size) is not { } slices)
         {
             await protocol.SendAsync(json, token).ConfigureAwait(false);
             return;
@@ -860,19 +870,38 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private readonly struct Outgoing
     {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, Func<bool>? wanted)
+        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, Func<bool>? wanted, int? pooledLength = null)
         {
             Bytes = bytes;
             Sent = sent;
             Wanted = wanted;
+            Length = pooledLength ?? bytes.Length;
+            Pooled = pooledLength is not null;
         }
 
+        /// <summary>The JSON, in the first <see cref="Length"/> bytes; a rented array when <see cref="Pooled"/>.</summary>
         public byte[] Bytes { get; }
+
+        public int Length { get; }
+
+        /// <summary>Whether <see cref="Bytes"/> came from <see cref="System.Buffers.ArrayPool{T}.Shared"/>, to go back there once written or dropped.</summary>
+        public bool Pooled { get; }
+
+        public ReadOnlyMemory<byte> Json => Bytes.AsMemory(0, Length);
 
         public TaskCompletionSource<bool>? Sent { get; }
 
         /// <summary>Whether the bytes are still to be written, asked just before writing them; always, when <c>null</c>.</summary>
         public Func<bool>? Wanted { get; }
+
+        /// <summary>Gives a rented array back; called once, when the item is written, dropped or discarded.</summary>
+        public void Release()
+        {
+            if (Pooled)
+            {
+                System.Buffers.ArrayPool<byte>.Shared.Return(Bytes);
+            }
+        }
     }
 
     /// <summary>What <see cref="Announce"/> keeps: the envelope, and when it was first sent, to restore in that order.</summary>

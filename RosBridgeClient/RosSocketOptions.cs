@@ -60,24 +60,27 @@ public sealed record RosSocketOptions
     public int? FragmentSize { get; init; } = 3_000_000;
 
     /// <summary>
-    /// The most bytes (of their JSON) of publishes that wait in the socket's outgoing queue for the
-    /// connection to take them; 32 MiB unless set. When it is full, <see cref="RosSocket.PublishAsync"/>
-    /// waits for room and <see cref="RosSocket.Publish"/> waits at most <see cref="PublishWaitWhenFull"/>,
-    /// then drops the oldest plain publishes. Nothing else counts against it or is ever dropped:
-    /// advertisements, subscriptions, service calls and responses, actions' goals, cancels and
-    /// results, and auth always go out, in order with the publishes. One publish larger than this
-    /// still goes out, alone in the queue.
+    /// The most bytes of publishes that wait in the socket's outgoing queue for the connection to
+    /// take them; 16 MiB unless set. A publish counts the buffer that holds its JSON (with the
+    /// built-in transports and serializer, a pooled one, up to twice its length). When the queue is
+    /// full, <see cref="RosSocket.PublishAsync"/> waits for room and <see cref="RosSocket.Publish"/>
+    /// waits at most <see cref="PublishWaitWhenFull"/>, then drops the oldest plain publishes.
+    /// Nothing else counts against it or is ever dropped: advertisements, subscriptions, service
+    /// calls and responses, actions' goals, cancels and results, and auth always go out, in order
+    /// with the publishes. One publish larger than this still goes out, alone in the queue.
     /// </summary>
-    public long MaxQueuedPublishBytes { get; init; } = 32L * 1024 * 1024;
+    public long MaxQueuedPublishBytes { get; init; } = 16L * 1024 * 1024;
 
     /// <summary>
     /// How long <see cref="RosSocket.Publish"/> blocks its caller for room when the outgoing queue is
     /// full (see <see cref="MaxQueuedPublishBytes"/>) before it drops the oldest queued plain
-    /// publishes instead; 1 s unless set. After one such wait has run out, later publishes drop at
-    /// once until the connection takes a message again. <see cref="TimeSpan.Zero"/> never blocks —
-    /// the choice for a caller that must not stall, such as a game loop's main thread.
+    /// publishes instead; 5 s unless set, so a connection that is only slow loses nothing and a
+    /// publishing loop runs at its pace. After one such wait has run out, later publishes drop at
+    /// once until the connection takes a message again. <see cref="TimeSpan.Zero"/> never blocks
+    /// and drops the oldest at once — the choice for a caller that must not stall, such as a game
+    /// loop's or a UI's main thread.
     /// </summary>
-    public TimeSpan PublishWaitWhenFull { get; init; } = TimeSpan.FromSeconds(1);
+    public TimeSpan PublishWaitWhenFull { get; init; } = TimeSpan.FromSeconds(5);
 
     /// <summary>How long an incomplete <c>fragment</c> series is kept before it is dropped.</summary>
     public TimeSpan FragmentTimeout { get; init; } = TimeSpan.FromSeconds(30);

@@ -16,7 +16,7 @@ internal static class FragmentSlicer
     /// <paramref name="size"/> characters, as rosbridge's protocol.py decides; else <c>null</c>:
     /// it goes whole.
     /// </summary>
-    public static List<string>? SliceIfLonger(byte[] utf8Json, int size)
+    public static List<string>? SliceIfLonger(System.ReadOnlySpan<byte> utf8Json, int size)
     {
         // A character takes at least one byte, so a message that short in bytes is short enough.
         if (utf8Json.Length <= size)

@@ -42,9 +42,10 @@ internal sealed class OutgoingQueue<T>
     // written nor dropped, because both writing and dropping take from the front.
     private readonly Queue<Entry> droppable = new();
     private readonly long maxBytes;
+    private readonly Action<T>? dropped;
     private long bytes;
     private int publishes;
-    private long dropped;
+    private long droppedCount;
     private bool completed;
 
     // Set when a blocked publish gave up waiting: until the writer takes a publish again, later
@@ -54,9 +55,10 @@ internal sealed class OutgoingQueue<T>
     private TaskCompletionSource<bool>? readable;
     private TaskCompletionSource<bool>? room;
 
-    /// <summary>A queue that holds at most <paramref name="maxBytes"/> bytes of publishes (one larger publish alone still fits).</summary>
-    public OutgoingQueue(long maxBytes)
+    /// <summary>A queue that holds at most <paramref name="maxBytes"/> bytes of publishes (one larger publish alone still fits); <paramref name="dropped"/> gets each publish it drops.</summary>
+    public OutgoingQueue(long maxBytes, Action<T>? dropped = null)
     {
+        this.dropped = dropped;
         if (maxBytes < 1)
         {
             throw new ArgumentOutOfRangeException(nameof(maxBytes), maxBytes, "The bound must be at least 1 byte.");
@@ -93,7 +95,7 @@ internal sealed class OutgoingQueue<T>
     public int Blocked => Volatile.Read(ref blocked);
 
     /// <summary>How many publishes were dropped since the queue was made.</summary>
-    public long Dropped => Interlocked.Read(ref dropped);
+    public long Dropped => Interlocked.Read(ref droppedCount);
 
     /// <summary>Queues <paramref name="item"/>, which is no publish, regardless of the bound; <c>false</c> once the queue is completed.</summary>
     public bool TryAdd(T item)
@@ -188,6 +190,7 @@ internal sealed class OutgoingQueue<T>
             {
                 Entry oldest = droppable.Dequeue();
                 oldest.Dropped = true;
+                dropped?.Invoke(oldest.Item);
                 oldest.Item = default!;
                 bytes -= oldest.Size;
                 publishes--;
@@ -202,10 +205,11 @@ internal sealed class OutgoingQueue<T>
             else
             {
                 droppedNow++;
+                dropped?.Invoke(item);
                 outcome = QueueAdd.DroppedItself;
             }
 
-            Interlocked.Add(ref dropped, droppedNow);
+            Interlocked.Add(ref droppedCount, droppedNow);
             return outcome;
         }
     }

@@ -4,6 +4,7 @@ using System;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 /// <summary>The default serializer, on System.Text.Json.</summary>
@@ -28,6 +29,28 @@ public sealed class MicrosoftSerializer : ISerializer
         return value is null
             ? JsonSerializer.SerializeToUtf8Bytes<object?>(null, Options)
             : JsonSerializer.SerializeToUtf8Bytes(value, value.GetType(), Options);
+    }
+
+    /// <summary>
+    /// Serializes <paramref name="value"/> as <see cref="Serialize{T}"/> does, byte for byte, into an
+    /// array rented from the shared pool; the caller returns it there once done with it.
+    /// </summary>
+    internal static (byte[] Buffer, int Length) SerializePooled(object value)
+    {
+        var output = new PooledBufferWriter();
+        try
+        {
+            using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { Encoder = Options.Encoder, Indented = Options.WriteIndented, MaxDepth = Options.MaxDepth }))
+            {
+                JsonSerializer.Serialize(writer, value, value.GetType(), Options);
+            }
+
+            return output.Detach();
+        }
+        finally
+        {
+            output.Release();
+        }
     }
 
     /// <inheritdoc />

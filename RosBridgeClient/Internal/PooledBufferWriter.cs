@@ -1,0 +1,74 @@
+namespace RosSharp.RosBridgeClient.Internal;
+
+using System;
+using System.Buffers;
+
+/// <summary>
+/// An <see cref="IBufferWriter{T}"/> over arrays rented from <see cref="ArrayPool{T}.Shared"/>:
+/// a large publish serialized here and returned to the pool once written leaves no large-object
+/// garbage behind, where a fresh array per message would leave one of its size each time.
+/// </summary>
+internal sealed class PooledBufferWriter : IBufferWriter<byte>
+{
+    private byte[] buffer;
+    private int written;
+
+    /// <summary>A writer that starts with at least <paramref name="initialCapacity"/> bytes.</summary>
+    public PooledBufferWriter(int initialCapacity = 4096)
+    {
+        buffer = ArrayPool<byte>.Shared.Rent(initialCapacity);
+    }
+
+    /// <inheritdoc />
+    public void Advance(int count) => written += count;
+
+    /// <inheritdoc />
+    public Memory<byte> GetMemory(int sizeHint = 0)
+    {
+        Ensure(sizeHint);
+        return buffer.AsMemory(written);
+    }
+
+    /// <inheritdoc />
+    public Span<byte> GetSpan(int sizeHint = 0)
+    {
+        Ensure(sizeHint);
+        return buffer.AsSpan(written);
+    }
+
+    /// <summary>Hands over the rented array and how many of its bytes were written; the caller returns it to the pool.</summary>
+    public (byte[] Buffer, int Length) Detach()
+    {
+        (byte[], int) result = (buffer, written);
+        buffer = Array.Empty<byte>();
+        written = 0;
+        return result;
+    }
+
+    /// <summary>Returns the array to the pool, unless it was detached.</summary>
+    public void Release()
+    {
+        if (buffer.Length > 0)
+        {
+            ArrayPool<byte>.Shared.Return(buffer);
+        }
+
+        buffer = Array.Empty<byte>();
+        written = 0;
+    }
+
+    private void Ensure(int sizeHint)
+    {
+        int needed = Math.Max(sizeHint, 1);
+        if (buffer.Length - written >= needed)
+        {
+            return;
+        }
+
+        long grown = Math.Max((long)buffer.Length * 2, (long)written + needed);
+        byte[] bigger = ArrayPool<byte>.Shared.Rent((int)Math.Min(grown, int.MaxValue));
+        buffer.AsSpan(0, written).CopyTo(bigger);
+        ArrayPool<byte>.Shared.Return(buffer);
+        buffer = bigger;
+    }
+}
