@@ -15,7 +15,8 @@ using RosSharp.Benchmarks.Micro;
 
 /// <summary>
 /// <c>micro</c>: BenchmarkDotNet serializer benchmarks. <c>e2e [--quick] [--output file]</c>: the
-/// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
+/// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// </summary>
 public static class Program
 {
@@ -39,10 +40,18 @@ public static class Program
                 ResultTable rows = await EndToEndRun.CompressionOnlyAsync(quick ? Workload.Quick : Workload.Full);
                 Console.WriteLine(rows.ToMarkdown("dotnet run -c Release --project Benchmarks -- compression" + (quick ? " --quick" : ""), clock.Elapsed));
                 return 0;
+            case "publish-memory":
+                var started = Stopwatch.StartNew();
+                var single = new ResultTable();
+                single.Add(await EndToEndRun.PublishLoopRowAsync());
+                Console.WriteLine(single.ToMarkdown("dotnet run -c Release --project Benchmarks -- publish-memory", started.Elapsed));
+                return 0;
+            case PublishLoopMemory.Mode:
+                return await PublishLoopMemory.ChildAsync(args);
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | leak [--quick]");
                 return 2;
         }
     }

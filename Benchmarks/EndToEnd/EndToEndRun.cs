@@ -40,6 +40,7 @@ public static class EndToEndRun
         }
 
         table.Add(await CompressionRowAsync(work, relayLarge));
+        table.Add(await PublishLoopRowAsync());
 
         // Where the time goes: the same sockets through the raw forwarder, without the bridge.
         Progress("ours, client only");
@@ -107,6 +108,22 @@ public static class EndToEndRun
             "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON (medians of 3)",
             Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
             cbor / relayLarge);
+    }
+
+    /// <summary>
+    /// A plain <c>Publish</c> loop of 100 × 1 MiB images, no window, in a process of its own: its
+    /// peak working set, which the bounded outgoing queue keeps under 100 MB, and what it dropped.
+    /// </summary>
+    public static async Task<ResultRow> PublishLoopRowAsync()
+    {
+        Progress("ours, plain Publish loop memory");
+        const int Count = 100;
+        PublishLoopMemory.Result r = await PublishLoopMemory.RunAsync(Count);
+        return new ResultRow(
+            $"ours (microsoft), publisher peak working set, {Count} × 1 MB sensor_msgs/Image, plain Publish loop, own process",
+            Invariant($"{r.PeakWorkingSet / MB:0} MB in {r.Wall.TotalSeconds:0.0} s; dropped by the client {r.Dropped}, arrived {r.Arrived} of {Count}"),
+            Target: "< 100 MB, none dropped by the client",
+            Met: r.PeakWorkingSet < 100 * MB && r.Dropped == 0);
     }
 
     /// <summary>Only the compression row and the relay limit it is measured against (<c>Benchmarks compression</c>).</summary>
