@@ -43,7 +43,9 @@ public sealed record ReconnectOptions
 
     /// <summary>
     /// How many publishes may wait for the new connection in <see cref="PublishWhileReconnecting.Queue"/>
-    /// mode; one more fails with <see cref="RosSendQueueFullException"/>. Nothing queued is dropped.
+    /// mode; one more fails with <see cref="RosSendQueueFullException"/>, and nothing queued is dropped
+    /// for it. <see cref="RosSocketOptions.MaxQueuedPublishBytes"/> bounds them as well, as while
+    /// connected: past it a plain <see cref="RosSocket.Publish"/> waits, then drops the oldest.
     /// </summary>
     public int MaxQueuedPublishes { get; init; } = 1000;
 

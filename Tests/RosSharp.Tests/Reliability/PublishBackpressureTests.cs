@@ -148,6 +148,37 @@ public class PublishBackpressureTests : LoopbackSocketTest
     }
 
     [Fact]
+    public async Task While_reconnecting_plain_publishes_past_the_bound_drop_the_oldest_and_the_newest_follow_the_restored_advertisement()
+    {
+        const int Count = 20;
+        LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        int port = bridge.Uri.Port;
+        await using RosSocket socket = await TestTransports.ConnectAsync("net", "microsoft", bridge.Uri, Output, o => o with
+        {
+            Reconnect = ReconnectOptions.On with { InitialDelay = TimeSpan.FromMilliseconds(20), MaxDelay = TimeSpan.FromMilliseconds(200) },
+            MaxQueuedPublishBytes = 8 * Size,
+            PublishWaitWhenFull = TimeSpan.Zero,
+        });
+        string publication = socket.Advertise<Std.String>(UniqueName.For("/while_away"));
+        await bridge.WaitForOpAsync("advertise");
+        await bridge.DisposeAsync();
+        await Poll.UntilAsync(() => socket.State == RosSocketState.Reconnecting, "the socket to start reconnecting");
+
+        for (int i = 0; i < Count; i++)
+        {
+            socket.Publish(publication, Text(i));
+        }
+
+        long dropped = socket.DroppedPublishes;
+        await using LoopbackBridge restarted = await LoopbackBridge.StartAsync(port);
+        await Poll.UntilAsync(() => restarted.CountOf("publish") == Count - dropped, $"the {Count - dropped} publishes kept to arrive", Bound);
+
+        Assert.InRange(dropped, 1, Count - 1);
+        Assert.Equal("advertise", restarted.ReceivedMessages()[0].GetProperty("op").GetString());
+        Assert.Equal(Enumerable.Range((int)dropped, Count - (int)dropped), restarted.ReceivedOps("publish").Select(Number));
+    }
+
+    [Fact]
     public void Options_with_no_room_or_a_negative_wait_are_refused_with_a_clear_message()
     {
         var uri = new Uri("ws://127.0.0.1:9/");
