@@ -65,10 +65,16 @@ public sealed partial class RosSocket
     /// </summary>
     /// <exception cref="ArgumentException">The id is not an advertisement of this socket.</exception>
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
-    public void Publish(string id, Message message)
+    public void Publish(string id, Message message) => PublishWaitingAtMost(id, message, options.PublishWaitWhenFull);
+
+    /// <summary>
+    /// <see cref="Publish(string, Message)"/> with its own longest wait for room: actionlib's status
+    /// array, stale by the next one, is published with none, so its timer never blocks.
+    /// </summary>
+    internal void PublishWaitingAtMost(string id, Message message, TimeSpan wait)
     {
         Outgoing item = Publication(id, message, out long size);
-        QueueAdd added = outgoing.AddPublish(item, size, QueueLimitNow(), options.PublishWaitWhenFull, out int dropped);
+        QueueAdd added = outgoing.AddPublish(item, size, QueueLimitNow(), wait, out int dropped);
         Check(added, item);
         if (dropped > 0)
         {

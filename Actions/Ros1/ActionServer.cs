@@ -221,7 +221,8 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             }
 
             var array = new GoalStatusArray { header = NextHeader(), status_list = SnapshotStatuses() };
-            TryPublish(statusPublication, array, "the status");
+            // Never waits for room: the next array supersedes this one, and the status gate is held.
+            TryPublish(statusPublication, array, "the status", wait: TimeSpan.Zero);
         }
     }
 
@@ -599,7 +600,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     private Header NextHeader() => new() { seq = (uint)Interlocked.Increment(ref seq), stamp = RosTime.Now() };
 
-    private void TryPublish(string? publication, Message message, string what, bool exempt = false)
+    private void TryPublish(string? publication, Message message, string what, bool exempt = false, TimeSpan? wait = null)
     {
         if (publication is null)
         {
@@ -611,6 +612,10 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             if (exempt)
             {
                 _ = socket.PublishExempt(publication, message, track: false);
+            }
+            else if (wait is { } longest)
+            {
+                socket.PublishWaitingAtMost(publication, message, longest);
             }
             else
             {
