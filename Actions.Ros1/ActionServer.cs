@@ -222,7 +222,8 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             }
 
             var array = new GoalStatusArray { header = NextHeader(), status_list = SnapshotStatuses() };
-            TryPublish(statusPublication, array, "the status");
+            // Never waits for room: the next array supersedes this one, and the status gate is held.
+            TryPublish(statusPublication, array, "the status", wait: TimeSpan.Zero);
         }
     }
 
@@ -259,8 +260,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         ActionlibTopics.Withdraw(socket, Array.Empty<string?>(), new[] { status, feedbackPublication, resultPublication });
     }
 
+    // Exempt from the publish bound: a result must not be dropped; status and feedback are superseded by the next one.
     internal void PublishResult(GoalStatus status, TResult result) =>
-        TryPublish(resultPublication, new WireResult<TResult> { header = NextHeader(), status = status, result = result }, $"the result of goal {status.goal_id.id}");
+        TryPublish(resultPublication, new WireResult<TResult> { header = NextHeader(), status = status, result = result }, $"the result of goal {status.goal_id.id}", exempt: true);
 
     internal void PublishFeedback(GoalStatus status, TFeedback feedback) =>
         TryPublish(feedbackPublication, new WireFeedback<TFeedback> { header = NextHeader(), status = status, feedback = feedback }, $"feedback of goal {status.goal_id.id}");
@@ -599,7 +601,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     private Header NextHeader() => new() { seq = (uint)Interlocked.Increment(ref seq), stamp = RosTime.Now() };
 
-    private void TryPublish(string? publication, Message message, string what)
+    private void TryPublish(string? publication, Message message, string what, bool exempt = false, TimeSpan? wait = null)
     {
         if (publication is null)
         {
@@ -608,7 +610,18 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
         try
         {
-            socket.Publish(publication, message);
+            if (exempt)
+            {
+                _ = socket.PublishExempt(publication, message, track: false);
+            }
+            else if (wait is { } longest)
+            {
+                socket.PublishWaitingAtMost(publication, message, longest);
+            }
+            else
+            {
+                socket.Publish(publication, message);
+            }
         }
         catch (RosConnectionException e)
         {
