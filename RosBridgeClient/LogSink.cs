@@ -8,7 +8,7 @@ using RosSharp.RosBridgeClient.Internal;
 /// Where a socket and the layers on it write their log lines: the user's <see cref="ILogger"/>,
 /// the ROS#-style <see cref="Log"/> delegate, either or both. A sink that throws is ignored.
 /// </summary>
-public sealed class LogSink
+internal sealed class LogSink
 {
     private readonly ILogger? logger;
     private readonly Log? log;

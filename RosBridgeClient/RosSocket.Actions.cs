@@ -11,7 +11,7 @@ using RosSharp.RosBridgeClient.Serializers;
 public sealed partial class RosSocket
 {
     /// <summary>The status code rosbridge and this socket use for an aborted ROS 2 goal (<c>action_msgs/GoalStatus.STATUS_ABORTED</c>).</summary>
-    public const int ActionStatusAborted = 6;
+    internal const int ActionStatusAborted = 6;
 
     private readonly ConcurrentDictionary<string, SentGoal> sentGoals = new(StringComparer.Ordinal);
     private readonly ConcurrentDictionary<string, ActionProvider> actions = new(StringComparer.Ordinal);

@@ -244,13 +244,18 @@ public sealed partial class RosSocket
     /// ROS-serialized bytes; then <typeparamref name="T"/> must be <see cref="SerializedMessage"/>).
     /// The handler gets the same message whichever of the first three is used.
     /// </param>
-    /// <param name="queue">
-    /// The queue the handler runs on; by default one of its own. Subscriptions that share a queue
-    /// see their messages in the order they arrived on the connection, across topics — actionlib's
-    /// status, feedback and result, or goal and cancel, must not overtake one another.
-    /// </param>
     /// <returns>The subscription id that <see cref="Unsubscribe"/> takes.</returns>
-    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 0, int fragment_size = int.MaxValue, string compression = "none", SerialQueue? queue = null)
+    public string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, int throttle_rate = 0, int queue_length = 0, int fragment_size = int.MaxValue, string compression = "none")
+        where T : Message =>
+        Subscribe(topic, type, handler, queue: null, throttle_rate, queue_length, fragment_size, compression);
+
+    /// <summary>
+    /// As the public <c>Subscribe</c>, with the handler on <paramref name="queue"/>: subscriptions
+    /// that share a queue see their messages in the order they arrived on the connection, across
+    /// topics — actionlib's status, feedback and result, or goal and cancel, must not overtake one
+    /// another. For the action engines, which own their queues.
+    /// </summary>
+    internal string Subscribe<T>(string topic, string type, SubscriptionHandler<T> handler, SerialQueue? queue, int throttle_rate = 0, int queue_length = 0, int fragment_size = int.MaxValue, string compression = "none")
         where T : Message
     {
         RequireName(topic, nameof(topic));

@@ -125,7 +125,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     public Uri Uri => protocol.Uri;
 
     /// <summary>Where this socket, and the action clients and servers on it, write their log lines.</summary>
-    public LogSink LogSink => log;
+    internal LogSink LogSink => log;
 
     /// <summary>The serializer in use.</summary>
     public ISerializer Serializer => serializer;

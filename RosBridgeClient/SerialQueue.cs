@@ -9,7 +9,7 @@ using System.Threading;
 /// thread. Each consumer (a subscription, an advertised service, a goal) has its own queue, so a
 /// handler that blocks or throws delays only itself. An idle queue holds no thread and no task.
 /// </summary>
-public sealed class SerialQueue
+internal sealed class SerialQueue
 {
     private readonly ConcurrentQueue<Action> items = new();
     private readonly LogSink log;

@@ -1,5 +1,7 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
+extern alias ros2;
+
 using System;
 using System.Diagnostics;
 using System.Globalization;
@@ -10,7 +12,7 @@ using System.Threading.Tasks;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Serializers;
-using Ros2Image = RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image;
+using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
 
 /// <summary>
 /// The publisher's peak working set for a plain <see cref="RosSocket.Publish"/> loop of 1 MiB

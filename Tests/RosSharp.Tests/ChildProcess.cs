@@ -51,7 +51,7 @@ internal sealed class ChildProcess : IAsyncDisposable, IDisposable
 
     /// <summary>Starts <paramref name="fileName"/> with <paramref name="arguments"/>, its standard streams redirected as UTF-8.</summary>
     /// <exception cref="Win32Exception">The program cannot be started (for example, it does not exist).</exception>
-    public static ChildProcess Start(string fileName, IEnumerable<string> arguments, string? workingDirectory = null)
+    public static ChildProcess Start(string fileName, IEnumerable<string> arguments, string? workingDirectory = null, IReadOnlyDictionary<string, string>? environment = null)
     {
         var start = new ProcessStartInfo(fileName)
         {
@@ -63,6 +63,11 @@ internal sealed class ChildProcess : IAsyncDisposable, IDisposable
             UseShellExecute = false,
             WorkingDirectory = workingDirectory ?? "",
         };
+        foreach (KeyValuePair<string, string> variable in environment ?? new Dictionary<string, string>())
+        {
+            start.Environment[variable.Key] = variable.Value;
+        }
+
         foreach (string argument in arguments)
         {
             start.ArgumentList.Add(argument);

@@ -9,6 +9,7 @@ using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
+using RosSharp.Tests.Programs;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
@@ -163,46 +164,46 @@ public class SendQueueDropTests
         Assert.Equal(feedback.OrderBy(n => n), feedback);
     }
 
-    [Fact]
-    public async Task A_stalled_subscriber_of_one_MiB_messages_costs_the_bridge_no_more_memory_once_its_byte_bound_is_full()
+    [Fact(Timeout = 240_000)]
+    public async Task A_stalled_subscriber_of_one_MiB_messages_cannot_take_the_bridge_past_its_heap_and_it_keeps_serving()
     {
-        const long Bound = 8L * 1024 * 1024;
-        const int Warmup = 50;
-        const int Total = 200;
-        const long Margin = 60L * 1024 * 1024; // well under the 200 MiB an unbounded queue would add
+        // The console bridge in a process of its own, its managed heap capped at 160 MiB: a send
+        // queue that kept what a stalled subscriber does not read would run it out of memory
+        // within the 400 MiB sent here; one bounded by 8 MiB keeps it serving. Its own process, so
+        // no other test's allocations (or pooled buffers) count, and the GC, not a sample of the
+        // heap, is the judge: only what the bridge holds on to can exhaust the cap.
+        const int Total = 400;
+        var heapCap = new Dictionary<string, string> { ["DOTNET_GCHeapHardLimit"] = "0xA000000" };
+        await using ProgramProcess console = ProgramProcess.StartWith(heapCap, "Bridge", "RosSharp.Bridge", "--port", "0", "--send-queue-bytes", (8 * 1024 * 1024).ToString(System.Globalization.CultureInfo.InvariantCulture));
+        string listening = await console.WaitForLineAsync(line => line.Contains("Listening on ws://", StringComparison.Ordinal), TimeSpan.FromSeconds(60));
+        var uri = new Uri(listening[listening.IndexOf("ws://", StringComparison.Ordinal)..].Trim());
         string big = new('m', 1024 * 1024);
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, MaxSendQueueBytes = Bound });
         string topic = Names.Unique("/images");
-        await using RawClient stalled = await RawClient.ConnectAsync(bridge.Uri);
+        await using RawClient stalled = await RawClient.ConnectAsync(uri);
         await stalled.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String" });
         Assert.Empty(await stalled.CaughtUpAsync());
-        await using RawClient publisher = await RawClient.ConnectAsync(bridge.Uri);
+        await using RawClient publisher = await RawClient.ConnectAsync(uri);
         await publisher.SendAsync(new { op = "advertise", topic, type = "std_msgs/String" });
         Assert.Empty(await publisher.CaughtUpAsync());
 
-        // 50 MiB to a client that reads nothing fill the kernel's buffers (tens of MiB on
-        // loopback) and the bound, and warm the pools every send rents from; from then on, 200
-        // MiB more must not grow the heap by more than pooled buffers: the queue keeps at most the bound.
-        await PublishAsync(Warmup);
-        long heapBefore = GC.GetTotalMemory(forceFullCollection: true);
-        long droppedBefore = bridge.GetConnectionStatistics()[0].DroppedMessages;
-        await PublishAsync(Total);
-        long heapGrowth = GC.GetTotalMemory(forceFullCollection: true) - heapBefore;
-        RosBridgeConnectionStatistics slow = bridge.GetConnectionStatistics()[0];
-
-        Assert.True(slow.DroppedMessages - droppedBefore >= Total - 2, $"The stalled subscriber dropped only {slow.DroppedMessages - droppedBefore} of the last {Total}. {slow}");
-        Assert.True(slow.QueuedBytes <= Bound, $"{slow.QueuedBytes} bytes wait for the stalled subscriber, over the bound of {Bound}.");
-        Assert.True(heapGrowth < Margin, $"The heap grew by {heapGrowth / (1024 * 1024)} MiB over {Total} MiB more to a stalled subscriber whose bound was already full; the margin is {Margin / (1024 * 1024)} MiB. {slow}");
-
-        async Task PublishAsync(int count)
+        for (int n = 0; n < Total; n++)
         {
-            for (int n = 0; n < count; n++)
-            {
-                await publisher.SendAsync(new { op = "publish", topic, msg = new { data = big } });
-            }
-
-            Assert.Empty(await publisher.CaughtUpAsync());
+            await publisher.SendAsync(new { op = "publish", topic, msg = new { data = big } });
         }
+
+        Assert.Empty(await publisher.CaughtUpAsync());
+        Assert.True(console.IsRunning, "The bridge exited while a stalled subscriber was sent 400 MiB:\n" + console.AllText);
+
+        // Still serving: a new client gets a message on another topic.
+        string other = Names.Unique("/chatter");
+        await using RawClient fresh = await RawClient.ConnectAsync(uri);
+        await fresh.SendAsync(new { op = "subscribe", topic = other, type = "std_msgs/String" });
+        Assert.Empty(await fresh.CaughtUpAsync());
+        await publisher.SendAsync(new { op = "publish", topic = other, msg = new { data = "still here" } });
+        JsonElement received = await fresh.ExpectAsync("publish", TimeSpan.FromSeconds(30));
+        Assert.Equal("still here", received.GetProperty("msg").GetProperty("data").GetString());
+        string dropped = await console.WaitForLineAsync(line => line.Contains("is not keeping up: dropped", StringComparison.Ordinal), TimeSpan.FromSeconds(30));
+        Assert.Contains("send queue of 8388608 bytes was full", dropped, StringComparison.Ordinal);
     }
 
     // Publishes numbered messages from `from` on until each connection of `stalled` has dropped at

@@ -32,7 +32,14 @@ public sealed class ProgramProcess : IAsyncDisposable
 
     /// <summary>Starts <c>dotnet &lt;program&gt;.dll args</c>, the program built beside this test run.</summary>
     public static ProgramProcess Start(string project, string program, params string[] args) =>
-        new(ChildProcess.Start(Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet", new[] { PathOf(project, program) }.Concat(args)));
+        StartWith(null, project, program, args);
+
+    /// <summary>As <see cref="Start"/>, with variables added to the program's environment.</summary>
+    public static ProgramProcess StartWith(System.Collections.Generic.IReadOnlyDictionary<string, string>? environment, string project, string program, params string[] args) =>
+        new(ChildProcess.Start(Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet", new[] { PathOf(project, program) }.Concat(args), environment: environment));
+
+    /// <summary>Whether the program is still running.</summary>
+    public bool IsRunning => !child.HasExited;
 
     /// <summary>Waits for the program to exit and returns its exit code; fails the test after <paramref name="timeout"/>.</summary>
     public async Task<int> ExitCodeAsync(TimeSpan timeout)

@@ -1,5 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
+extern alias ros2;
+
 using System;
 using System.Buffers;
 using System.Linq;
@@ -31,7 +33,7 @@ public class PooledSerializationTests
     [Fact]
     public void A_megabyte_image_and_non_finite_numbers_serialize_into_a_pooled_array_as_into_a_fresh_one()
     {
-        var image = new RosSharp.RosBridgeClient.MessageTypes.Ros2.Sensor.Image { encoding = "mono8", data = Enumerable.Range(0, 1024 * 1024).Select(i => (byte)i).ToArray() };
+        var image = new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image { encoding = "mono8", data = Enumerable.Range(0, 1024 * 1024).Select(i => (byte)i).ToArray() };
         AssertSame(new Publication { id = "publish:/image:1", topic = "/image", msg = image }, "a 1 MiB image");
         AssertSame(new Publication { id = "publish:/n:1", topic = "/n", msg = new SerializerValueTests.Numbers { d = double.NaN, f = float.PositiveInfinity, ds = new[] { 1.5, double.NegativeInfinity } } }, "non-finite numbers");
     }
