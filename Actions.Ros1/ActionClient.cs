@@ -19,7 +19,9 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// The client knows a server exists once a status array arrives on <c>&lt;action&gt;/status</c>.
 /// A goal is published as soon as that is so; a goal that hears of no server within
 /// <see cref="ServerTimeout"/> ends <see cref="ActionStatus.LOST"/>, as does every live goal when
-/// the socket closes, and a goal the server listed and then stopped listing for that long.
+/// the socket closes or its connection is lost, a goal sent while the socket is reconnecting, and
+/// a goal the server listed and then stopped listing for that long. A goal that had not gone out
+/// when the connection broke is never sent on the next one.
 /// </remarks>
 /// <example>
 /// <code>
@@ -265,6 +267,15 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
                 throw new ObjectDisposedException(GetType().Name);
             }
 
+            if (socket.State == RosSocketState.Reconnecting)
+            {
+                // Held for the next connection, it would reach a server that may have restarted
+                // and forgotten everything, while this side could not tell it from a lost goal:
+                // like a goal caught unsent by the break, it ends LOST and is never sent.
+                Deliver(tracked, null, new GoalResult<TResult>(ActionStatus.LOST, null, "the connection to rosbridge was lost and the socket is reconnecting; the goal was not sent"));
+                return handle;
+            }
+
             goals.Add(id, tracked);
             sendNow = ServerHeardRecently();
             tracked.Sent = sendNow;
@@ -394,9 +405,27 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
     private void Publish(Tracked goal)
     {
+        // A goal still queued when its connection breaks has ended LOST with every goal of that
+        // connection (OnConnectionLost); it must not go out on the next one, so the writer asks
+        // first. The connection number catches a break whose ConnectionLost has not run yet.
+        int connection = socket.ConnectionNumber;
+        bool Wanted()
+        {
+            if (socket.ConnectionNumber != connection)
+            {
+                EndLocally(goal, ActionStatus.LOST, "the connection to rosbridge was lost before the goal was sent");
+                return false;
+            }
+
+            lock (gate)
+            {
+                return goals.ContainsKey(goal.Handle.GoalId);
+            }
+        }
+
         try
         {
-            socket.Publish(goalPublication!, goal.Message);
+            _ = socket.PublishAsync(goalPublication!, goal.Message, Wanted);
         }
         catch (RosConnectionException e)
         {
@@ -452,6 +481,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
     private void OnStatus(GoalStatusArray array)
     {
+        // One read before the gate: an array that waited in the queue past a break must not send
+        // a goal made since, which waits for the server on the new connection.
+        bool heardOnThisConnection = Volatile.Read(ref lastStatusArrivedAt) != 0;
         var reported = new Dictionary<string, GoalStatus>(StringComparer.Ordinal);
         foreach (GoalStatus status in array.status_list ?? Array.Empty<GoalStatus>())
         {
@@ -473,8 +505,11 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             {
                 if (!goal.Sent)
                 {
-                    goal.Sent = true;
-                    unsent.Add(goal);
+                    if (heardOnThisConnection)
+                    {
+                        goal.Sent = true;
+                        unsent.Add(goal);
+                    }
                 }
                 else if (reported.TryGetValue(goal.Handle.GoalId, out GoalStatus? status))
                 {
@@ -577,7 +612,13 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         LoseLiveGoals(socket.CloseReason?.Message ?? "the connection to rosbridge was closed");
     }
 
-    private void OnConnectionLost(object? sender, RosConnectionException lost) => LoseLiveGoals(lost.Message);
+    private void OnConnectionLost(object? sender, RosConnectionException lost)
+    {
+        // A status heard on the broken connection says nothing about the next one: goals wait
+        // for the server to be heard again before they are sent.
+        Volatile.Write(ref lastStatusArrivedAt, 0);
+        LoseLiveGoals(lost.Message);
+    }
 
     private void LoseLiveGoals(string reason)
     {

@@ -27,6 +27,9 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// the partial one; throwing <see cref="OperationCanceledException"/> after a cancel preempts it;
 /// any other exception aborts it with the exception's message. A goal canceled before its
 /// delegate starts ends recalled without it. A goal already ended through the context keeps its end.
+/// When the socket's connection is lost (with reconnect on), every goal under way ends, as on a
+/// ROS 2 server: aborted if taken on, rejected if not, its token fired; the server goes on taking
+/// goals on the new connection.
 /// </remarks>
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
@@ -183,6 +186,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         // in the order they arrived on the connection, and never on the socket's receive loop.
         goalSubscription = socket.Subscribe<WireGoal<TGoal>>(topics.Goal, topics.GoalType, OnGoal, queue_length: 0, queue: events);
         cancelSubscription = socket.Subscribe<GoalID>(topics.Cancel, ActionlibTopics.CancelType, OnCancel, queue_length: 0, queue: events);
+        socket.ConnectionLost += OnConnectionLost;
         timer = new Timer(static s => ((ActionServer<TGoal, TFeedback, TResult>)s!).OnTick(), this, TimeSpan.Zero, Options.StatusPeriod);
         _ = socket.Completion.ContinueWith(
             _ => timer.Dispose(),
@@ -240,6 +244,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             live = goals.Select(g => g.Context).ToArray();
         }
 
+        socket.ConnectionLost -= OnConnectionLost;
         timer?.Dispose();
         ActionlibTopics.Withdraw(socket, new[] { goalSubscription, cancelSubscription }, Array.Empty<string?>());
 
@@ -363,6 +368,41 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
 
         ReceiveOneAtATime(goal);
+    }
+
+    /// <summary>
+    /// A broken connection ends every goal under way, as the ROS 2 server's do (where the bridge
+    /// aborts them at their clients): aborted if taken on, rejected if not, each handler's token
+    /// firing. Unlike ROS 2 nobody ends them for us, and a handler that ran on would publish
+    /// feedback and a result into a connection that no longer reaches its client. The result goes
+    /// out on the next connection, and the status array lists the end for as long as
+    /// <see cref="ActionServerOptions.StatusRetention"/>, so an actionlib client that is still
+    /// waiting sees ABORTED with the reason once the server is back, not a goal that vanished.
+    /// </summary>
+    private void OnConnectionLost(object? sender, RosConnectionException lost) =>
+        // On the server's queue: goals that arrived before the break are decided first, and none
+        // is handed over while the others end.
+        events.Post(EndGoalsOfALostConnection);
+
+    private void EndGoalsOfALostConnection()
+    {
+        GoalContext<TGoal, TFeedback, TResult>[] live;
+        lock (gate)
+        {
+            if (!accepting)
+            {
+                return;
+            }
+
+            // Ended with the rest rather than promoted when the current goal ends.
+            waiting = null;
+            live = goals.Select(g => g.Context).Where(g => !GoalTransitions.IsTerminal(g.Status)).ToArray();
+        }
+
+        foreach (GoalContext<TGoal, TFeedback, TResult> goal in live)
+        {
+            goal.End("the connection to rosbridge was lost");
+        }
     }
 
     private bool Validate(GoalContext<TGoal, TFeedback, TResult> goal)

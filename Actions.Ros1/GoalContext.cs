@@ -66,7 +66,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         }
     }
 
-    /// <summary>Fires when a client asks to cancel the goal, a newer goal preempts it, or the server stops.</summary>
+    /// <summary>Fires when a client asks to cancel the goal, a newer goal preempts it, the server stops, or its connection to rosbridge is lost.</summary>
     public CancellationToken CancellationToken => canceled.Token;
 
     /// <summary>Whether a cancel has been asked for (the goal is, or was, preempting or recalling).</summary>
@@ -164,7 +164,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     internal void Finish(TResult result) =>
         FireDecided(state => state == ActionStatus.PREEMPTING ? (GoalEvent.Canceled, "canceled") : (GoalEvent.Succeed, ""), result, out _);
 
-    /// <summary>Ends a goal that can no longer go on (the server stopping) in the nearest legal way.</summary>
+    /// <summary>Ends a goal that can no longer go on (the server stopping, the connection lost) in the nearest legal way.</summary>
     internal void End(string reason)
     {
         // Counted as a cancel request, so a handler that stops by throwing on its token is not taken for a failure.

@@ -54,6 +54,17 @@ public sealed partial class RosSocket
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
     public Task PublishAsync(string id, Message message, CancellationToken cancellationToken = default)
     {
+        cancellationToken.ThrowIfCancellationRequested();
+        return PublishAsync(id, message, wanted: null);
+    }
+
+    /// <summary>
+    /// Publishes <paramref name="message"/> unless <paramref name="wanted"/>, asked just before it
+    /// is written, says no: a ROS 1 goal that ended while it waited in the queue (it was caught by
+    /// a break) must not reach the next connection.
+    /// </summary>
+    internal Task PublishAsync(string id, Message message, Func<bool>? wanted)
+    {
         if (message is null)
         {
             throw new ArgumentNullException(nameof(message));
@@ -64,11 +75,10 @@ public sealed partial class RosSocket
             throw new ArgumentException($"'{id}' is not an advertisement of this socket; call Advertise first.", nameof(id));
         }
 
-        cancellationToken.ThrowIfCancellationRequested();
         // The advertisement id is this socket's handle; on the wire each message gets its own
         // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
         byte[] bytes = serializer.Serialize(new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message });
-        return SendRaw(bytes, track: true, publish: true);
+        return SendRaw(bytes, track: true, publish: true, wanted: wanted);
     }
 
     /// <summary>Withdraws an advertisement.</summary>

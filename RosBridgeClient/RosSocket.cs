@@ -55,6 +55,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Exception? closeReason;
     private volatile bool closeRequested;
     private int queuedPublishes;
+    private int connectionNumber;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -110,6 +111,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     /// <summary>The server's address.</summary>
     public Uri Uri => protocol.Uri;
+
+    /// <summary>
+    /// Counts the connections opened so far (0 before the first): what was queued under one number
+    /// and finds another when it is written was caught by a break (see <see cref="PublishAsync(string, Message, Func{bool})"/>).
+    /// </summary>
+    internal int ConnectionNumber => Volatile.Read(ref connectionNumber);
 
     /// <summary>Where this socket, and the action clients and servers on it, write their log lines.</summary>
     public LogSink LogSink => log;
@@ -251,6 +258,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             current = connection;
         }
+
+        Interlocked.Increment(ref connectionNumber);
 
         connection.Reader = Task.Run(() => ReadLoopAsync(connection));
         connection.Writer = Task.Run(() => WriteLoopAsync(connection));
