@@ -186,7 +186,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         }
 
         actionGoal.goal_id = IdOf(handle);
-        actionGoal.header = new Header { stamp = RosTime.From(handle.Stamp) };
+        actionGoal.header = new Header { stamp = RosTime.From(handle.Stamp!.Value) };
     }
 
     /// <summary>Asks the server to cancel the latest goal (by its id). Nothing happens if no goal was sent.</summary>
@@ -222,7 +222,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     protected abstract void OnResultReceived();
 
     private static GoalID IdOf(GoalHandle<TFeedback, TResult> handle) =>
-        new() { id = handle.GoalId, stamp = RosTime.From(handle.Stamp) };
+        new() { id = handle.GoalId, stamp = RosTime.From(handle.Stamp!.Value) };
 
     private GoalObserver<TFeedback, TResult> ObserverFor(object ticket) => new()
     {
@@ -263,7 +263,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
                     return;
                 }
 
-                var status = new GoalStatus { goal_id = IdOf(handle), status = (byte)result.Status, text = result.Text };
+                var status = new GoalStatus { goal_id = IdOf(handle), status = (byte)result.Status, text = result.StatusText ?? "" };
                 if (message is not null)
                 {
                     action.action_result = new TActionResult { header = message.header, status = status, result = message.result };

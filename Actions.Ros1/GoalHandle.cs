@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <summary>
 /// One actionlib goal sent by an <see cref="ActionClient{TGoal, TFeedback, TResult}"/>: its id,
 /// where the server says it stands, its feedback and its result — each matched to it by id.
+/// The ROS 2 <c>GoalHandle</c> has the same members; each is <c>null</c> where its dialect has no such thing.
 /// </summary>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
@@ -33,8 +34,8 @@ public sealed class GoalHandle<TFeedback, TResult>
     /// <summary>The goal's id (its <c>goal_id.id</c>), chosen by the client and unique.</summary>
     public string GoalId { get; }
 
-    /// <summary>The goal's stamp (<c>goal_id.stamp</c>), in UTC; what a cancel by time compares.</summary>
-    public DateTime Stamp { get; }
+    /// <summary>The goal's stamp (<c>goal_id.stamp</c>), in UTC; what a cancel by time compares. Never <c>null</c> in ROS 1.</summary>
+    public DateTime? Stamp { get; }
 
     /// <summary>
     /// Where the goal stands: <see cref="ActionStatus.PENDING"/> until the server reports
@@ -52,8 +53,8 @@ public sealed class GoalHandle<TFeedback, TResult>
         }
     }
 
-    /// <summary>The server's text for the current status (or the client's reason, for <see cref="ActionStatus.LOST"/>).</summary>
-    public string StatusText
+    /// <summary>The server's text for the current status (or the client's reason, for <see cref="ActionStatus.LOST"/>); empty until it says one, never <c>null</c> in ROS 1.</summary>
+    public string? StatusText
     {
         get
         {
@@ -105,7 +106,7 @@ public sealed class GoalHandle<TFeedback, TResult>
 
     internal void Complete(GoalResult<TResult> result)
     {
-        SetStatus(result.Status, result.Text);
+        SetStatus(result.Status, result.StatusText ?? "");
         core.Complete(result);
     }
 }

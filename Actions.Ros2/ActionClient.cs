@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using System;
+using System.Collections.Concurrent;
 using System.Diagnostics;
 using System.Linq;
 using System.Threading;
@@ -13,7 +14,9 @@ using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>
 /// A ROS 2 action client over rosbridge's action operations. Any number of goals may be under
-/// way at once; each is a <see cref="GoalHandle{TFeedback, TResult}"/>.
+/// way at once; each is a <see cref="GoalHandle{TFeedback, TResult}"/>. Disposing it, as the
+/// ROS 1 client, ends the goals still under way here (<see cref="ActionStatus.STATUS_ABORTED"/>,
+/// "the action client was disposed"; the server is not told) and refuses new ones.
 /// </summary>
 /// <example>
 /// <code>
@@ -26,7 +29,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionClient<TGoal, TFeedback, TResult>
+public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyncDisposable
     where TGoal : Message
     where TFeedback : Message
     where TResult : Message
@@ -42,6 +45,8 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
 
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
+    private readonly ConcurrentDictionary<string, LiveGoal> live = new(StringComparer.Ordinal);
+    private int disposed;
 
     /// <summary>A client of the action <paramref name="actionName"/> on <paramref name="socket"/>.</summary>
     /// <param name="socket">The connection to rosbridge.</param>
@@ -67,6 +72,30 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
 
     /// <summary>The ROS 2 action type sent with each goal.</summary>
     public string ActionType { get; }
+
+    /// <summary>Goals sent and not yet ended.</summary>
+    public int ActiveGoals => live.Count;
+
+    /// <summary>Refuses new goals; goals still under way end <see cref="ActionStatus.STATUS_ABORTED"/> (the server is not told).</summary>
+    public void Dispose()
+    {
+        if (Interlocked.Exchange(ref disposed, 1) != 0)
+        {
+            return;
+        }
+
+        foreach (LiveGoal goal in live.Values)
+        {
+            goal.End(new GoalResult<TResult>(ActionStatus.STATUS_ABORTED, null, "the action client was disposed"));
+        }
+    }
+
+    /// <inheritdoc />
+    public ValueTask DisposeAsync()
+    {
+        Dispose();
+        return default;
+    }
 
     /// <summary>
     /// Waits for the connection, then up to <paramref name="timeout"/> for rosapi to list this
@@ -183,33 +212,44 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
             throw new ArgumentNullException(nameof(goal));
         }
 
+        if (Volatile.Read(ref disposed) != 0)
+        {
+            throw new ObjectDisposedException(GetType().Name);
+        }
+
         // The id is chosen here, so the handle exists before any feedback can arrive for it.
         var handle = new GoalHandle<TFeedback, TResult>($"send_action_goal:{ActionName}:{Ids.Next(DateTime.UtcNow)}", Cancel);
-        socket.SendActionGoal<TGoal, TFeedback, TResult>(
-            ActionName,
-            ActionType,
-            goal,
-            value =>
-            {
-                handle.OnFeedback(value);
-                onFeedback?.Invoke(value);
-            },
-            received =>
-            {
-                GoalResult<TResult> result = ToResult(received);
-                try
+        var tracked = new LiveGoal(this, handle, onResult);
+        live[handle.GoalId] = tracked;
+        try
+        {
+            socket.SendActionGoal<TGoal, TFeedback, TResult>(
+                ActionName,
+                ActionType,
+                goal,
+                value =>
                 {
-                    onResult?.Invoke(result);
-                }
-                finally
-                {
-                    handle.OnResult(result);
-                }
-            },
-            feedback,
-            fragmentSize == int.MaxValue ? null : fragmentSize,
-            compression == "none" ? null : compression,
-            handle.GoalId);
+                    handle.OnFeedback(value);
+                    onFeedback?.Invoke(value);
+                },
+                received => tracked.End(ToResult(received)),
+                feedback,
+                fragmentSize == int.MaxValue ? null : fragmentSize,
+                compression == "none" ? null : compression,
+                handle.GoalId);
+        }
+        catch
+        {
+            live.TryRemove(handle.GoalId, out _);
+            throw;
+        }
+
+        if (Volatile.Read(ref disposed) != 0)
+        {
+            // Disposed while this goal was being sent: it ends as the others did.
+            tracked.End(new GoalResult<TResult>(ActionStatus.STATUS_ABORTED, null, "the action client was disposed"));
+        }
+
         return handle;
     }
 
@@ -232,5 +272,39 @@ public sealed class ActionClient<TGoal, TFeedback, TResult>
         }
 
         return new GoalResult<TResult>(status, received.Values, received.Error);
+    }
+
+    /// <summary>A goal under way: ended once, by its result or by the client's disposal, whichever comes first.</summary>
+    private sealed class LiveGoal
+    {
+        private readonly ActionClient<TGoal, TFeedback, TResult> client;
+        private readonly GoalHandle<TFeedback, TResult> handle;
+        private readonly Action<GoalResult<TResult>>? onResult;
+        private int ended;
+
+        public LiveGoal(ActionClient<TGoal, TFeedback, TResult> client, GoalHandle<TFeedback, TResult> handle, Action<GoalResult<TResult>>? onResult)
+        {
+            this.client = client;
+            this.handle = handle;
+            this.onResult = onResult;
+        }
+
+        public void End(GoalResult<TResult> result)
+        {
+            if (Interlocked.Exchange(ref ended, 1) != 0)
+            {
+                return;
+            }
+
+            client.live.TryRemove(handle.GoalId, out _);
+            try
+            {
+                onResult?.Invoke(result);
+            }
+            finally
+            {
+                handle.OnResult(result);
+            }
+        }
     }
 }

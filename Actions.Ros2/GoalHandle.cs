@@ -10,7 +10,8 @@ using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>
 /// One ROS 2 goal sent by an <see cref="ActionClient{TGoal, TFeedback, TResult}"/>: its id,
-/// where it stands, its feedback and its result.
+/// where it stands, its feedback and its result. The ROS 1 <c>GoalHandle</c> has the same
+/// members; each is <c>null</c> where its dialect has no such thing.
 /// </summary>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
@@ -30,6 +31,14 @@ public sealed class GoalHandle<TFeedback, TResult>
 
     /// <summary>The goal's id, known from the moment it was sent.</summary>
     public string GoalId { get; }
+
+    /// <summary>Always <c>null</c>: rosbridge's action operations carry no goal stamp (ROS 1's goal id has one).</summary>
+#pragma warning disable CA1822 // Instance members, so both dialects' handles have the same shape.
+    public DateTime? Stamp => null;
+
+    /// <summary>Always <c>null</c>: a ROS 2 goal's status, as rosbridge's action operations carry it, has no text (ROS 1's has).</summary>
+    public string? StatusText => null;
+#pragma warning restore CA1822
 
     /// <summary>
     /// Where the goal stands as far as the client can tell: unknown until the first feedback
@@ -101,13 +110,20 @@ public sealed class GoalHandle<TFeedback, TResult>
         core.AddFeedback(feedback);
     }
 
-    internal void OnResult(GoalResult<TResult> result)
+    /// <summary>Ends the goal with <paramref name="result"/>, unless it has ended already (the client was disposed first).</summary>
+    internal bool OnResult(GoalResult<TResult> result)
     {
         lock (gate)
         {
-            status = result.Status;
-        }
+            if (core.IsDone)
+            {
+                return false;
+            }
 
-        core.Complete(result);
+            // Under the gate, so a result and a disposal racing set the status of the one that won.
+            // The result's continuations run asynchronously: no user code runs here.
+            status = result.Status;
+            return core.Complete(result);
+        }
     }
 }

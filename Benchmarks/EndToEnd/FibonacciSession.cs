@@ -86,7 +86,7 @@ public sealed class FibonacciSession : IAsyncDisposable
             var result = await handle.Result.WaitAsync(ct);
             if (!result.Succeeded)
             {
-                session.Failures.AddOrUpdate($"{result.Status}: {result.Text}", 1, (_, n) => n + 1);
+                session.Failures.AddOrUpdate($"{result.Status}: {result.Error}", 1, (_, n) => n + 1);
             }
 
             return result.Succeeded ? result.Result?.sequence : null;

@@ -49,7 +49,7 @@ public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActi
             t.Result.Succeeded,
             t.Result.Status is ActionStatus.PREEMPTED or ActionStatus.RECALLED,
             t.Result.Result?.sequence ?? Array.Empty<int>(),
-            t.Result.Succeeded ? null : t.Result.Text),
+            t.Result.Error),
         CancellationToken.None,
         TaskContinuationOptions.ExecuteSynchronously,
         TaskScheduler.Default);

@@ -94,7 +94,7 @@ public class Ros1ActionTests
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 0 }).GetResultAsync(Limit);
 
         Assert.Equal(ActionStatus.REJECTED, result.Status);
-        Assert.Contains(FibonacciSequence.OrderTooSmall, result.Text, StringComparison.Ordinal);
+        Assert.Contains(FibonacciSequence.OrderTooSmall, result.StatusText, StringComparison.Ordinal);
     }
 
     [Fact]
@@ -108,7 +108,7 @@ public class Ros1ActionTests
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 50 }).GetResultAsync(Limit);
 
         Assert.Equal(ActionStatus.ABORTED, result.Status);
-        Assert.Contains(FibonacciSequence.OrderTooLarge, result.Text, StringComparison.Ordinal);
+        Assert.Contains(FibonacciSequence.OrderTooLarge, result.StatusText, StringComparison.Ordinal);
         Assert.Equal(FibonacciSequence.Of(FibonacciSequence.MaxOrder), result.Result!.sequence);
     }
 
@@ -121,7 +121,7 @@ public class Ros1ActionTests
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 3 }).GetResultAsync(TimeSpan.FromSeconds(3));
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Contains("no action server", result.Text, StringComparison.Ordinal);
+        Assert.Contains("no action server", result.StatusText, StringComparison.Ordinal);
     }
 
     [Fact]
@@ -142,7 +142,7 @@ public class Ros1ActionTests
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(10));
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.False(string.IsNullOrWhiteSpace(result.Text));
+        Assert.False(string.IsNullOrWhiteSpace(result.StatusText));
     }
 
     [Fact]

@@ -78,7 +78,7 @@ public sealed class BridgeRestartTests : IAsyncDisposable
         Ros1.GoalResult<Ros1Fib.FibonacciResult> lost = await inFlight.GetResultAsync(Limit);
 
         Assert.Equal(Ros1Status.LOST, lost.Status);
-        Assert.Contains("connection was lost", lost.Text, StringComparison.Ordinal);
+        Assert.Contains("connection was lost", lost.StatusText, StringComparison.Ordinal);
         await RestartBridgeAsync(port);
         Ros1.GoalHandle<Ros1Fib.FibonacciFeedback, Ros1Fib.FibonacciResult> next = client.SendGoal(new Ros1Fib.FibonacciGoal { order = 5 });
         Ros1.GoalResult<Ros1Fib.FibonacciResult> result = await next.GetResultAsync(Limit);

@@ -94,7 +94,7 @@ public sealed class Ros1ConnectionDropTests : IAsyncDisposable
             GoalResult<FibonacciResult> lost = await unsent.GetResultAsync(Limit);
 
             Assert.Equal(ActionStatus.LOST, lost.Status);
-            Assert.Contains("connection to rosbridge was lost", lost.Text, StringComparison.Ordinal);
+            Assert.Contains("connection to rosbridge was lost", lost.StatusText, StringComparison.Ordinal);
             await RestartBridgeAsync(port, socket);
             await AssertOnlyTheNextGoalRunsAsync(client, executed);
         }
@@ -121,7 +121,7 @@ public sealed class Ros1ConnectionDropTests : IAsyncDisposable
             GoalResult<FibonacciResult> lost = await caught.GetResultAsync(Limit);
 
             Assert.Equal(ActionStatus.LOST, lost.Status);
-            Assert.Contains("connection", lost.Text, StringComparison.Ordinal);
+            Assert.Contains("connection", lost.StatusText, StringComparison.Ordinal);
             await RestartBridgeAsync(port, socket);
             await AssertOnlyTheNextGoalRunsAsync(client, executed);
         }

@@ -26,7 +26,7 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 1 }).Result.Within("the goal to end", TimeSpan.FromSeconds(3));
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Equal($"no action server is publishing on {name}/status", result.Text);
+        Assert.Equal($"no action server is publishing on {name}/status", result.StatusText);
         Assert.InRange(clock.Elapsed, TimeSpan.FromSeconds(0.9), TimeSpan.FromSeconds(2.5));
         Assert.Equal(0, client.ActiveGoals);
     }
@@ -59,7 +59,7 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await handle.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Contains("closed", result.Text, StringComparison.Ordinal);
+        Assert.Contains("closed", result.StatusText, StringComparison.Ordinal);
         await server.StopAsync();
     }
 
@@ -101,7 +101,7 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await handle.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Equal("the server ended the goal with the status 99, which is no actionlib_msgs/GoalStatus code (0 to 9)", result.Text);
+        Assert.Equal("the server ended the goal with the status 99, which is no actionlib_msgs/GoalStatus code (0 to 9)", result.StatusText);
     }
 
     [Fact]
@@ -137,7 +137,7 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await handle.Result;
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Contains($"no longer lists goal {mine.id}", result.Text, StringComparison.Ordinal);
+        Assert.Contains($"no longer lists goal {mine.id}", result.StatusText, StringComparison.Ordinal);
     }
 
     [Fact]
@@ -187,7 +187,7 @@ public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await handle.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.Equal("the action client was disposed", result.Text);
+        Assert.Equal("the action client was disposed", result.StatusText);
         Assert.Throws<ObjectDisposedException>(() => client.SendGoal(new FibonacciGoal()));
     }
 

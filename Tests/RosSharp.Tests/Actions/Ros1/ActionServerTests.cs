@@ -109,7 +109,7 @@ public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 2 }).GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.ABORTED, result.Status);
-        Assert.Equal("the arm is stuck", result.Text);
+        Assert.Equal("the arm is stuck", result.StatusText);
     }
 
     [Fact]
@@ -127,7 +127,7 @@ public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await client.SendGoal(new FibonacciGoal { order = 0 }).GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.REJECTED, result.Status);
-        Assert.Equal("the order must be at least 1", result.Text);
+        Assert.Equal("the order must be at least 1", result.StatusText);
         Assert.Equal(0, Volatile.Read(ref runs));
     }
 
@@ -392,7 +392,7 @@ public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         GoalResult<FibonacciResult> result = await handle.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.ABORTED, result.Status);
-        Assert.Equal("the action server stopped", result.Text);
+        Assert.Equal("the action server stopped", result.StatusText);
         Assert.Equal(0, server.ActiveGoals);
     }
 
@@ -405,7 +405,7 @@ public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixtur
         await Eventually.TrueAsync(() => DateTime.UtcNow > earlier.Stamp, "the clock moves past the first stamp");
         var later = await client.SendGoalAsync(new FibonacciGoal { order = 2 });
         await Eventually.TrueAsync(() => earlier.Status == ActionStatus.ACTIVE && later.Status == ActionStatus.ACTIVE, "both goals are active");
-        client.CancelGoalsAtAndBefore(earlier.Stamp);
+        client.CancelGoalsAtAndBefore(earlier.Stamp!.Value);
         GoalResult<FibonacciResult> canceled = await earlier.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.PREEMPTED, canceled.Status);

@@ -47,7 +47,7 @@ public class SimpleActionServerTests(RelayFixture fixture) : IClassFixture<Relay
         setup.ReleaseFirst.SetResult();
 
         Assert.Equal(ActionStatus.RECALLED, recalled.Status);
-        Assert.Contains("replaced by a newer goal", recalled.Text, StringComparison.Ordinal);
+        Assert.Contains("replaced by a newer goal", recalled.StatusText, StringComparison.Ordinal);
         Assert.Equal(ActionStatus.PREEMPTED, (await setup.First.GetResultAsync(Bound)).Status);
         Assert.Equal(ActionStatus.SUCCEEDED, (await newest.GetResultAsync(Bound)).Status);
         Assert.Equal(new[] { 1, 3 }, setup.Runs);
@@ -64,7 +64,7 @@ public class SimpleActionServerTests(RelayFixture fixture) : IClassFixture<Relay
         await setup.First.GetResultAsync(Bound);
 
         Assert.Equal(ActionStatus.RECALLED, recalled.Status);
-        Assert.Equal("canceled before it started", recalled.Text);
+        Assert.Equal("canceled before it started", recalled.StatusText);
         Assert.Equal(new[] { 1 }, setup.Runs);
     }
 
