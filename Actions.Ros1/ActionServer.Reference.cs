@@ -127,7 +127,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/>, or <see cref="ActionStatus.NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => current?.Status ?? ActionStatus.NO_GOAL;
 
-    /// <summary>Publishes the status array now (it is also published on every change and every <see cref="timeStep"/>).</summary>
+    /// <summary>Publishes the status array now (it is also published on change, at most once per 50 ms, and every <see cref="timeStep"/>).</summary>
     public void PublishStatus() => engine?.PublishStatus();
 
     /// <summary>Publishes <c>action.action_feedback.feedback</c> for the current goal, with its id and status; refused unless it is active or preempting.</summary>

@@ -17,8 +17,10 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// cancel with an empty id and a zero stamp cancels every goal, one with an id cancels that goal
 /// (even if it arrives before the goal), and one with a stamp cancels every goal stamped at or
 /// before it, including goals that arrive later. The status array lists every goal with its id,
-/// stamp, status and text, on every change and every <see cref="ActionServerOptions.StatusPeriod"/>;
-/// ended goals stay listed for <see cref="ActionServerOptions.StatusRetention"/>.
+/// stamp, status and text, every <see cref="ActionServerOptions.StatusPeriod"/> and on change, at
+/// most once per 50 ms (a burst of changes is folded into one array, read when it is published, so
+/// it never shows a goal older than an array or result before it); ended goals stay listed for
+/// <see cref="ActionServerOptions.StatusRetention"/>.
 /// </summary>
 /// <remarks>
 /// Each goal runs the execute delegate on the thread pool, in its own
@@ -43,10 +45,14 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     // cancel may be handled before its goal. Bounded, because ids that never come would pile up.
     private const int RememberedCancelLimit = 1024;
 
+    // The shortest time between two status arrays published on change (see StatusCoalescer).
+    internal static readonly TimeSpan StatusCoalescing = TimeSpan.FromMilliseconds(50);
+
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
     private readonly ActionlibTopics topics;
     private readonly SerialQueue events;
+    private readonly StatusCoalescer statusOnChange;
     private readonly Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>>? execute;
     private readonly Func<TGoal, string?>? validate;
     private readonly Action<GoalContext<TGoal, TFeedback, TResult>>? onGoal;
@@ -125,6 +131,11 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         topics = ActionlibTopics.For<TGoal>(actionName, options.ActionType);
         Log = log ?? socket.LogSink;
         events = new SerialQueue(Log, $"action server {topics.ActionName}");
+        statusOnChange = new StatusCoalescer(
+            PublishStatus,
+            StatusCoalescing,
+            interval => StatusDelay(interval),
+            e => Log.Error($"{ActionName}: the status could not be published.", e));
     }
 
     /// <summary>The action's name.</summary>
@@ -149,6 +160,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     }
 
     internal LogSink Log { get; }
+
+    /// <summary>How the status coalescing waits out its interval; a test sets its own to step time by hand.</summary>
+    internal Func<TimeSpan, Task> StatusDelay { get; set; } = interval => Task.Delay(interval);
 
     /// <summary>Held while a goal publishes feedback (before its own gate) and while a result goes out with the status after it.</summary>
     internal object PublicationGate => statusGate;
@@ -308,7 +322,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
                 PublishResult(ending, result ?? new TResult());
             }
 
-            PublishStatus();
+            statusOnChange.Request();
         }
     }
 
@@ -572,7 +586,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             CancelHanded(goal);
         }
 
-        PublishStatus();
+        statusOnChange.Request();
     }
 
     private void CancelHanded(GoalContext<TGoal, TFeedback, TResult> goal)
@@ -605,11 +619,17 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         long retention = (long)(Options.StatusRetention.TotalSeconds * Stopwatch.Frequency);
         lock (gate)
         {
-            foreach (Tracked entry in goals.Where(g => g.EndedAt != 0 && now - g.EndedAt >= retention).ToArray())
+            // One pass: removing each expired goal by itself is quadratic in a burst's thousands.
+            goals.RemoveAll(entry =>
             {
-                goals.Remove(entry);
-                goalsById.Remove(entry.Context.Id);
-            }
+                bool expired = entry.EndedAt != 0 && now - entry.EndedAt >= retention;
+                if (expired)
+                {
+                    goalsById.Remove(entry.Context.Id);
+                }
+
+                return expired;
+            });
 
             // A remembered cancel is listed as recalling, as actionlib lists it, for as long as an ended goal.
             while (rememberedOrder.Count > 0

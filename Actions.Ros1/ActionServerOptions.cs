@@ -13,7 +13,7 @@ public sealed record ActionServerOptions
 
     /// <summary>
     /// How often the status array is published even when nothing changes (it is also published
-    /// on every change); clients learn from it that the server exists. 200 ms (5 Hz, actionlib's default) unless set.
+    /// on change, at most once per 50 ms); clients learn from it that the server exists. 200 ms (5 Hz, actionlib's default) unless set.
     /// </summary>
     public TimeSpan StatusPeriod { get; init; } = TimeSpan.FromMilliseconds(200);
 

@@ -39,10 +39,17 @@ public static class Program
                 ResultTable rows = await EndToEndRun.CompressionOnlyAsync(quick ? Workload.Quick : Workload.Full);
                 Console.WriteLine(rows.ToMarkdown("dotnet run -c Release --project Benchmarks -- compression" + (quick ? " --quick" : ""), clock.Elapsed));
                 return 0;
+            case "goals":
+                // The concurrent-goal rows alone (ROS 1, ROS 2 or both), printed, not written to results/latest.md.
+                var goalsClock = Stopwatch.StartNew();
+                string dialect = OptionValue(args, "--dialect") ?? "both";
+                ResultTable goalRows = await EndToEndRun.ConcurrentGoalsOnlyAsync(quick ? Workload.Quick : Workload.Full, dialect);
+                Console.WriteLine(goalRows.ToMarkdown($"dotnet run -c Release --project Benchmarks -- goals --dialect {dialect}" + (quick ? " --quick" : ""), goalsClock.Elapsed));
+                return goalRows.CorrectnessPassed ? 0 : 1;
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick]");
                 return 2;
         }
     }

@@ -75,7 +75,7 @@ public static class EndToEndRun
             LatencyResult latency = await GoalRuns.SequentialAsync(ros1.Send, work.Ros1Goals, warmup: Math.Min(100, work.Ros1Goals));
             AddLatency(table, "ROS 1", latency, withTargets: false);
             ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals);
-            AddConcurrent(table, "ROS 1", concurrent, null);
+            AddConcurrent(table, "ROS 1", concurrent, Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
             ReportFailures("ROS 1", ros1);
         }
 
@@ -109,6 +109,29 @@ public static class EndToEndRun
             cbor / relayLarge);
     }
 
+    /// <summary>Only the concurrent-goal rows (<c>Benchmarks goals --dialect ros1|ros2|both</c>), each on a fresh session.</summary>
+    public static async Task<ResultTable> ConcurrentGoalsOnlyAsync(Workload work, string dialect)
+    {
+        var table = new ResultTable();
+        if (dialect is "ros2" or "both")
+        {
+            Progress("ROS 2 concurrent goals");
+            await using FibonacciSession ros2 = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance);
+            AddConcurrent(table, "ROS 2", await GoalRuns.ConcurrentAsync(ros2.Send, work.ConcurrentGoals), TimeSpan.FromSeconds(10));
+            ReportFailures("ROS 2", ros2);
+        }
+
+        if (dialect is "ros1" or "both")
+        {
+            Progress("ROS 1 concurrent goals");
+            await using FibonacciSession ros1 = await FibonacciSession.Ros1Async(MicrosoftSerializer.Instance);
+            AddConcurrent(table, "ROS 1", await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals), Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
+            ReportFailures("ROS 1", ros1);
+        }
+
+        return table;
+    }
+
     /// <summary>Only the compression row and the relay limit it is measured against (<c>Benchmarks compression</c>).</summary>
     public static async Task<ResultTable> CompressionOnlyAsync(Workload work)
     {
@@ -135,14 +158,19 @@ public static class EndToEndRun
             Met: withTargets ? r.P50Milliseconds <= 1 && r.P99Milliseconds <= 5 && r.Lost + r.Wrong == 0 : null));
     }
 
-    private static void AddConcurrent(ResultTable table, string dialect, ConcurrentResult r, TimeSpan? limit)
+    // Issue 15's ROS 1 targets for the full workload's 1,000 goals.
+    private static readonly TimeSpan Ros1ConcurrentLimit = TimeSpan.FromSeconds(5);
+    private const long Ros1ConcurrentPeakLimit = 300L * 1024 * 1024;
+
+    private static void AddConcurrent(ResultTable table, string dialect, ConcurrentResult r, TimeSpan? limit, long? peakLimit = null)
     {
         string checks = Checks(table, r.Goals, r.Lost, r.Wrong);
+        string target = limit is null ? "zero lost or wrong" : Invariant($"zero lost or wrong, < {limit.Value.TotalSeconds:0} s");
         table.Add(new ResultRow(
             $"{dialect} {r.Goals} concurrent goals, orders 1–{GoalRuns.MaxConcurrentOrder}, one server",
             Invariant($"{r.Wall.TotalSeconds:0.00} s, {r.GoalsPerSecond:0} goals/s, peak working set {r.PeakWorkingSet / MB:0} MB; {checks}"),
-            Target: limit is null ? "zero lost or wrong" : Invariant($"zero lost or wrong, < {limit.Value.TotalSeconds:0} s"),
-            Met: r.Lost + r.Wrong == 0 && (limit is null || r.Wall < limit)));
+            Target: peakLimit is null ? target : Invariant($"{target}, peak < {peakLimit.Value / MB:0} MB"),
+            Met: r.Lost + r.Wrong == 0 && (limit is null || r.Wall < limit) && (peakLimit is null || r.PeakWorkingSet < peakLimit)));
     }
 
     private static void ReportFailures(string dialect, FibonacciSession session)
