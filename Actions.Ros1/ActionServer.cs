@@ -17,8 +17,10 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// cancel with an empty id and a zero stamp cancels every goal, one with an id cancels that goal
 /// (even if it arrives before the goal), and one with a stamp cancels every goal stamped at or
 /// before it, including goals that arrive later. The status array lists every goal with its id,
-/// stamp, status and text, on every change and every <see cref="ActionServerOptions.StatusPeriod"/>;
-/// ended goals stay listed for <see cref="ActionServerOptions.StatusRetention"/>.
+/// stamp, status and text, every <see cref="ActionServerOptions.StatusPeriod"/> and on change, at
+/// most once per 50 ms (a burst of changes is folded into one array, read when it is published, so
+/// it never shows a goal older than an array or result before it); ended goals stay listed for
+/// <see cref="ActionServerOptions.StatusRetention"/>.
 /// </summary>
 /// <remarks>
 /// Each goal runs the execute delegate on the thread pool, in its own
@@ -27,6 +29,9 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// the partial one; throwing <see cref="OperationCanceledException"/> after a cancel preempts it;
 /// any other exception aborts it with the exception's message. A goal canceled before its
 /// delegate starts ends recalled without it. A goal already ended through the context keeps its end.
+/// When the socket's connection is lost (with reconnect on), every goal under way ends, as on a
+/// ROS 2 server: aborted if taken on, rejected if not, its token fired; the server goes on taking
+/// goals on the new connection.
 /// </remarks>
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
@@ -40,10 +45,14 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     // cancel may be handled before its goal. Bounded, because ids that never come would pile up.
     private const int RememberedCancelLimit = 1024;
 
+    // The shortest time between two status arrays published on change (see StatusCoalescer).
+    internal static readonly TimeSpan StatusCoalescing = TimeSpan.FromMilliseconds(50);
+
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
     private readonly ActionlibTopics topics;
     private readonly SerialQueue events;
+    private readonly StatusCoalescer statusOnChange;
     private readonly Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>>? execute;
     private readonly Func<TGoal, string?>? validate;
     private readonly Action<GoalContext<TGoal, TFeedback, TResult>>? onGoal;
@@ -122,6 +131,11 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         topics = ActionlibTopics.For<TGoal>(actionName, options.ActionType);
         Log = log ?? socket.LogSink;
         events = new SerialQueue(Log, $"action server {topics.ActionName}");
+        statusOnChange = new StatusCoalescer(
+            PublishStatus,
+            StatusCoalescing,
+            interval => StatusDelay(interval),
+            e => Log.Error($"{ActionName}: the status could not be published.", e));
     }
 
     /// <summary>The action's name.</summary>
@@ -146,6 +160,9 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     }
 
     internal LogSink Log { get; }
+
+    /// <summary>How the status coalescing waits out its interval; a test sets its own to step time by hand.</summary>
+    internal Func<TimeSpan, Task> StatusDelay { get; set; } = interval => Task.Delay(interval);
 
     /// <summary>Held while a goal publishes feedback (before its own gate) and while a result goes out with the status after it.</summary>
     internal object PublicationGate => statusGate;
@@ -183,6 +200,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         // in the order they arrived on the connection, and never on the socket's receive loop.
         goalSubscription = socket.Subscribe<WireGoal<TGoal>>(topics.Goal, topics.GoalType, OnGoal, queue_length: 0, queue: events);
         cancelSubscription = socket.Subscribe<GoalID>(topics.Cancel, ActionlibTopics.CancelType, OnCancel, queue_length: 0, queue: events);
+        socket.ConnectionLost += OnConnectionLost;
         timer = new Timer(static s => ((ActionServer<TGoal, TFeedback, TResult>)s!).OnTick(), this, TimeSpan.Zero, Options.StatusPeriod);
         _ = socket.Completion.ContinueWith(
             _ => timer.Dispose(),
@@ -241,6 +259,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             live = goals.Select(g => g.Context).ToArray();
         }
 
+        socket.ConnectionLost -= OnConnectionLost;
         timer?.Dispose();
         ActionlibTopics.Withdraw(socket, new[] { goalSubscription, cancelSubscription }, Array.Empty<string?>());
 
@@ -305,7 +324,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
                 PublishResult(ending, result ?? new TResult());
             }
 
-            PublishStatus();
+            statusOnChange.Request();
         }
     }
 
@@ -365,6 +384,41 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
 
         ReceiveOneAtATime(goal);
+    }
+
+    /// <summary>
+    /// A broken connection ends every goal under way, as the ROS 2 server's do (where the bridge
+    /// aborts them at their clients): aborted if taken on, rejected if not, each handler's token
+    /// firing. Unlike ROS 2 nobody ends them for us, and a handler that ran on would publish
+    /// feedback and a result into a connection that no longer reaches its client. The result goes
+    /// out on the next connection, and the status array lists the end for as long as
+    /// <see cref="ActionServerOptions.StatusRetention"/>, so an actionlib client that is still
+    /// waiting sees ABORTED with the reason once the server is back, not a goal that vanished.
+    /// </summary>
+    private void OnConnectionLost(object? sender, RosConnectionException lost) =>
+        // On the server's queue: goals that arrived before the break are decided first, and none
+        // is handed over while the others end.
+        events.Post(EndGoalsOfALostConnection);
+
+    private void EndGoalsOfALostConnection()
+    {
+        GoalContext<TGoal, TFeedback, TResult>[] live;
+        lock (gate)
+        {
+            if (!accepting)
+            {
+                return;
+            }
+
+            // Ended with the rest rather than promoted when the current goal ends.
+            waiting = null;
+            live = goals.Select(g => g.Context).Where(g => !GoalTransitions.IsTerminal(g.Status)).ToArray();
+        }
+
+        foreach (GoalContext<TGoal, TFeedback, TResult> goal in live)
+        {
+            goal.End("the connection to rosbridge was lost");
+        }
     }
 
     private bool Validate(GoalContext<TGoal, TFeedback, TResult> goal)
@@ -534,7 +588,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             CancelHanded(goal);
         }
 
-        PublishStatus();
+        statusOnChange.Request();
     }
 
     private void CancelHanded(GoalContext<TGoal, TFeedback, TResult> goal)
@@ -567,11 +621,17 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         long retention = (long)(Options.StatusRetention.TotalSeconds * Stopwatch.Frequency);
         lock (gate)
         {
-            foreach (Tracked entry in goals.Where(g => g.EndedAt != 0 && now - g.EndedAt >= retention).ToArray())
+            // One pass: removing each expired goal by itself is quadratic in a burst's thousands.
+            goals.RemoveAll(entry =>
             {
-                goals.Remove(entry);
-                goalsById.Remove(entry.Context.Id);
-            }
+                bool expired = entry.EndedAt != 0 && now - entry.EndedAt >= retention;
+                if (expired)
+                {
+                    goalsById.Remove(entry.Context.Id);
+                }
+
+                return expired;
+            });
 
             // A remembered cancel is listed as recalling, as actionlib lists it, for as long as an ended goal.
             while (rememberedOrder.Count > 0

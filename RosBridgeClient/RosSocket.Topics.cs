@@ -112,10 +112,10 @@ public sealed partial class RosSocket
     /// dropped nor keep their caller waiting; with <paramref name="track"/> the task completes when the
     /// message is written, otherwise at once. Reconnect's <see cref="ReconnectOptions.WhileReconnecting"/> rules still apply.
     /// </summary>
-    internal Task PublishExempt(string id, Message message, bool track = true)
+    internal Task PublishExempt(string id, Message message, bool track = true, Func<bool>? wanted = null)
     {
         TaskCompletionSource<bool>? sent = track ? new(TaskCreationOptions.RunContinuationsAsynchronously) : null;
-        Outgoing item = Publication(id, message, out long size, sent);
+        Outgoing item = Publication(id, message, out long size, sent, wanted);
         Check(outgoing.AddExemptPublish(item, size, QueueLimitNow()), item);
         return sent?.Task ?? Task.CompletedTask;
     }
@@ -123,7 +123,7 @@ public sealed partial class RosSocket
     private async ValueTask AwaitRoomAsync(ValueTask<QueueAdd> adding, Outgoing item) => Check(await adding.ConfigureAwait(false), item);
 
     /// <summary>The wire form of a publish; errors in the arguments or the message surface here, at the caller.</summary>
-    private Outgoing Publication(string id, Message message, out long size, TaskCompletionSource<bool>? sent = null)
+    private Outgoing Publication(string id, Message message, out long size, TaskCompletionSource<bool>? sent = null, Func<bool>? wanted = null)
     {
         if (message is null)
         {
@@ -143,12 +143,12 @@ public sealed partial class RosSocket
             (byte[] rented, int length) = MicrosoftSerializer.SerializePooled(publication);
             // What the queue holds is the whole rented array, so that is what counts against its bound.
             size = rented.Length;
-            return new Outgoing(rented, sent, null, length);
+            return new Outgoing(rented, sent, wanted, length);
         }
 
         byte[] bytes = serializer.Serialize(publication);
         size = bytes.Length;
-        return new Outgoing(bytes, sent, null);
+        return new Outgoing(bytes, sent, wanted);
     }
 
     /// <summary>

@@ -53,6 +53,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private Connection? current;
     private Task? reconnecting;
     private Exception? closeReason;
+    private int connectionNumber;
     private volatile bool closeRequested;
 
     /// <summary>
@@ -123,6 +124,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     /// <summary>The server's address.</summary>
     public Uri Uri => protocol.Uri;
+
+    /// <summary>
+    /// Counts the connections opened so far (0 before the first): what was queued under one number
+    /// and finds another when it is written was caught by a break (see <c>PublishExempt</c>'s <c>wanted</c>).
+    /// </summary>
+    internal int ConnectionNumber => Volatile.Read(ref connectionNumber);
 
     /// <summary>Where this socket, and the action clients and servers on it, write their log lines.</summary>
     internal LogSink LogSink => log;
@@ -252,6 +259,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             current = connection;
         }
+
+        Interlocked.Increment(ref connectionNumber);
 
         connection.Reader = Task.Run(() => ReadLoopAsync(connection));
         connection.Writer = Task.Run(() => WriteLoopAsync(connection));
