@@ -14,6 +14,7 @@ public static class EndToEndRun
     {
         var table = new ResultTable();
         ISerializer[] serializers = { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance };
+        var rates = new System.Collections.Generic.Dictionary<string, (double Small, double Large)>();
 
         Progress("relay limit");
         double relaySmall = await RelayThroughput.MessagesPerSecondAsync(Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
@@ -35,9 +36,19 @@ public static class EndToEndRun
             Progress("ours, " + serializer.Name);
             double small = await RosSocketThroughput.StringsPerSecondAsync(serializer, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
             double large = await RosSocketThroughput.ImagesPerSecondAsync(serializer, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small), small / relaySmall, jsSmall is null ? null : small / jsSmall));
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small), small / relaySmall, jsSmall is null ? null : small / jsSmall, small: true));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge, small: false));
+            rates[serializer.Name] = (small, large);
         }
+
+        // Issue 15: the Newtonsoft serializer at ≥ 0.5× System.Text.Json's rate, through the same bridge.
+        (double stjSmall, double stjLarge) = rates[MicrosoftSerializer.Instance.Name];
+        (double nsSmall, double nsLarge) = rates[NewtonsoftSerializer.Instance.Name];
+        table.Add(new ResultRow(
+            "ours, newtonsoft vs microsoft (64 B / 1 MB)",
+            Invariant($"{nsSmall / stjSmall:0.00}× / {nsLarge / stjLarge:0.00}×"),
+            Target: "≥ 0.5× both",
+            Met: nsSmall / stjSmall >= 0.5 && nsLarge / stjLarge >= 0.5));
 
         table.Add(await CompressionRowAsync(work, relayLarge));
         table.Add(await PublishLoopRowAsync());
@@ -107,7 +118,9 @@ public static class EndToEndRun
         return new ResultRow(
             "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON (medians of 3)",
             Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
-            cbor / relayLarge);
+            cbor / relayLarge,
+            Target: "cbor ≥ 3× JSON",
+            Met: cbor / json >= 3);
     }
 
     /// <summary>
@@ -159,10 +172,12 @@ public static class EndToEndRun
         return table;
     }
 
-    private static ResultRow ThroughputRow(string name, string value, double vsRelay, double? vsJs)
+    /// <summary>A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs, at 1 MiB ≥ 0.5× and ≥ 2×.</summary>
+    private static ResultRow ThroughputRow(string name, string value, double vsRelay, double? vsJs, bool small)
     {
-        bool met = vsRelay >= 0.5 && (vsJs is null || vsJs >= 2);
-        return new ResultRow(name, value, vsRelay, vsJs, "≥ 0.50× relay, ≥ 2× roslibjs", met);
+        (double relay, double js) = small ? (0.8, 1.5) : (0.5, 2.0);
+        bool met = vsRelay >= relay && (vsJs is null || vsJs >= js);
+        return new ResultRow(name, value, vsRelay, vsJs, Invariant($"≥ {relay:0.0}× relay, ≥ {js:0.0}× roslibjs"), met);
     }
 
     private static void AddLatency(ResultTable table, string dialect, LatencyResult r, bool withTargets)
