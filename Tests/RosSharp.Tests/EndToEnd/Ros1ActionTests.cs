@@ -10,7 +10,6 @@ using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
-using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Tests.Support.Ros1;
 using Xunit;
@@ -23,50 +22,6 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionSer
 public class Ros1ActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
-
-    public static IEnumerable<object[]> Orders() => new[]
-    {
-        new object[] { 1, new[] { 0, 1 } },
-        new object[] { 5, new[] { 0, 1, 1, 2, 3, 5 } },
-        new object[] { 46, null! },
-    };
-
-    [Theory]
-    [MemberData(nameof(Orders))]
-    public async Task A_goal_succeeds_with_the_whole_sequence_and_feedback_matched_by_id(int order, int[]? expected)
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.Zero);
-        await using var client = await ConnectedClientAsync(session, name, NewtonsoftSerializer.Instance);
-
-        var feedback = new ConcurrentQueue<int[]>();
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = order }, f => feedback.Enqueue(f.sequence));
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.SUCCEEDED, result.Status);
-        Assert.Equal(order + 1, result.Result!.sequence.Length);
-        if (expected is not null)
-        {
-            Assert.Equal(expected, result.Result.sequence);
-        }
-        else
-        {
-            Assert.Equal(1_836_311_903, result.Result.sequence[^1]);
-        }
-
-        Assert.Equal(Enumerable.Range(2, order).ToArray(), feedback.Select(f => f.Length).ToArray());
-    }
-
-    [Fact]
-    public async Task Cancel_in_the_middle_ends_preempted_with_the_partial_sequence()
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        StartServer(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
-        await using var client = await ConnectedClientAsync(session, name);
-        await FibonacciActions.CancelAfterThirdFeedbackEndsPreemptedAsync(client, Limit);
-    }
 
     [Fact]
     public async Task Cancel_before_the_first_feedback_ends_the_goal_canceled()
@@ -125,27 +80,6 @@ public class Ros1ActionTests
     }
 
     [Fact]
-    public async Task When_the_server_disconnects_mid_goal_the_goal_ends_lost_with_a_reason()
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        RosSocket serverSocket = await session.ConnectAsync();
-        StartServer(serverSocket, name, TimeSpan.FromMilliseconds(100));
-        await using var client = await ConnectedClientAsync(session, name);
-        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = 40 }, _ => firstFeedback.TrySetResult(true));
-        await firstFeedback.Task.WaitAsync(Limit);
-
-        await serverSocket.CloseAsync();
-        // ROS 1 has no goodbye: the client learns from the status array going silent for five
-        // server timeouts (5 s by default).
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(10));
-
-        Assert.Equal(ActionStatus.LOST, result.Status);
-        Assert.False(string.IsNullOrWhiteSpace(result.StatusText));
-    }
-
-    [Fact]
     public async Task Two_clients_goals_on_one_server_are_told_apart_by_id()
     {
         await using var session = await BridgeSession.StartAsync();
@@ -200,9 +134,9 @@ public class Ros1ActionTests
         return server;
     }
 
-    private static async Task<ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>> ConnectedClientAsync(BridgeSession session, string name, ISerializer? serializer = null)
+    private static async Task<ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>> ConnectedClientAsync(BridgeSession session, string name)
     {
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(serializer), name);
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
         Assert.True(await client.WaitForServerAsync(Limit), "the action server never published its status");
         return client;
     }

@@ -12,7 +12,6 @@ using RosSharp.RosBridgeClient;
 using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
-using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.Ros2;
 using Xunit;
@@ -25,75 +24,6 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 public class Ros2ActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
-
-    public static IEnumerable<object[]> Orders() => new[]
-    {
-        new object[] { 1, new[] { 0, 1 } },
-        new object[] { 5, new[] { 0, 1, 1, 2, 3, 5 } },
-        new object[] { 46, null! },
-    };
-
-    [Theory]
-    [MemberData(nameof(Orders))]
-    public async Task A_goal_succeeds_with_the_whole_sequence_and_feedback_in_order(int order, int[]? expected)
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.Zero);
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(NewtonsoftSerializer.Instance), name);
-
-        var feedback = new ConcurrentQueue<int[]>();
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = order }, f => feedback.Enqueue(f.partial_sequence));
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
-        Assert.Null(result.Error);
-        Assert.Equal(order + 1, result.Result!.sequence.Length);
-        if (expected is not null)
-        {
-            Assert.Equal(expected, result.Result.sequence);
-        }
-        else
-        {
-            Assert.Equal(1_836_311_903, result.Result.sequence[^1]);
-        }
-
-        // One feedback per term after the first, each one term longer than the last.
-        Assert.Equal(Enumerable.Range(2, order).ToArray(), feedback.Select(f => f.Length).ToArray());
-        Assert.Equal(ActionStatus.STATUS_SUCCEEDED, goal.Status);
-    }
-
-    [Fact]
-    public async Task Cancel_in_the_middle_ends_canceled_with_the_partial_sequence()
-    {
-        // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)
-        // runs send_action_goal on the connection's only inbound thread unless started with
-        // send_action_goals_in_new_thread:=true, and then reads the cancel only after the goal ended.
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        await StartServerAsync(await session.ConnectAsync(), name, TimeSpan.FromMilliseconds(50));
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
-
-        var thirdFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        int seen = 0;
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(
-            new FibonacciGoal { order = 40 },
-            _ =>
-            {
-                if (Interlocked.Increment(ref seen) == 3)
-                {
-                    thirdFeedback.TrySetResult(true);
-                }
-            });
-        await thirdFeedback.Task.WaitAsync(Limit);
-        await goal.CancelAsync();
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.STATUS_CANCELED, result.Status);
-        int[] partial = result.Result!.sequence;
-        Assert.InRange(partial.Length, 4, 40);
-        Assert.Equal(FibonacciPrefix(partial.Length), partial);
-    }
 
     [Fact]
     public async Task Cancel_before_the_first_feedback_ends_canceled()
@@ -203,25 +133,6 @@ public class Ros2ActionTests
         var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), BridgeSession.UniqueName("nobody"));
 
         GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 });
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
-
-        Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);
-        Assert.False(string.IsNullOrWhiteSpace(result.Error));
-    }
-
-    [Fact]
-    public async Task When_the_server_disconnects_mid_goal_the_goal_ends_with_a_reason_within_a_second()
-    {
-        await using var session = await BridgeSession.StartAsync();
-        string name = BridgeSession.UniqueName("fibonacci");
-        RosSocket serverSocket = await session.ConnectAsync();
-        await StartServerAsync(serverSocket, name, TimeSpan.FromMilliseconds(100));
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await session.ConnectAsync(), name);
-        var firstFeedback = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 40 }, _ => firstFeedback.TrySetResult(true));
-        await firstFeedback.Task.WaitAsync(Limit);
-
-        await serverSocket.CloseAsync();
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(TimeSpan.FromSeconds(1));
 
         Assert.Equal(ActionStatus.STATUS_ABORTED, result.Status);

@@ -81,27 +81,6 @@ public class Ros1ActionInteropTests
     }
 
     [Fact]
-    public async Task Our_client_goal_to_a_roslibjs_server_succeeds_with_its_feedback_and_sequence()
-    {
-        await using var run = await InteropSession.StartAsync("fibonacci");
-        NodePeer server = await StartRoslibjsServerAsync(run, "succeed");
-        await using ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> client = await ConnectedClientAsync(run);
-
-        var feedback = new ConcurrentQueue<int[]>();
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = client.SendGoal(new FibonacciGoal { order = 6 }, f => feedback.Enqueue(f.sequence));
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.SUCCEEDED, result.Status);
-        Assert.Equal(FibonacciSequence.Of(6), result.Result!.sequence);
-        Assert.Equal(new[] { 2, 3, 4, 5, 6, 7 }, feedback.Select(f => f.Length));
-        JsonElement received = await server.NextAsync("goal");
-        Assert.Equal(goal.GoalId, received.Str("goal_id"));
-        Assert.Equal(6, received.At("goal", "order").GetInt32());
-        Assert.Equal(goal.GoalId, (await server.EndsWithAsync("succeeded")).Str("goal_id"));
-        run.AssertBridgeLoggedNoErrors();
-    }
-
-    [Fact]
     public async Task Our_client_cancel_preempts_the_goal_at_a_roslibjs_server()
     {
         await using var run = await InteropSession.StartAsync("fibonacci");

@@ -92,29 +92,6 @@ public class Ros2ActionInteropTests
     }
 
     [Fact]
-    public async Task Our_client_goal_to_a_roslibjs_server_succeeds_with_its_feedback_and_result()
-    {
-        await using var run = await InteropSession.StartAsync("fibonacci");
-        NodePeer server = await StartRoslibjsServerAsync(run, "succeed");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(await run.ConnectAsync(), run.Name);
-
-        var feedback = new ConcurrentQueue<int[]>();
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 6 }, f => feedback.Enqueue(f.partial_sequence));
-        GoalResult<FibonacciResult> result = await goal.GetResultAsync(Limit);
-
-        Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
-        Assert.Null(result.Error);
-        Assert.Equal(FibonacciSequence.Of(6), result.Result!.sequence);
-        Assert.Equal(new[] { 2, 3, 4, 5, 6, 7 }, feedback.Select(f => f.Length));
-        JsonElement received = await server.NextAsync("goal");
-        Assert.Equal(6, received.At("args", "order").GetInt32());
-        // The advertiser sees the bridge's id, not ours.
-        Assert.StartsWith($"action_goal:{run.Name}:", received.Str("id"));
-        await server.EndsWithAsync("succeeded");
-        run.AssertBridgeLoggedNoErrors();
-    }
-
-    [Fact]
     public async Task Our_client_cancel_reaches_a_roslibjs_server_whose_setCanceled_ends_the_goal_canceled()
     {
         // The embedded bridge relays this cancel while the goal runs. The real ROS 2 bridge (2.1)

@@ -22,6 +22,14 @@ using Microsoft.Extensions.Logging;
 /// text a test tells it to. It understands no operation itself; <see cref="OnText"/> scripts
 /// replies where a test needs them.
 /// </summary>
+/// <remarks>
+/// It is a scripted server for the client's side of the wire, for what the real bridge
+/// (<c>RosBridgeServer</c>) never shows a client on cue: silence, malformed or oversized frames,
+/// replies in a chosen order or split, a stalled reader, a dropped connection mid-operation, and
+/// the exact frames the client sent. It does not relay: a test that needs a publish to reach a
+/// subscriber, or a call to reach a service, runs the real bridge (<c>EndToEnd/BridgeSession</c>,
+/// <c>Support/Ros1/RelayFixture</c>).
+/// </remarks>
 public sealed class LoopbackBridge : IAsyncDisposable
 {
     private static readonly JsonSerializerOptions Relaxed = new() { Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping };
