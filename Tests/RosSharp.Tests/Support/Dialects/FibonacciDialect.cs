@@ -43,7 +43,8 @@ public abstract class FibonacciDialect
 
     /// <summary>
     /// The terminal status of a goal whose server went away: ROS 1 clients call it <c>LOST</c>;
-    /// the ROS 2 bridge aborts it (<c>STATUS_ABORTED</c>).
+    /// the ROS 2 bridge aborts it (<c>STATUS_ABORTED</c>): rosbridge's advertise_action, unadvertised
+    /// as the advertiser's connection closes, aborts the goals under way in its graceful_shutdown.
     /// </summary>
     public string ServerGone { get; }
 
