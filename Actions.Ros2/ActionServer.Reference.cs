@@ -1,25 +1,23 @@
 namespace RosSharp.RosBridgeClient.Actionlib;
 
-using System.Collections.Generic;
-using System.Threading;
-using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actions.Ros2;
 
 /// <summary>
 /// The ROS 2 action server of ROS#'s API: subclass it, override the hooks, and move each goal
 /// along with <see cref="SetExecuting"/>, <see cref="SetSucceeded"/>, <see cref="SetAborted"/> and
-/// <see cref="SetCanceled"/>. A thin adapter over <see cref="ActionServer{TGoal, TFeedback, TResult}"/>.
+/// <see cref="SetCanceled"/>. A thin adapter over the hand-driven
+/// <see cref="ActionServer{TGoal, TFeedback, TResult}"/> with <see cref="GoalPolicy.Queued"/>.
 /// </summary>
 /// <remarks>
 /// <para>
-/// The API shares one <see cref="action"/> object, so this server works on one goal at a time:
-/// goals that arrive meanwhile wait their turn, in order, and one canceled while waiting ends as
-/// canceled without reaching <see cref="OnGoalReceived"/>.
+/// The API shares one <see cref="action"/> object, so this server works on one goal at a time
+/// (the engine's <see cref="GoalPolicy.Queued"/>): goals that arrive meanwhile wait their turn, in
+/// order, and one canceled while waiting ends as canceled without reaching <see cref="OnGoalReceived"/>.
 /// </para>
 /// <para>
 /// Hooks caused by the client (<see cref="OnGoalReceived"/>, <see cref="OnGoalCanceling"/>) run
-/// one at a time on the server's own queue, never on the socket's receive loop, so they may block.
+/// one at a time on the engine's queue, never on the socket's receive loop, so they may block.
 /// Hooks caused by a transition run on the thread that called it. The result is sent at the
 /// terminal transition, exactly once, so a goal always ends at the client even if a hook
 /// forgets <see cref="PublishResult"/>. A cancel that arrives before <see cref="SetExecuting"/>
@@ -43,9 +41,9 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     where TFeedback : Message, new()
 {
     private readonly object gate = new();
-    private readonly Queue<GoalContext<TGoal, TFeedback, TResult>> waiting = new();
     private ActionServer<TGoal, TFeedback, TResult>? engine;
-    private SerialQueue? hooks;
+
+    // The goal last handed over, which ROS#'s API calls current and shares in `action`.
     private GoalContext<TGoal, TFeedback, TResult>? current;
 
 #pragma warning disable CS8618 // ROS#'s subclasses assign these in their constructors.
@@ -62,7 +60,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     protected TAction action;
 #pragma warning restore CS8618
 
-    /// <summary>The id of the goal being worked on, if any.</summary>
+    /// <summary>The id of the goal last handed to <see cref="OnGoalReceived"/>, if any; it stays until the next one is.</summary>
     public string? CurrentGoalId
     {
         get
@@ -84,8 +82,8 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
                 return;
             }
 
-            hooks = new SerialQueue(rosSocket.LogSink, $"action server {actionName}");
-            engine = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, Message.GetRosMessageName<TAction>(), OnGoalArrived, OnCancelArrived);
+            var options = new ActionServerOptions { Policy = GoalPolicy.Queued, ActionType = Message.GetRosMessageName<TAction>() };
+            engine = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnGoalHandedOver, OnCancelRequested, options);
         }
 
         engine.Start();
@@ -99,13 +97,12 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         {
             stopping = engine;
             engine = null;
-            waiting.Clear();
         }
 
         stopping?.StopAsync().GetAwaiter().GetResult();
     }
 
-    /// <summary>The status of the current goal, or <see cref="ActionStatus.STATUS_NO_GOAL"/>.</summary>
+    /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/> (its end, once it ended), or <see cref="ActionStatus.STATUS_NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => Current()?.Status ?? ActionStatus.STATUS_NO_GOAL;
 
     /// <summary>
@@ -230,73 +227,27 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         return false;
     }
 
-    // On the socket's action queue: only bookkeeping here; the hooks go to our own queue.
-    private void OnGoalArrived(GoalContext<TGoal, TFeedback, TResult> goal)
+    // On the engine's queue, when the goal's turn has come.
+    private void OnGoalHandedOver(GoalContext<TGoal, TFeedback, TResult> goal)
     {
-        _ = goal.Completion.ContinueWith(_ => StartNext(goal), CancellationToken.None, TaskContinuationOptions.None, TaskScheduler.Default);
         lock (gate)
         {
-            if (current is not null)
-            {
-                waiting.Enqueue(goal);
-                return;
-            }
-
             current = goal;
         }
 
-        hooks!.Post(() => Begin(goal));
-    }
-
-    private void OnCancelArrived(GoalContext<TGoal, TFeedback, TResult> goal) =>
-        hooks!.Post(() =>
-        {
-            if (ReferenceEquals(goal, Current()))
-            {
-                OnGoalCanceling();
-            }
-        });
-
-    private void StartNext(GoalContext<TGoal, TFeedback, TResult> ended)
-    {
-        GoalContext<TGoal, TFeedback, TResult>? next = null;
-        lock (gate)
-        {
-            if (!ReferenceEquals(current, ended))
-            {
-                return;
-            }
-
-            current = null;
-            while (waiting.Count > 0 && next is null)
-            {
-                GoalContext<TGoal, TFeedback, TResult> candidate = waiting.Dequeue();
-                if (!candidate.Completion.IsCompleted)
-                {
-                    next = candidate;
-                }
-            }
-
-            current = next;
-        }
-
-        if (next is not null)
-        {
-            hooks!.Post(() => Begin(next));
-        }
-    }
-
-    private void Begin(GoalContext<TGoal, TFeedback, TResult> goal)
-    {
-        if (goal.IsCancelRequested)
-        {
-            goal.CancelBeforeStart();
-            return;
-        }
-
+        // Fresh envelopes keep the previous goal's feedback and result from leaking into this one.
         action.action_goal = new TActionGoal { id = goal.GoalId, action = actionName, args = goal.Goal };
         action.action_feedback = new TActionFeedback { id = goal.GoalId, action = actionName };
         action.action_result = new TActionResult { id = goal.GoalId, action = actionName };
         OnGoalReceived();
+    }
+
+    // On the engine's queue, in order with the hand-overs.
+    private void OnCancelRequested(GoalContext<TGoal, TFeedback, TResult> goal, ActionStatus reached)
+    {
+        if (ReferenceEquals(goal, Current()))
+        {
+            OnGoalCanceling();
+        }
     }
 }
