@@ -57,11 +57,9 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
 
     private readonly object gate = new();
     private ActionClient<TGoal, TFeedback, TResult>? engine;
-    private GoalHandle<TFeedback, TResult>? current;
 
-    // Names the latest goal before its handle exists, so its earliest messages are not taken for
-    // an older goal's.
-    private object? currentTicket;
+    // The latest goal: only its handle's messages reach the shared fields.
+    private GoalHandle<TFeedback, TResult>? current;
 
     /// <summary>The engine under this adapter, once initialized (tests wait on it for the server).</summary>
     internal ActionClient<TGoal, TFeedback, TResult>? Engine
@@ -160,29 +158,17 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     {
         Initialize();
         TActionGoal actionGoal = GetActionGoal();
-        var ticket = new object();
-        ActionClient<TGoal, TFeedback, TResult> client;
+        GoalHandle<TFeedback, TResult> handle;
         lock (gate)
         {
-            client = engine ?? throw new InvalidOperationException("The action client was terminated.");
-            currentTicket = ticket;
-            current = null;
+            ActionClient<TGoal, TFeedback, TResult> client = engine ?? throw new InvalidOperationException("The action client was terminated.");
             lastResultSuccess = false;
-            Volatile.Write(ref goalStatus, new GoalStatus { status = GoalStatus.PENDING });
-        }
 
-        GoalHandle<TFeedback, TResult> handle = client.Send(actionGoal.goal, ObserverFor(ticket));
-        lock (gate)
-        {
-            if (currentTicket == ticket)
-            {
-                current = handle;
-                GoalStatus status = goalStatus;
-                if (status.goal_id.id.Length == 0)
-                {
-                    Volatile.Write(ref goalStatus, new GoalStatus { goal_id = IdOf(handle), status = status.status, text = status.text });
-                }
-            }
+            // The observer's callbacks take the lock too, so the earliest of this goal's messages
+            // wait until its handle is current, and no older goal's reach the fields meanwhile.
+            handle = client.Send(actionGoal.goal, Observer());
+            current = handle;
+            Volatile.Write(ref goalStatus, new GoalStatus { goal_id = IdOf(handle), status = GoalStatus.PENDING });
         }
 
         actionGoal.goal_id = IdOf(handle);
@@ -224,13 +210,15 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     private static GoalID IdOf(GoalHandle<TFeedback, TResult> handle) =>
         new() { id = handle.GoalId, stamp = RosTime.From(handle.Stamp!.Value) };
 
-    private GoalObserver<TFeedback, TResult> ObserverFor(object ticket) => new()
+    private bool IsCurrent(GoalHandle<TFeedback, TResult> handle) => ReferenceEquals(handle, current);
+
+    private GoalObserver<TFeedback, TResult> Observer() => new()
     {
         Status = (handle, status, text) =>
         {
             lock (gate)
             {
-                if (currentTicket != ticket)
+                if (!IsCurrent(handle))
                 {
                     return;
                 }
@@ -240,11 +228,11 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
 
             OnStatusUpdated();
         },
-        Feedback = (_, message) =>
+        Feedback = (handle, message) =>
         {
             lock (gate)
             {
-                if (currentTicket != ticket)
+                if (!IsCurrent(handle))
                 {
                     return;
                 }
@@ -258,7 +246,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         {
             lock (gate)
             {
-                if (currentTicket != ticket)
+                if (!IsCurrent(handle))
                 {
                     return;
                 }

@@ -11,7 +11,10 @@ using RosSharp.RosBridgeClient.Actions.Ros2;
 /// </summary>
 /// <remarks>
 /// The hooks run in order on the goal's own queue, never on the socket's receive loop.
-/// Messages of a goal replaced by a newer <see cref="SendGoal"/> are ignored.
+/// Only the latest goal's handle updates the shared fields: messages of a goal replaced by a
+/// newer <see cref="SendGoal"/> are ignored. <see cref="goalStatus"/> is the handle's
+/// <see cref="GoalHandle{TFeedback, TResult}.Status"/> (executing from the first feedback,
+/// canceling once a cancel was sent), then the result's.
 /// </remarks>
 /// <typeparam name="TAction">The action's messages together, for example <c>FibonacciAction</c>; its type name is the action type.</typeparam>
 /// <typeparam name="TActionGoal">The goal as rosbridge carries it.</typeparam>
@@ -31,7 +34,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
 {
     private readonly object gate = new();
     private ActionClient<TGoal, TFeedback, TResult>? engine;
-    private Ticket? current;
+    private GoalHandle<TFeedback, TResult>? current;
 
 #pragma warning disable CS8618 // ROS#'s subclasses assign these in their constructors.
     /// <summary>The action's name, for example <c>/fibonacci</c>.</summary>
@@ -60,7 +63,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         {
             lock (gate)
             {
-                return current?.Handle?.GoalId;
+                return current?.GoalId;
             }
         }
     }
@@ -72,7 +75,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         {
             lock (gate)
             {
-                return current?.Handle?.Result;
+                return current?.Result;
             }
         }
     }
@@ -131,19 +134,19 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         lastResultSuccess = false;
         lastResultError = null;
         goalStatus = new GoalStatus { status = (sbyte)ActionStatus.STATUS_UNKNOWN };
-        var ticket = new Ticket();
         lock (gate)
         {
-            // The callbacks take the lock too, so they see the ticket's handle set.
-            current = ticket;
-            ticket.Handle = engine!.SendGoal(
+            // The callbacks take the lock too, so they find the handle assigned and current.
+            GoalHandle<TFeedback, TResult>? handle = null;
+            handle = engine!.SendGoal(
                 goal.args,
-                feedback => OnFeedback(ticket, feedback),
-                result => OnResult(ticket, result),
+                feedback => OnFeedback(handle, feedback),
+                result => OnResult(handle, result),
                 goal.feedback,
                 goal.fragment_size,
                 goal.compression);
-            goal.id = ticket.Handle.GoalId;
+            current = handle;
+            goal.id = handle.GoalId;
             goal.action = actionName;
         }
     }
@@ -154,14 +157,13 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         GoalHandle<TFeedback, TResult>? handle;
         lock (gate)
         {
-            handle = current?.Handle;
+            handle = current;
         }
 
         if (handle is not null && !handle.Result.IsCompleted)
         {
-            handle.Cancel();
-            goalStatus = new GoalStatus { status = (sbyte)ActionStatus.STATUS_CANCELING };
-            OnStatusUpdated();
+            _ = handle.CancelAsync();
+            ReportStatus(handle);
         }
     }
 
@@ -174,41 +176,49 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Called when the latest goal ends, after <c>action.action_result</c>, <see cref="goalStatus"/> and <see cref="lastResultSuccess"/> were set.</summary>
     protected abstract void OnResultReceived();
 
-    private GoalHandle<TFeedback, TResult>? HandleIfCurrent(Ticket ticket)
+    private bool IsCurrent(GoalHandle<TFeedback, TResult>? handle)
     {
         lock (gate)
         {
-            return ReferenceEquals(ticket, current) ? ticket.Handle : null;
+            return handle is not null && ReferenceEquals(handle, current);
         }
     }
 
-    private void OnFeedback(Ticket ticket, TFeedback feedback)
+    /// <summary>Copies the handle's status to <see cref="goalStatus"/> and runs the hook, if it changed.</summary>
+    private void ReportStatus(GoalHandle<TFeedback, TResult> handle)
     {
-        if (HandleIfCurrent(ticket) is not { } handle)
+        ActionStatus status = handle.Status;
+        if (goalStatus.status == (sbyte)status || !IsCurrent(handle))
         {
             return;
         }
 
-        action.action_feedback = new TActionFeedback { id = handle.GoalId, action = actionName, values = feedback };
-        if (goalStatus.status == (sbyte)ActionStatus.STATUS_UNKNOWN)
+        goalStatus = new GoalStatus { status = (sbyte)status };
+        OnStatusUpdated();
+    }
+
+    private void OnFeedback(GoalHandle<TFeedback, TResult>? handle, TFeedback feedback)
+    {
+        if (!IsCurrent(handle))
         {
-            goalStatus = new GoalStatus { status = (sbyte)ActionStatus.STATUS_EXECUTING };
-            OnStatusUpdated();
+            return;
         }
 
+        action.action_feedback = new TActionFeedback { id = handle!.GoalId, action = actionName, values = feedback };
+        ReportStatus(handle);
         OnFeedbackReceived();
     }
 
-    private void OnResult(Ticket ticket, GoalResult<TResult> result)
+    private void OnResult(GoalHandle<TFeedback, TResult>? handle, GoalResult<TResult> result)
     {
-        if (HandleIfCurrent(ticket) is not { } handle)
+        if (!IsCurrent(handle))
         {
             return;
         }
 
         action.action_result = new TActionResult
         {
-            id = handle.GoalId,
+            id = handle!.GoalId,
             action = actionName,
             values = result.Result ?? new TResult(),
             status = (sbyte)result.Status,
@@ -216,14 +226,10 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         };
         lastResultError = result.Error;
         lastResultSuccess = result.Succeeded;
+
+        // The handle takes the result's status right after this callback; the result is the same news.
         goalStatus = new GoalStatus { status = (sbyte)result.Status };
         OnStatusUpdated();
         OnResultReceived();
-    }
-
-    // Identifies one SendGoal, so the callbacks of a replaced goal can tell they are stale.
-    private sealed class Ticket
-    {
-        public GoalHandle<TFeedback, TResult>? Handle { get; set; }
     }
 }
