@@ -121,7 +121,8 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
             engine = null;
         }
 
-        stopping?.Stop();
+        // StopAsync finishes synchronously: the goals end and the topics are withdrawn before it returns.
+        stopping?.StopAsync().GetAwaiter().GetResult();
     }
 
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/>, or <see cref="ActionStatus.NO_GOAL"/>.</summary>
@@ -152,7 +153,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         GoalContext<TGoal, TFeedback, TResult>? goal = current;
         if (goal is not null && !GoalTransitions.IsTerminal(goal.Status))
         {
-            Log.Warn($"{actionName}: a result is published when goal {goal.Id} ends; call SetSucceeded, SetAborted or SetCanceled.");
+            Log.Warn($"{actionName}: a result is published when goal {goal.GoalId.id} ends; call SetSucceeded, SetAborted or SetCanceled.");
         }
     }
 
@@ -181,7 +182,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         }
         else
         {
-            Log.Warn($"Goal {goal.Id} of {actionName}: no transition leads from {from} to {status}; refused.");
+            Log.Warn($"Goal {goal.GoalId.id} of {actionName}: no transition leads from {from} to {status}; refused.");
         }
     }
 

@@ -245,7 +245,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         }
     }
 
-    internal void Stop()
+    private void Stop()
     {
         if (Interlocked.Exchange(ref started, 0) != 1)
         {
