@@ -1,7 +1,6 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Concurrent;
 using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
@@ -13,8 +12,8 @@ public sealed partial class RosSocket
     /// <summary>The status code rosbridge and this socket use for an aborted ROS 2 goal (<c>action_msgs/GoalStatus.STATUS_ABORTED</c>).</summary>
     internal const int ActionStatusAborted = 6;
 
-    private readonly ConcurrentDictionary<string, SentGoal> sentGoals = new(StringComparer.Ordinal);
-    private readonly ConcurrentDictionary<string, ActionProvider> actions = new(StringComparer.Ordinal);
+    private readonly Registry<SentGoal> sentGoals = new();
+    private readonly Registry<ActionProvider> actions = new();
 
     /// <summary>Number of goals sent from here that have not ended; ended goals are removed at once.</summary>
     public int PendingActionGoals => sentGoals.Count;
@@ -69,11 +68,11 @@ public sealed partial class RosSocket
                 fragment_size = fragmentSize,
                 compression = compression,
             });
-            _ = SendRaw(request, track: false, wanted: () => sentGoals.ContainsKey(id));
+            _ = SendRaw(request, track: false, wanted: () => sentGoals.Contains(id));
         }
         catch
         {
-            sentGoals.TryRemove(id, out _);
+            sentGoals.Remove(id);
             throw;
         }
 
@@ -110,14 +109,14 @@ public sealed partial class RosSocket
             actionType,
             message => queue.Post(() => AcceptGoal(action, message, onGoal)),
             goalId => queue.Post(() => onCancel(goalId)));
-        actions[action] = provider;
+        actions.Set(action, provider);
         Announce("advertise_action:" + action, new ActionAdvertisement { type = actionType, action = action });
     }
 
     /// <summary>Withdraws an action offered with <see cref="AdvertiseAction{TGoal}"/>.</summary>
     public void UnadvertiseAction(string action)
     {
-        if (action is not null && actions.TryRemove(action, out _))
+        if (actions.TryRemove(action, out _))
         {
             Withdraw("advertise_action:" + action);
             _ = Send(new ActionUnadvertisement { action = action }, track: false);
@@ -268,7 +267,7 @@ public sealed partial class RosSocket
     private void OnActionGoal(IncomingMessage message)
     {
         string? action = message.GetString("action");
-        if (action is null || !actions.TryGetValue(action, out ActionProvider? provider))
+        if (!actions.TryGet(action, out ActionProvider? provider))
         {
             log.WarnRepeated("Skipped a goal for an action not offered", $"Skipped a goal for '{action}', which this socket does not offer.");
             return;
@@ -281,7 +280,7 @@ public sealed partial class RosSocket
     {
         string? action = message.GetString("action");
         string? id = message.Id;
-        if (action is null || id is null || !actions.TryGetValue(action, out ActionProvider? provider))
+        if (id is null || !actions.TryGet(action, out ActionProvider? provider))
         {
             log.WarnRepeated("Skipped a cancel for an action not offered", $"Skipped a cancel for '{action}', which this socket does not offer.");
             return;
@@ -294,7 +293,7 @@ public sealed partial class RosSocket
     {
         string? id = message.Id;
         MessagePayload? values = message.GetPayload("values");
-        if (id is null || values is null || !sentGoals.TryGetValue(id, out SentGoal? goal))
+        if (values is null || !sentGoals.TryGet(id, out SentGoal? goal))
         {
             log.Debug($"Skipped action_feedback for the unknown goal '{id}'.");
             return;
@@ -306,7 +305,7 @@ public sealed partial class RosSocket
     private void OnActionResult(IncomingMessage message)
     {
         string? id = message.Id;
-        if (id is null || !sentGoals.TryRemove(id, out SentGoal? goal))
+        if (!sentGoals.TryRemove(id, out SentGoal? goal))
         {
             log.Debug($"Skipped action_result for the unknown goal '{id}'.");
             return;
@@ -315,49 +314,5 @@ public sealed partial class RosSocket
         goal.Result(message);
     }
 
-    private void EndSentGoals(string reason)
-    {
-        foreach (string id in sentGoals.Keys)
-        {
-            if (sentGoals.TryRemove(id, out SentGoal? goal))
-            {
-                goal.Lost(reason);
-            }
-        }
-    }
-
-    private sealed class SentGoal
-    {
-        public SentGoal(string action, Action<MessagePayload> feedback, Action<IncomingMessage> result, Action<string> lost)
-        {
-            Action = action;
-            Feedback = feedback;
-            Result = result;
-            Lost = lost;
-        }
-
-        public string Action { get; }
-
-        public Action<MessagePayload> Feedback { get; }
-
-        public Action<IncomingMessage> Result { get; }
-
-        public Action<string> Lost { get; }
-    }
-
-    private sealed class ActionProvider
-    {
-        public ActionProvider(string type, Action<IncomingMessage> goal, Action<string> cancel)
-        {
-            Type = type;
-            Goal = goal;
-            Cancel = cancel;
-        }
-
-        public string Type { get; }
-
-        public Action<IncomingMessage> Goal { get; }
-
-        public Action<string> Cancel { get; }
-    }
+    private void EndSentGoals(string reason) => sentGoals.RemoveAll(goal => goal.Lost(reason));
 }

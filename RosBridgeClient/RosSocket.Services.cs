@@ -1,7 +1,6 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Concurrent;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Internal;
@@ -11,8 +10,8 @@ using RosSharp.RosBridgeClient.Serializers;
 // Services: calls made from here, and services offered from here.
 public sealed partial class RosSocket
 {
-    private readonly ConcurrentDictionary<string, PendingCall> pendingCalls = new(StringComparer.Ordinal);
-    private readonly ConcurrentDictionary<string, ServiceProvider> services = new(StringComparer.Ordinal);
+    private readonly Registry<PendingCall> pendingCalls = new();
+    private readonly Registry<ServiceProvider> services = new();
 
     /// <summary>Number of service calls awaiting a response; finished calls are removed at once.</summary>
     public int PendingServiceCalls => pendingCalls.Count;
@@ -100,10 +99,10 @@ public sealed partial class RosSocket
         TimeSpan limit = timeout ?? options.ServiceCallTimeout;
         var call = new PendingCall(service);
         // Registered before sending, so a response can never arrive before its call is known.
-        pendingCalls[id] = call;
+        pendingCalls.Set(id, call);
         try
         {
-            await SendRaw(serializer.Serialize(new ServiceCall { id = id, service = service, args = request }), track: false, wanted: () => pendingCalls.ContainsKey(id)).ConfigureAwait(false);
+            await SendRaw(serializer.Serialize(new ServiceCall { id = id, service = service, args = request }), track: false, wanted: () => pendingCalls.Contains(id)).ConfigureAwait(false);
             using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
             wait.CancelAfter(limit);
             IncomingMessage response;
@@ -132,7 +131,7 @@ public sealed partial class RosSocket
         }
         finally
         {
-            pendingCalls.TryRemove(id, out _);
+            pendingCalls.Remove(id);
         }
     }
 
@@ -173,7 +172,7 @@ public sealed partial class RosSocket
 
         string type = Message.GetRosMessageName<TRequest>();
         var queue = new SerialQueue(log, $"service {service}");
-        services[service] = new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler)));
+        services.Set(service, new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler))));
         Announce("advertise_service:" + service, new ServiceAdvertisement { type = type, service = service });
         return service;
     }
@@ -181,7 +180,7 @@ public sealed partial class RosSocket
     /// <summary>Withdraws a service offered with <c>AdvertiseService</c>.</summary>
     public void UnadvertiseService(string service)
     {
-        if (service is not null && services.TryRemove(service, out _))
+        if (services.TryRemove(service, out _))
         {
             Withdraw("advertise_service:" + service);
             _ = Send(new ServiceUnadvertisement { service = service }, track: false);
@@ -235,7 +234,7 @@ public sealed partial class RosSocket
     private void OnServiceResponse(IncomingMessage message)
     {
         string? id = message.Id;
-        if (id is null || !pendingCalls.TryRemove(id, out PendingCall? call))
+        if (!pendingCalls.TryRemove(id, out PendingCall? call))
         {
             log.Debug($"Skipped a service_response for the unknown call '{id}'.");
             return;
@@ -247,7 +246,7 @@ public sealed partial class RosSocket
     private void OnCallService(IncomingMessage message)
     {
         string? service = message.GetString("service");
-        if (service is null || !services.TryGetValue(service, out ServiceProvider? provider))
+        if (!services.TryGet(service, out ServiceProvider? provider))
         {
             log.WarnRepeated("Skipped a call_service for a service not offered", $"Skipped a call_service for '{service}', which this socket does not offer.");
             return;
@@ -256,39 +255,5 @@ public sealed partial class RosSocket
         provider.Call(message.Id, message.GetPayload("args"));
     }
 
-    private void FailPendingCalls(RosConnectionException reason)
-    {
-        foreach (string id in pendingCalls.Keys)
-        {
-            if (pendingCalls.TryRemove(id, out PendingCall? call))
-            {
-                call.Response.TrySetException(reason);
-            }
-        }
-    }
-
-    private sealed class PendingCall
-    {
-        public PendingCall(string service)
-        {
-            Service = service;
-        }
-
-        public string Service { get; }
-
-        public TaskCompletionSource<IncomingMessage> Response { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
-    }
-
-    private sealed class ServiceProvider
-    {
-        public ServiceProvider(string type, Action<string?, MessagePayload?> call)
-        {
-            Type = type;
-            Call = call;
-        }
-
-        public string Type { get; }
-
-        public Action<string?, MessagePayload?> Call { get; }
-    }
+    private void FailPendingCalls(RosConnectionException reason) => pendingCalls.RemoveAll(call => call.Response.TrySetException(reason));
 }

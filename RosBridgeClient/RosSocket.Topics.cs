@@ -1,7 +1,6 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Concurrent;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
@@ -12,10 +11,7 @@ using RosSharp.RosBridgeClient.Serializers;
 // Topics: advertise, publish, unadvertise, subscribe, unsubscribe.
 public sealed partial class RosSocket
 {
-    private readonly ConcurrentDictionary<string, Publisher> publishers = new(StringComparer.Ordinal);
-    private readonly ConcurrentDictionary<string, TopicSubscriber> subscribersById = new(StringComparer.Ordinal);
-    private readonly object topicLock = new();
-    private readonly ConcurrentDictionary<string, TopicSubscriber[]> subscribersByTopic = new(StringComparer.Ordinal);
+    private readonly TopicRegistry topics = new();
 
     /// <summary>Announces that this socket publishes <typeparamref name="T"/> on <paramref name="topic"/>.</summary>
     /// <param name="topic">The topic.</param>
@@ -40,7 +36,7 @@ public sealed partial class RosSocket
         RequireName(topic, nameof(topic));
         RequireName(type, nameof(type));
         string id = NextId("advertise", topic);
-        publishers[id] = new Publisher(topic, type);
+        topics.AddPublisher(id, new TopicPublisher(topic, type));
         Announce(id, new Advertisement { id = id, topic = topic, type = type, latch = latch ? true : null, queue_size = queueSize });
         return id;
     }
@@ -130,7 +126,7 @@ public sealed partial class RosSocket
             throw new ArgumentNullException(nameof(message));
         }
 
-        if (id is null || !publishers.TryGetValue(id, out Publisher? publisher))
+        if (!topics.TryGetPublisher(id, out TopicPublisher? publisher))
         {
             throw new ArgumentException($"'{id}' is not an advertisement of this socket; call Advertise first.", nameof(id));
         }
@@ -192,7 +188,7 @@ public sealed partial class RosSocket
     /// <summary>Withdraws an advertisement.</summary>
     public void Unadvertise(string id)
     {
-        if (id is not null && publishers.TryRemove(id, out Publisher? publisher))
+        if (topics.TryRemovePublisher(id, out TopicPublisher? publisher))
         {
             Withdraw(id);
             // rosbridge_server removes only the advertisement whose id this names: any other id
@@ -286,24 +282,12 @@ public sealed partial class RosSocket
         var subscriber = new TopicSubscriber(id, topic, raw, payload => queue.Post(() =>
         {
             // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
-            if (subscribersById.ContainsKey(id) && Decode<T>(payload, id, topic) is { } decoded)
+            if (topics.IsSubscribed(id) && Decode<T>(payload, id, topic) is { } decoded)
             {
                 handler(decoded);
             }
         }));
-        lock (topicLock)
-        {
-            TopicSubscriber[]? existing = subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? found) ? found : null;
-            if (existing is not null && existing.Any(s => s.Raw != raw))
-            {
-                // rosbridge applies the strongest compression among one client's subscriptions to a
-                // topic to all of them, so raw bytes and decoded messages cannot both be had.
-                throw new InvalidOperationException($"{topic} already has subscriptions {(raw ? "without" : "with")} cbor-raw on this socket; rosbridge would send all of them the same form.");
-            }
-
-            subscribersById[id] = subscriber;
-            subscribersByTopic[topic] = existing is null ? new[] { subscriber } : existing.Append(subscriber).ToArray();
-        }
+        topics.AddSubscriber(subscriber);
 
         Announce(
             id,
@@ -323,28 +307,12 @@ public sealed partial class RosSocket
     /// <summary>Ends a subscription; messages already queued for it are not delivered.</summary>
     public void Unsubscribe(string id)
     {
-        if (id is null || !subscribersById.TryRemove(id, out TopicSubscriber? subscriber))
+        if (topics.RemoveSubscriber(id) is not { } subscriber)
         {
             return;
         }
 
-        subscriber.Active = false;
-        Withdraw(id);
-        lock (topicLock)
-        {
-            TopicSubscriber[] rest = subscribersByTopic.TryGetValue(subscriber.Topic, out TopicSubscriber[]? existing)
-                ? existing.Where(s => s != subscriber).ToArray()
-                : Array.Empty<TopicSubscriber>();
-            if (rest.Length == 0)
-            {
-                subscribersByTopic.TryRemove(subscriber.Topic, out _);
-            }
-            else
-            {
-                subscribersByTopic[subscriber.Topic] = rest;
-            }
-        }
-
+        Withdraw(subscriber.Id);
         _ = Send(new Unsubscription { id = id, topic = subscriber.Topic }, track: false);
     }
 
@@ -390,7 +358,7 @@ public sealed partial class RosSocket
             return;
         }
 
-        if (!subscribersByTopic.TryGetValue(topic, out TopicSubscriber[]? subscribers))
+        if (!topics.TryGetSubscribers(topic, out TopicSubscriber[]? subscribers))
         {
             log.Debug($"Skipped a message on {topic}, which has no subscription here.");
             return;
@@ -405,49 +373,6 @@ public sealed partial class RosSocket
         foreach (TopicSubscriber subscriber in subscribers)
         {
             subscriber.Deliver(payload);
-        }
-    }
-
-    private sealed class Publisher
-    {
-        public Publisher(string topic, string type)
-        {
-            Topic = topic;
-            Type = type;
-        }
-
-        public string Topic { get; }
-
-        public string Type { get; }
-    }
-
-    private sealed class TopicSubscriber
-    {
-        private readonly Action<MessagePayload> deliver;
-
-        public TopicSubscriber(string id, string topic, bool raw, Action<MessagePayload> deliver)
-        {
-            Id = id;
-            Topic = topic;
-            Raw = raw;
-            this.deliver = deliver;
-        }
-
-        /// <summary>Whether this subscription asked for cbor-raw.</summary>
-        public bool Raw { get; }
-
-        public string Id { get; }
-
-        public string Topic { get; }
-
-        public volatile bool Active = true;
-
-        public void Deliver(MessagePayload payload)
-        {
-            if (Active)
-            {
-                deliver(payload);
-            }
         }
     }
 }

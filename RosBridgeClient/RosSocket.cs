@@ -1,11 +1,9 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Diagnostics;
 using System.Globalization;
-using System.Linq;
 using System.Security.Cryptography;
 using System.Text;
 using System.Threading;
@@ -47,7 +45,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     // keep ids apart across sockets and processes while the counter keeps them readable.
     private readonly string idToken = NewIdToken();
     private RosSocketState state = RosSocketState.Disconnected;
-    private readonly ConcurrentDictionary<string, Announcement> announcements = new(StringComparer.Ordinal);
+    private readonly Announcements announcements = new();
     private readonly Random jitter = new();
     private Task? connecting;
     private Connection? current;
@@ -576,12 +574,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private void Announce<T>(string key, T envelope)
     {
         byte[] bytes = serializer.Serialize(envelope);
-        announcements[key] = new Announcement(Interlocked.Increment(ref nextId), bytes);
+        announcements.Keep(key, bytes);
         _ = SendRaw(bytes, track: false);
     }
 
     /// <summary>Forgets what <see cref="Announce"/> kept under <paramref name="key"/>.</summary>
-    private void Withdraw(string key) => announcements.TryRemove(key, out _);
+    private void Withdraw(string key) => announcements.Withdraw(key);
 
     /// <summary>Queues bytes that are no publish for the writer; they are exempt from <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>.</summary>
     /// <param name="bytes">The envelope's JSON.</param>
@@ -614,9 +612,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             {
                 // Everything set up before the break goes first, so queued publishes, calls and
                 // goals find their advertisements and subscriptions in place on the new bridge.
-                foreach (Announcement announcement in announcements.Values.OrderBy(a => a.Order).ToArray())
+                foreach (byte[] announcement in announcements.InOrder())
                 {
-                    await SendWholeOrInFragmentsAsync(announcement.Bytes, token).ConfigureAwait(false);
+                    await SendWholeOrInFragmentsAsync(announcement, token).ConfigureAwait(false);
                 }
             }
 
@@ -911,20 +909,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 System.Buffers.ArrayPool<byte>.Shared.Return(Bytes);
             }
         }
-    }
-
-    /// <summary>What <see cref="Announce"/> keeps: the envelope, and when it was first sent, to restore in that order.</summary>
-    private sealed class Announcement
-    {
-        public Announcement(long order, byte[] bytes)
-        {
-            Order = order;
-            Bytes = bytes;
-        }
-
-        public long Order { get; }
-
-        public byte[] Bytes { get; }
     }
 
     /// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>
