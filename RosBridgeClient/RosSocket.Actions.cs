@@ -264,55 +264,5 @@ public sealed partial class RosSocket
         onGoal(new ActionGoalReceived<TGoal>(id, action, goal, message.GetBoolean("feedback") ?? false));
     }
 
-    private void OnActionGoal(IncomingMessage message)
-    {
-        string? action = message.GetString("action");
-        if (!actions.TryGet(action, out ActionProvider? provider))
-        {
-            log.WarnRepeated("Skipped a goal for an action not offered", $"Skipped a goal for '{action}', which this socket does not offer.");
-            return;
-        }
-
-        provider.Goal(message);
-    }
-
-    private void OnActionCancel(IncomingMessage message)
-    {
-        string? action = message.GetString("action");
-        string? id = message.Id;
-        if (id is null || !actions.TryGet(action, out ActionProvider? provider))
-        {
-            log.WarnRepeated("Skipped a cancel for an action not offered", $"Skipped a cancel for '{action}', which this socket does not offer.");
-            return;
-        }
-
-        provider.Cancel(id);
-    }
-
-    private void OnActionFeedback(IncomingMessage message)
-    {
-        string? id = message.Id;
-        MessagePayload? values = message.GetPayload("values");
-        if (values is null || !sentGoals.TryGet(id, out SentGoal? goal))
-        {
-            log.Debug($"Skipped action_feedback for the unknown goal '{id}'.");
-            return;
-        }
-
-        goal.Feedback(values);
-    }
-
-    private void OnActionResult(IncomingMessage message)
-    {
-        string? id = message.Id;
-        if (!sentGoals.TryRemove(id, out SentGoal? goal))
-        {
-            log.Debug($"Skipped action_result for the unknown goal '{id}'.");
-            return;
-        }
-
-        goal.Result(message);
-    }
-
     private void EndSentGoals(string reason) => sentGoals.RemoveAll(goal => goal.Lost(reason));
 }

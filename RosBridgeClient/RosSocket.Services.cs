@@ -231,29 +231,5 @@ public sealed partial class RosSocket
         }
     }
 
-    private void OnServiceResponse(IncomingMessage message)
-    {
-        string? id = message.Id;
-        if (!pendingCalls.TryRemove(id, out PendingCall? call))
-        {
-            log.Debug($"Skipped a service_response for the unknown call '{id}'.");
-            return;
-        }
-
-        call.Response.TrySetResult(message);
-    }
-
-    private void OnCallService(IncomingMessage message)
-    {
-        string? service = message.GetString("service");
-        if (!services.TryGet(service, out ServiceProvider? provider))
-        {
-            log.WarnRepeated("Skipped a call_service for a service not offered", $"Skipped a call_service for '{service}', which this socket does not offer.");
-            return;
-        }
-
-        provider.Call(message.Id, message.GetPayload("args"));
-    }
-
     private void FailPendingCalls(RosConnectionException reason) => pendingCalls.RemoveAll(call => call.Response.TrySetException(reason));
 }

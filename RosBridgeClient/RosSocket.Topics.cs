@@ -1,7 +1,6 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Internal;
@@ -349,30 +348,5 @@ public sealed partial class RosSocket
         }
     }
 
-    private void OnPublish(IncomingMessage message)
-    {
-        string? topic = message.GetString("topic");
-        if (topic is null)
-        {
-            log.WarnRepeated("Skipped a publish without a topic", "Skipped a publish without a string 'topic'.");
-            return;
-        }
-
-        if (!topics.TryGetSubscribers(topic, out TopicSubscriber[]? subscribers))
-        {
-            log.Debug($"Skipped a message on {topic}, which has no subscription here.");
-            return;
-        }
-
-        if (message.GetPayload("msg") is not { } payload)
-        {
-            log.WarnRepeated("Skipped a publish without a msg", $"Skipped a publish on {topic} without a 'msg'; subscription {string.Join(", ", subscribers.Select(s => s.Id))} did not get it.");
-            return;
-        }
-
-        foreach (TopicSubscriber subscriber in subscribers)
-        {
-            subscriber.Deliver(payload);
-        }
-    }
+    private static bool IsCompression(string compression) => compression is "none" or "png" or "cbor" or "cbor-raw";
 }

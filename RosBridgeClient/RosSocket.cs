@@ -1,11 +1,9 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Generic;
 using System.Diagnostics;
 using System.Globalization;
 using System.Security.Cryptography;
-using System.Text;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Actions;
@@ -32,7 +30,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly RosSocketOptions options;
     private readonly LogSink log;
     private readonly SerialQueue events;
-    private readonly FragmentAssembler fragments;
+    private readonly IncomingOperations incoming;
     private readonly OutgoingQueue<Outgoing> outgoing;
     private readonly bool pooledPublishes;
     private readonly CancellationTokenSource lifetime = new();
@@ -99,7 +97,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
-        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
+        incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, status => events.Post(() => StatusReceived?.Invoke(this, status)));
         (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.WarnRepeated("Skipped an oversized message", text));
         if (options.AutoConnect)
         {
@@ -704,7 +702,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 }
 
                 connection.Received();
-                ReceiveFrame(message);
+                incoming.ReceiveFrame(message);
             }
         }
         catch (OperationCanceledException)
@@ -744,109 +742,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             log.Debug("Answering the server's close failed: " + e.Message);
         }
-    }
-
-    /// <summary>Parses and routes one message. Runs on the receive loop: it must never run user code or block.</summary>
-    private void Receive(byte[] utf8)
-    {
-        IncomingMessage message;
-        try
-        {
-            message = serializer.Parse(utf8);
-        }
-        catch (RosSerializationException e)
-        {
-            log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
-            return;
-        }
-
-        string? op = message.Op;
-        switch (op)
-        {
-            case "publish":
-                OnPublish(message);
-                break;
-            case "service_response":
-                OnServiceResponse(message);
-                break;
-            case "call_service":
-                OnCallService(message);
-                break;
-            case "send_action_goal":
-                OnActionGoal(message);
-                break;
-            case "cancel_action_goal":
-                OnActionCancel(message);
-                break;
-            case "action_feedback":
-                OnActionFeedback(message);
-                break;
-            case "action_result":
-                OnActionResult(message);
-                break;
-            case "fragment":
-                OnFragment(message);
-                break;
-            case "png":
-                OnPng(message);
-                break;
-            case "status":
-                OnStatus(message);
-                break;
-            case null:
-                log.WarnRepeated("Skipped a message without an op", "Skipped a message from the bridge without an 'op' field.");
-                break;
-            default:
-                log.WarnRepeated("Skipped a message with an unknown op", $"Skipped a message from the bridge with the unknown op '{op}'.");
-                break;
-        }
-    }
-
-    private void OnFragment(IncomingMessage message)
-    {
-        if (FragmentFields.Read(message, out string? problem, out string? field) is not { } fragment)
-        {
-            log.WarnRepeated($"Skipped a fragment with an unusable {field}", $"Skipped a fragment: {problem}.");
-            return;
-        }
-
-        string? whole;
-        try
-        {
-            whole = fragments.Add(fragment.Id, fragment.Num, fragment.Total, fragment.Data);
-        }
-        catch (FormatException e)
-        {
-            log.WarnRepeated("Dropped a fragmented message", $"Dropped a fragmented message: {e.Message}.");
-            return;
-        }
-
-        if (whole is not null)
-        {
-            Receive(Encoding.UTF8.GetBytes(whole));
-        }
-    }
-
-    private void OnStatus(IncomingMessage message)
-    {
-        string level = message.GetString("level") ?? "none";
-        string text = message.GetString("msg") ?? "";
-        var status = new RosStatusMessage(level, text, message.Id);
-        string line = $"rosbridge {level}: {text}" + (status.Id is null ? "" : $" (id {status.Id})");
-        if (level == "error")
-        {
-            log.Error(line);
-        }
-        else if (level == "warning")
-        {
-            log.Warn(line);
-        }
-        else
-        {
-            log.Info(line);
-        }
-
-        events.Post(() => StatusReceived?.Invoke(this, status));
     }
 
     /// <summary>Asks the bridge to send only <c>status</c> messages of <paramref name="level"/> and above.</summary>
