@@ -32,6 +32,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly SerialQueue events;
     private readonly IncomingOperations incoming;
     private readonly OutgoingQueue<Outgoing> outgoing;
+    private readonly OutgoingWriter writer;
     private readonly bool pooledPublishes;
     private readonly CancellationTokenSource lifetime = new();
     private readonly object stateLock = new();
@@ -92,6 +93,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes, dropped: item => item.Release());
+        writer = new OutgoingWriter(protocol, serializer, options.FragmentSize, outgoing, announcements);
         // Only a built-in transport is known to be done with the bytes once its send completes;
         // a user's own might keep them, so it gets arrays of its own.
         pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
@@ -603,46 +605,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private async Task WriteLoopAsync(Connection connection)
     {
         await connection.Started.Task.ConfigureAwait(false);
-        CancellationToken token = connection.Token;
         try
         {
-            if (connection.Restore)
-            {
-                // Everything set up before the break goes first, so queued publishes, calls and
-                // goals find their advertisements and subscriptions in place on the new bridge.
-                foreach (byte[] announcement in announcements.InOrder())
-                {
-                    await SendWholeOrInFragmentsAsync(announcement, token).ConfigureAwait(false);
-                }
-            }
-
-            while (await outgoing.WaitToTakeAsync(token).ConfigureAwait(false))
-            {
-                while (outgoing.TryTake(out Outgoing item))
-                {
-                    try
-                    {
-                        if (item.Wanted is { } wanted && !wanted())
-                        {
-                            item.Sent?.TrySetResult(true);
-                            continue;
-                        }
-
-                        await SendWholeOrInFragmentsAsync(item.Json, token).ConfigureAwait(false);
-                        item.Sent?.TrySetResult(true);
-                    }
-                    catch (Exception e)
-                    {
-                        item.Sent?.TrySetException(e);
-                        throw;
-                    }
-                    finally
-                    {
-                        // The transport is done with the bytes once its send has completed, whichever way.
-                        item.Release();
-                    }
-                }
-            }
+            await writer.RunAsync(connection.Restore, connection.Token).ConfigureAwait(false);
         }
         catch (OperationCanceledException)
         {
@@ -654,28 +619,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             log.Error($"Sending to {Uri} failed; the connection is lost.", e);
             OnConnectionBroken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
-        }
-    }
-
-    /// <summary>
-    /// Writes one message, as <c>fragment</c> operations when its JSON text is longer than
-    /// <see cref="RosSocketOptions.FragmentSize"/>. rosbridge's defragmentation.py joins a
-    /// series in arrival order and keys it by id across all its clients, so the slices go out in
-    /// order, back to back on this one writer, under an id no other socket uses.
-    /// </summary>
-    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, CancellationToken token)
-    {
-        if (options.FragmentSize is not int size || FragmentSlicer.SliceIfLonger(json.Span, size) is not { } slices)
-        {
-            await protocol.SendAsync(json, token).ConfigureAwait(false);
-            return;
-        }
-
-        string id = $"fragment:{Guid.NewGuid():N}";
-        for (int num = 0; num < slices.Count; num++)
-        {
-            byte[] fragment = serializer.Serialize(new FragmentMessage { id = id, data = slices[num], num = num, total = slices.Count });
-            await protocol.SendAsync(fragment, token).ConfigureAwait(false);
         }
     }
 
@@ -768,42 +711,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         return Send(authentication, track: true);
-    }
-
-    private readonly struct Outgoing
-    {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, Func<bool>? wanted, int? pooledLength = null)
-        {
-            Bytes = bytes;
-            Sent = sent;
-            Wanted = wanted;
-            Length = pooledLength ?? bytes.Length;
-            Pooled = pooledLength is not null;
-        }
-
-        /// <summary>The JSON, in the first <see cref="Length"/> bytes; a rented array when <see cref="Pooled"/>.</summary>
-        public byte[] Bytes { get; }
-
-        public int Length { get; }
-
-        /// <summary>Whether <see cref="Bytes"/> came from <see cref="System.Buffers.ArrayPool{T}.Shared"/>, to go back there once written or dropped.</summary>
-        public bool Pooled { get; }
-
-        public ReadOnlyMemory<byte> Json => Bytes.AsMemory(0, Length);
-
-        public TaskCompletionSource<bool>? Sent { get; }
-
-        /// <summary>Whether the bytes are still to be written, asked just before writing them; always, when <c>null</c>.</summary>
-        public Func<bool>? Wanted { get; }
-
-        /// <summary>Gives a rented array back; called once, when the item is written, dropped or discarded.</summary>
-        public void Release()
-        {
-            if (Pooled)
-            {
-                System.Buffers.ArrayPool<byte>.Shared.Return(Bytes);
-            }
-        }
     }
 
     /// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>

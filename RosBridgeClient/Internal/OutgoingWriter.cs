@@ -1,0 +1,101 @@
+namespace RosSharp.RosBridgeClient.Internal;
+
+using System;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Operations;
+using RosSharp.RosBridgeClient.Protocols;
+using RosSharp.RosBridgeClient.Serializers;
+
+/// <summary>
+/// A socket's one writer: drains its outgoing queue onto the transport, first replaying the
+/// announcements on a connection that replaces a broken one. Only this writes to the transport
+/// while a connection is open, so what is queued goes out in order and fragments are never interleaved.
+/// </summary>
+internal sealed class OutgoingWriter
+{
+    private readonly IProtocol protocol;
+    private readonly ISerializer serializer;
+    private readonly int? fragmentSize;
+    private readonly OutgoingQueue<Outgoing> outgoing;
+    private readonly Announcements announcements;
+
+    public OutgoingWriter(IProtocol protocol, ISerializer serializer, int? fragmentSize, OutgoingQueue<Outgoing> outgoing, Announcements announcements)
+    {
+        this.protocol = protocol;
+        this.serializer = serializer;
+        this.fragmentSize = fragmentSize;
+        this.outgoing = outgoing;
+        this.announcements = announcements;
+    }
+
+    /// <summary>
+    /// Writes until the queue is completed and empty, or <paramref name="token"/> stops the
+    /// connection (then it throws <see cref="OperationCanceledException"/>). A transport failure
+    /// fails the item being written and is thrown, for the socket to treat as a lost connection.
+    /// </summary>
+    /// <param name="restore">Whether every announcement goes out again first: the connection replaces a broken one.</param>
+    /// <param name="token">Stops the writing when the connection ends.</param>
+    public async Task RunAsync(bool restore, CancellationToken token)
+    {
+        if (restore)
+        {
+            // Everything set up before the break goes first, so queued publishes, calls and
+            // goals find their advertisements and subscriptions in place on the new bridge.
+            foreach (byte[] announcement in announcements.InOrder())
+            {
+                await SendWholeOrInFragmentsAsync(announcement, token).ConfigureAwait(false);
+            }
+        }
+
+        while (await outgoing.WaitToTakeAsync(token).ConfigureAwait(false))
+        {
+            while (outgoing.TryTake(out Outgoing item))
+            {
+                try
+                {
+                    if (item.Wanted is { } wanted && !wanted())
+                    {
+                        item.Sent?.TrySetResult(true);
+                        continue;
+                    }
+
+                    await SendWholeOrInFragmentsAsync(item.Json, token).ConfigureAwait(false);
+                    item.Sent?.TrySetResult(true);
+                }
+                catch (Exception e)
+                {
+                    item.Sent?.TrySetException(e);
+                    throw;
+                }
+                finally
+                {
+                    // The transport is done with the bytes once its send has completed, whichever way.
+                    item.Release();
+                }
+            }
+        }
+    }
+
+    /// <summary>
+    /// Writes one message, as <c>fragment</c> operations when its JSON text is longer than
+    /// <see cref="RosSocketOptions.FragmentSize"/>. rosbridge's defragmentation.py joins a
+    /// series in arrival order and keys it by id across all its clients, so the slices go out in
+    /// order, back to back on this one writer, under an id no other socket uses.
+    /// </summary>
+    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, CancellationToken token)
+    {
+        if (fragmentSize is not int size || FragmentSlicer.SliceIfLonger(json.Span, size) is not { } slices)
+        {
+            await protocol.SendAsync(json, token).ConfigureAwait(false);
+            return;
+        }
+
+        string id = $"fragment:{Guid.NewGuid():N}";
+        for (int num = 0; num < slices.Count; num++)
+        {
+            byte[] fragment = serializer.Serialize(new FragmentMessage { id = id, data = slices[num], num = num, total = slices.Count });
+            await protocol.SendAsync(fragment, token).ConfigureAwait(false);
+        }
+    }
+}
