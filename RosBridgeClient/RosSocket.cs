@@ -1,12 +1,10 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Diagnostics;
 using System.Globalization;
 using System.Security.Cryptography;
 using System.Threading;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Protocols;
@@ -47,7 +45,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly Announcements announcements = new();
     private readonly Random jitter = new();
     private Task? connecting;
-    private Connection? current;
+    private SocketConnection? current;
     private Task? reconnecting;
     private Exception? closeReason;
     private int connectionNumber;
@@ -252,7 +250,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private void StartConnection(bool restore)
     {
-        var connection = new Connection(lifetime.Token, restore);
+        var connection = new SocketConnection(lifetime.Token, restore);
         lock (stateLock)
         {
             current = connection;
@@ -264,7 +262,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         connection.Writer = Task.Run(() => WriteLoopAsync(connection));
         if (options.KeepAlive is { Enabled: true } keepAlive)
         {
-            _ = Task.Run(() => KeepAliveLoopAsync(connection, keepAlive));
+            _ = Task.Run(() => KeepAliveWatch.RunAsync(
+                connection,
+                keepAlive,
+                probe: (timeout, token) => Observe(PingAsync(timeout, token)),
+                silentTooLong: silent =>
+                {
+                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
+                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
+                    OnConnectionBroken(connection, lost);
+                }));
         }
 
         connection.Started.TrySetResult(true);
@@ -274,7 +281,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// An open connection broke: closes the socket, or, with reconnect on, fails what was in
     /// flight and starts reconnecting. Runs once per connection, on its reader or writer.
     /// </summary>
-    private void OnConnectionBroken(Connection connection, RosConnectionException lost)
+    private void OnConnectionBroken(SocketConnection connection, RosConnectionException lost)
     {
         if (Interlocked.Exchange(ref connection.Broken, 1) != 0)
         {
@@ -303,62 +310,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    /// <summary>
-    /// Declares the connection lost once the server has sent nothing for the keep-alive's interval
-    /// plus its timeout, probing it once the interval has passed.
-    /// </summary>
-    /// <remarks>
-    /// One mechanism in the socket rather than WebSocket pings in each transport: it works on
-    /// every <see cref="IProtocol"/>, a user's own included, and on netstandard2.1, where
-    /// ClientWebSocket has no ping timeout; and since any frame counts, a server busy sending is
-    /// never probed at all. The probe is a refused service call (see <see cref="PingAsync"/>),
-    /// which every rosbridge answers; it goes through the writer like any message, and its answer
-    /// is just one more frame. Nothing here touches the connection's state except through
-    /// <see cref="OnConnectionBroken"/>, which handles a break once, whoever reports it first.
-    /// </remarks>
-    private async Task KeepAliveLoopAsync(Connection connection, KeepAliveOptions keepAlive)
-    {
-        await connection.Started.Task.ConfigureAwait(false);
-        CancellationToken token = connection.Token;
-        TimeSpan limit = keepAlive.Interval + keepAlive.Timeout;
-        long probedAfter = 0;
-        try
-        {
-            while (!token.IsCancellationRequested)
-            {
-                long last = connection.LastReceived;
-                TimeSpan silent = Connection.Since(last);
-                if (silent >= limit)
-                {
-                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
-                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
-                    OnConnectionBroken(connection, lost);
-                    return;
-                }
-
-                TimeSpan wait = keepAlive.Interval - silent;
-                if (silent >= keepAlive.Interval)
-                {
-                    // One probe per silence: a frame that arrives starts a new one.
-                    if (probedAfter != last)
-                    {
-                        probedAfter = last;
-                        Observe(PingAsync(keepAlive.Timeout, token));
-                    }
-
-                    wait = limit - silent;
-                }
-
-                await Task.Delay(wait > TimeSpan.FromMilliseconds(1) ? wait : TimeSpan.FromMilliseconds(1), token).ConfigureAwait(false);
-            }
-        }
-        catch (OperationCanceledException)
-        {
-            // The connection ended.
-        }
-    }
-
-    private async Task ReconnectAsync(Connection broken, RosConnectionException lost)
+    private async Task ReconnectAsync(SocketConnection broken, RosConnectionException lost)
     {
         // The transport serves one connection at a time: the old one's loops must be done with it.
         await broken.Started.Task.ConfigureAwait(false);
@@ -476,7 +428,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             await retrying.ConfigureAwait(false);
         }
 
-        Connection? last;
+        SocketConnection? last;
         lock (stateLock)
         {
             last = current;
@@ -602,7 +554,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <summary>Why nothing more can be sent: the socket is closed.</summary>
     private RosConnectionException Closed() => new(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
 
-    private async Task WriteLoopAsync(Connection connection)
+    private async Task WriteLoopAsync(SocketConnection connection)
     {
         await connection.Started.Task.ConfigureAwait(false);
         try
@@ -622,7 +574,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    private async Task ReadLoopAsync(Connection connection)
+    private async Task ReadLoopAsync(SocketConnection connection)
     {
         await connection.Started.Task.ConfigureAwait(false);
         CancellationToken token = connection.Token;
@@ -670,7 +622,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     }
 
     /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
-    private async Task AnswerServerCloseAsync(Connection connection)
+    private async Task AnswerServerCloseAsync(SocketConnection connection)
     {
         // The writer stops when the connection breaks; only then may the close frame be sent.
         await connection.Writer.ConfigureAwait(false);
@@ -711,49 +663,5 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         return Send(authentication, track: true);
-    }
-
-    /// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>
-    private sealed class Connection
-    {
-        private readonly CancellationTokenSource stop;
-
-        private long lastReceived = Stopwatch.GetTimestamp();
-
-        public Connection(CancellationToken lifetime, bool restore)
-        {
-            stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
-            Token = stop.Token;
-            Restore = restore;
-        }
-
-        public CancellationToken Token { get; }
-
-        /// <summary>Whether the writer first sends every announcement again: this connection replaces a broken one.</summary>
-        public bool Restore { get; }
-
-        /// <summary>Set once both loops are assigned; each loop, and whoever awaits them, waits for it first.</summary>
-        public TaskCompletionSource<bool> Started { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
-
-        public Task Reader { get; set; } = Task.CompletedTask;
-
-        public Task Writer { get; set; } = Task.CompletedTask;
-
-        /// <summary>1 once the break has been handled.</summary>
-        public int Broken;
-
-        /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
-        public long LastReceived => Interlocked.Read(ref lastReceived);
-
-        /// <summary>The time since <paramref name="timestamp"/>, a <see cref="Stopwatch"/> timestamp.</summary>
-        public static TimeSpan Since(long timestamp) =>
-            TimeSpan.FromSeconds((Stopwatch.GetTimestamp() - timestamp) / (double)Stopwatch.Frequency);
-
-        /// <summary>Notes that a frame arrived: the server is alive.</summary>
-        public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
-
-        public void Stop() => stop.Cancel();
-
-        public void Dispose() => stop.Dispose();
     }
 }

@@ -1,0 +1,50 @@
+namespace RosSharp.RosBridgeClient.Internal;
+
+using System;
+using System.Diagnostics;
+using System.Threading;
+using System.Threading.Tasks;
+
+/// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>
+internal sealed class SocketConnection
+{
+    private readonly CancellationTokenSource stop;
+
+    private long lastReceived = Stopwatch.GetTimestamp();
+
+    public SocketConnection(CancellationToken lifetime, bool restore)
+    {
+        stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
+        Token = stop.Token;
+        Restore = restore;
+    }
+
+    public CancellationToken Token { get; }
+
+    /// <summary>Whether the writer first sends every announcement again: this connection replaces a broken one.</summary>
+    public bool Restore { get; }
+
+    /// <summary>Set once both loops are assigned; each loop, and whoever awaits them, waits for it first.</summary>
+    public TaskCompletionSource<bool> Started { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
+
+    public Task Reader { get; set; } = Task.CompletedTask;
+
+    public Task Writer { get; set; } = Task.CompletedTask;
+
+    /// <summary>1 once the break has been handled.</summary>
+    public int Broken;
+
+    /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
+    public long LastReceived => Interlocked.Read(ref lastReceived);
+
+    /// <summary>The time since <paramref name="timestamp"/>, a <see cref="Stopwatch"/> timestamp.</summary>
+    public static TimeSpan Since(long timestamp) =>
+        TimeSpan.FromSeconds((Stopwatch.GetTimestamp() - timestamp) / (double)Stopwatch.Frequency);
+
+    /// <summary>Notes that a frame arrived: the server is alive.</summary>
+    public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
+
+    public void Stop() => stop.Cancel();
+
+    public void Dispose() => stop.Dispose();
+}
