@@ -1,16 +1,10 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Collections.Concurrent;
-using System.Collections.Generic;
-using System.Diagnostics;
 using System.Globalization;
-using System.Linq;
 using System.Security.Cryptography;
-using System.Text;
 using System.Threading;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Protocols;
@@ -34,8 +28,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly RosSocketOptions options;
     private readonly LogSink log;
     private readonly SerialQueue events;
-    private readonly FragmentAssembler fragments;
+    private readonly IncomingOperations incoming;
     private readonly OutgoingQueue<Outgoing> outgoing;
+    private readonly OutgoingWriter writer;
     private readonly bool pooledPublishes;
     private readonly CancellationTokenSource lifetime = new();
     private readonly object stateLock = new();
@@ -47,10 +42,10 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     // keep ids apart across sockets and processes while the counter keeps them readable.
     private readonly string idToken = NewIdToken();
     private RosSocketState state = RosSocketState.Disconnected;
-    private readonly ConcurrentDictionary<string, Announcement> announcements = new(StringComparer.Ordinal);
+    private readonly Announcements announcements = new();
     private readonly Random jitter = new();
     private Task? connecting;
-    private Connection? current;
+    private SocketConnection? current;
     private Task? reconnecting;
     private Exception? closeReason;
     private int connectionNumber;
@@ -96,12 +91,13 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes, dropped: item => item.Release());
+        writer = new OutgoingWriter(protocol, serializer, options.FragmentSize, outgoing, announcements);
         // Only a built-in transport is known to be done with the bytes once its send completes;
         // a user's own might keep them, so it gets arrays of its own.
         pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
-        fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, dropped: text => log.WarnRepeated("Dropped a fragmented message", text));
+        incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, status => events.Post(() => StatusReceived?.Invoke(this, status)));
         (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.WarnRepeated("Skipped an oversized message", text));
         if (options.AutoConnect)
         {
@@ -254,7 +250,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     private void StartConnection(bool restore)
     {
-        var connection = new Connection(lifetime.Token, restore);
+        var connection = new SocketConnection(lifetime.Token, restore);
         lock (stateLock)
         {
             current = connection;
@@ -266,7 +262,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         connection.Writer = Task.Run(() => WriteLoopAsync(connection));
         if (options.KeepAlive is { Enabled: true } keepAlive)
         {
-            _ = Task.Run(() => KeepAliveLoopAsync(connection, keepAlive));
+            _ = Task.Run(() => KeepAliveWatch.RunAsync(
+                connection,
+                keepAlive,
+                probe: (timeout, token) => Observe(PingAsync(timeout, token)),
+                silentTooLong: silent =>
+                {
+                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
+                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
+                    OnConnectionBroken(connection, lost);
+                }));
         }
 
         connection.Started.TrySetResult(true);
@@ -276,7 +281,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// An open connection broke: closes the socket, or, with reconnect on, fails what was in
     /// flight and starts reconnecting. Runs once per connection, on its reader or writer.
     /// </summary>
-    private void OnConnectionBroken(Connection connection, RosConnectionException lost)
+    private void OnConnectionBroken(SocketConnection connection, RosConnectionException lost)
     {
         if (Interlocked.Exchange(ref connection.Broken, 1) != 0)
         {
@@ -305,62 +310,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    /// <summary>
-    /// Declares the connection lost once the server has sent nothing for the keep-alive's interval
-    /// plus its timeout, probing it once the interval has passed.
-    /// </summary>
-    /// <remarks>
-    /// One mechanism in the socket rather than WebSocket pings in each transport: it works on
-    /// every <see cref="IProtocol"/>, a user's own included, and on netstandard2.1, where
-    /// ClientWebSocket has no ping timeout; and since any frame counts, a server busy sending is
-    /// never probed at all. The probe is a refused service call (see <see cref="PingAsync"/>),
-    /// which every rosbridge answers; it goes through the writer like any message, and its answer
-    /// is just one more frame. Nothing here touches the connection's state except through
-    /// <see cref="OnConnectionBroken"/>, which handles a break once, whoever reports it first.
-    /// </remarks>
-    private async Task KeepAliveLoopAsync(Connection connection, KeepAliveOptions keepAlive)
-    {
-        await connection.Started.Task.ConfigureAwait(false);
-        CancellationToken token = connection.Token;
-        TimeSpan limit = keepAlive.Interval + keepAlive.Timeout;
-        long probedAfter = 0;
-        try
-        {
-            while (!token.IsCancellationRequested)
-            {
-                long last = connection.LastReceived;
-                TimeSpan silent = Connection.Since(last);
-                if (silent >= limit)
-                {
-                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
-                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
-                    OnConnectionBroken(connection, lost);
-                    return;
-                }
-
-                TimeSpan wait = keepAlive.Interval - silent;
-                if (silent >= keepAlive.Interval)
-                {
-                    // One probe per silence: a frame that arrives starts a new one.
-                    if (probedAfter != last)
-                    {
-                        probedAfter = last;
-                        Observe(PingAsync(keepAlive.Timeout, token));
-                    }
-
-                    wait = limit - silent;
-                }
-
-                await Task.Delay(wait > TimeSpan.FromMilliseconds(1) ? wait : TimeSpan.FromMilliseconds(1), token).ConfigureAwait(false);
-            }
-        }
-        catch (OperationCanceledException)
-        {
-            // The connection ended.
-        }
-    }
-
-    private async Task ReconnectAsync(Connection broken, RosConnectionException lost)
+    private async Task ReconnectAsync(SocketConnection broken, RosConnectionException lost)
     {
         // The transport serves one connection at a time: the old one's loops must be done with it.
         await broken.Started.Task.ConfigureAwait(false);
@@ -478,7 +428,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             await retrying.ConfigureAwait(false);
         }
 
-        Connection? last;
+        SocketConnection? last;
         lock (stateLock)
         {
             last = current;
@@ -576,12 +526,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private void Announce<T>(string key, T envelope)
     {
         byte[] bytes = serializer.Serialize(envelope);
-        announcements[key] = new Announcement(Interlocked.Increment(ref nextId), bytes);
+        announcements.Keep(key, bytes);
         _ = SendRaw(bytes, track: false);
     }
 
     /// <summary>Forgets what <see cref="Announce"/> kept under <paramref name="key"/>.</summary>
-    private void Withdraw(string key) => announcements.TryRemove(key, out _);
+    private void Withdraw(string key) => announcements.Withdraw(key);
 
     /// <summary>Queues bytes that are no publish for the writer; they are exempt from <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>.</summary>
     /// <param name="bytes">The envelope's JSON.</param>
@@ -604,49 +554,12 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <summary>Why nothing more can be sent: the socket is closed.</summary>
     private RosConnectionException Closed() => new(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
 
-    private async Task WriteLoopAsync(Connection connection)
+    private async Task WriteLoopAsync(SocketConnection connection)
     {
         await connection.Started.Task.ConfigureAwait(false);
-        CancellationToken token = connection.Token;
         try
         {
-            if (connection.Restore)
-            {
-                // Everything set up before the break goes first, so queued publishes, calls and
-                // goals find their advertisements and subscriptions in place on the new bridge.
-                foreach (Announcement announcement in announcements.Values.OrderBy(a => a.Order).ToArray())
-                {
-                    await SendWholeOrInFragmentsAsync(announcement.Bytes, token).ConfigureAwait(false);
-                }
-            }
-
-            while (await outgoing.WaitToTakeAsync(token).ConfigureAwait(false))
-            {
-                while (outgoing.TryTake(out Outgoing item))
-                {
-                    try
-                    {
-                        if (item.Wanted is { } wanted && !wanted())
-                        {
-                            item.Sent?.TrySetResult(true);
-                            continue;
-                        }
-
-                        await SendWholeOrInFragmentsAsync(item.Json, token).ConfigureAwait(false);
-                        item.Sent?.TrySetResult(true);
-                    }
-                    catch (Exception e)
-                    {
-                        item.Sent?.TrySetException(e);
-                        throw;
-                    }
-                    finally
-                    {
-                        // The transport is done with the bytes once its send has completed, whichever way.
-                        item.Release();
-                    }
-                }
-            }
+            await writer.RunAsync(connection.Restore, connection.Token).ConfigureAwait(false);
         }
         catch (OperationCanceledException)
         {
@@ -661,29 +574,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
     }
 
-    /// <summary>
-    /// Writes one message, as <c>fragment</c> operations when its JSON text is longer than
-    /// <see cref="RosSocketOptions.FragmentSize"/>. rosbridge's defragmentation.py joins a
-    /// series in arrival order and keys it by id across all its clients, so the slices go out in
-    /// order, back to back on this one writer, under an id no other socket uses.
-    /// </summary>
-    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, CancellationToken token)
-    {
-        if (options.FragmentSize is not int size || FragmentSlicer.SliceIfLonger(json.Span, size) is not { } slices)
-        {
-            await protocol.SendAsync(json, token).ConfigureAwait(false);
-            return;
-        }
-
-        string id = $"fragment:{Guid.NewGuid():N}";
-        for (int num = 0; num < slices.Count; num++)
-        {
-            byte[] fragment = serializer.Serialize(new FragmentMessage { id = id, data = slices[num], num = num, total = slices.Count });
-            await protocol.SendAsync(fragment, token).ConfigureAwait(false);
-        }
-    }
-
-    private async Task ReadLoopAsync(Connection connection)
+    private async Task ReadLoopAsync(SocketConnection connection)
     {
         await connection.Started.Task.ConfigureAwait(false);
         CancellationToken token = connection.Token;
@@ -706,7 +597,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
                 }
 
                 connection.Received();
-                ReceiveFrame(message);
+                incoming.ReceiveFrame(message);
             }
         }
         catch (OperationCanceledException)
@@ -731,7 +622,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     }
 
     /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
-    private async Task AnswerServerCloseAsync(Connection connection)
+    private async Task AnswerServerCloseAsync(SocketConnection connection)
     {
         // The writer stops when the connection breaks; only then may the close frame be sent.
         await connection.Writer.ConfigureAwait(false);
@@ -746,109 +637,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         {
             log.Debug("Answering the server's close failed: " + e.Message);
         }
-    }
-
-    /// <summary>Parses and routes one message. Runs on the receive loop: it must never run user code or block.</summary>
-    private void Receive(byte[] utf8)
-    {
-        IncomingMessage message;
-        try
-        {
-            message = serializer.Parse(utf8);
-        }
-        catch (RosSerializationException e)
-        {
-            log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
-            return;
-        }
-
-        string? op = message.Op;
-        switch (op)
-        {
-            case "publish":
-                OnPublish(message);
-                break;
-            case "service_response":
-                OnServiceResponse(message);
-                break;
-            case "call_service":
-                OnCallService(message);
-                break;
-            case "send_action_goal":
-                OnActionGoal(message);
-                break;
-            case "cancel_action_goal":
-                OnActionCancel(message);
-                break;
-            case "action_feedback":
-                OnActionFeedback(message);
-                break;
-            case "action_result":
-                OnActionResult(message);
-                break;
-            case "fragment":
-                OnFragment(message);
-                break;
-            case "png":
-                OnPng(message);
-                break;
-            case "status":
-                OnStatus(message);
-                break;
-            case null:
-                log.WarnRepeated("Skipped a message without an op", "Skipped a message from the bridge without an 'op' field.");
-                break;
-            default:
-                log.WarnRepeated("Skipped a message with an unknown op", $"Skipped a message from the bridge with the unknown op '{op}'.");
-                break;
-        }
-    }
-
-    private void OnFragment(IncomingMessage message)
-    {
-        if (FragmentFields.Read(message, out string? problem, out string? field) is not { } fragment)
-        {
-            log.WarnRepeated($"Skipped a fragment with an unusable {field}", $"Skipped a fragment: {problem}.");
-            return;
-        }
-
-        string? whole;
-        try
-        {
-            whole = fragments.Add(fragment.Id, fragment.Num, fragment.Total, fragment.Data);
-        }
-        catch (FormatException e)
-        {
-            log.WarnRepeated("Dropped a fragmented message", $"Dropped a fragmented message: {e.Message}.");
-            return;
-        }
-
-        if (whole is not null)
-        {
-            Receive(Encoding.UTF8.GetBytes(whole));
-        }
-    }
-
-    private void OnStatus(IncomingMessage message)
-    {
-        string level = message.GetString("level") ?? "none";
-        string text = message.GetString("msg") ?? "";
-        var status = new RosStatusMessage(level, text, message.Id);
-        string line = $"rosbridge {level}: {text}" + (status.Id is null ? "" : $" (id {status.Id})");
-        if (level == "error")
-        {
-            log.Error(line);
-        }
-        else if (level == "warning")
-        {
-            log.Warn(line);
-        }
-        else
-        {
-            log.Info(line);
-        }
-
-        events.Post(() => StatusReceived?.Invoke(this, status));
     }
 
     /// <summary>Asks the bridge to send only <c>status</c> messages of <paramref name="level"/> and above.</summary>
@@ -875,99 +663,5 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         }
 
         return Send(authentication, track: true);
-    }
-
-    private readonly struct Outgoing
-    {
-        public Outgoing(byte[] bytes, TaskCompletionSource<bool>? sent, Func<bool>? wanted, int? pooledLength = null)
-        {
-            Bytes = bytes;
-            Sent = sent;
-            Wanted = wanted;
-            Length = pooledLength ?? bytes.Length;
-            Pooled = pooledLength is not null;
-        }
-
-        /// <summary>The JSON, in the first <see cref="Length"/> bytes; a rented array when <see cref="Pooled"/>.</summary>
-        public byte[] Bytes { get; }
-
-        public int Length { get; }
-
-        /// <summary>Whether <see cref="Bytes"/> came from <see cref="System.Buffers.ArrayPool{T}.Shared"/>, to go back there once written or dropped.</summary>
-        public bool Pooled { get; }
-
-        public ReadOnlyMemory<byte> Json => Bytes.AsMemory(0, Length);
-
-        public TaskCompletionSource<bool>? Sent { get; }
-
-        /// <summary>Whether the bytes are still to be written, asked just before writing them; always, when <c>null</c>.</summary>
-        public Func<bool>? Wanted { get; }
-
-        /// <summary>Gives a rented array back; called once, when the item is written, dropped or discarded.</summary>
-        public void Release()
-        {
-            if (Pooled)
-            {
-                System.Buffers.ArrayPool<byte>.Shared.Return(Bytes);
-            }
-        }
-    }
-
-    /// <summary>What <see cref="Announce"/> keeps: the envelope, and when it was first sent, to restore in that order.</summary>
-    private sealed class Announcement
-    {
-        public Announcement(long order, byte[] bytes)
-        {
-            Order = order;
-            Bytes = bytes;
-        }
-
-        public long Order { get; }
-
-        public byte[] Bytes { get; }
-    }
-
-    /// <summary>One open connection of the transport: its reader and writer, which stop together when it breaks.</summary>
-    private sealed class Connection
-    {
-        private readonly CancellationTokenSource stop;
-
-        private long lastReceived = Stopwatch.GetTimestamp();
-
-        public Connection(CancellationToken lifetime, bool restore)
-        {
-            stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
-            Token = stop.Token;
-            Restore = restore;
-        }
-
-        public CancellationToken Token { get; }
-
-        /// <summary>Whether the writer first sends every announcement again: this connection replaces a broken one.</summary>
-        public bool Restore { get; }
-
-        /// <summary>Set once both loops are assigned; each loop, and whoever awaits them, waits for it first.</summary>
-        public TaskCompletionSource<bool> Started { get; } = new(TaskCreationOptions.RunContinuationsAsynchronously);
-
-        public Task Reader { get; set; } = Task.CompletedTask;
-
-        public Task Writer { get; set; } = Task.CompletedTask;
-
-        /// <summary>1 once the break has been handled.</summary>
-        public int Broken;
-
-        /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
-        public long LastReceived => Interlocked.Read(ref lastReceived);
-
-        /// <summary>The time since <paramref name="timestamp"/>, a <see cref="Stopwatch"/> timestamp.</summary>
-        public static TimeSpan Since(long timestamp) =>
-            TimeSpan.FromSeconds((Stopwatch.GetTimestamp() - timestamp) / (double)Stopwatch.Frequency);
-
-        /// <summary>Notes that a frame arrived: the server is alive.</summary>
-        public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
-
-        public void Stop() => stop.Cancel();
-
-        public void Dispose() => stop.Dispose();
     }
 }
