@@ -20,9 +20,7 @@ public sealed class GoalHandle<TFeedback, TResult>
 {
     private readonly GoalHandleCore<TFeedback, GoalResult<TResult>> core = new();
     private readonly Func<GoalHandle<TFeedback, TResult>, Task> cancel;
-    private readonly object gate = new();
-    private ActionStatus status = ActionStatus.PENDING;
-    private string text = "";
+    private readonly GoalStateCell<ActionStatus> state = new(ActionStatus.PENDING, "");
 
     internal GoalHandle(string goalId, DateTime stamp, Func<GoalHandle<TFeedback, TResult>, Task> cancel)
     {
@@ -42,28 +40,10 @@ public sealed class GoalHandle<TFeedback, TResult>
     /// otherwise, then what its status and feedback say, and finally the terminal status of the
     /// result. It is terminal exactly when <see cref="Result"/> has completed.
     /// </summary>
-    public ActionStatus Status
-    {
-        get
-        {
-            lock (gate)
-            {
-                return status;
-            }
-        }
-    }
+    public ActionStatus Status => state.State;
 
     /// <summary>The server's text for the current status (or the client's reason, for <see cref="ActionStatus.LOST"/>); empty until it says one, never <c>null</c> in ROS 1.</summary>
-    public string? StatusText
-    {
-        get
-        {
-            lock (gate)
-            {
-                return text;
-            }
-        }
-    }
+    public string? StatusText => state.Text;
 
     /// <summary>Completes with the goal's end. It never fails: a missing server or a lost connection ends the goal <see cref="ActionStatus.LOST"/>.</summary>
     public Task<GoalResult<TResult>> Result => core.Outcome;
@@ -93,20 +73,15 @@ public sealed class GoalHandle<TFeedback, TResult>
         return core.IsDone ? Task.CompletedTask : cancel(this);
     }
 
-    internal void SetStatus(ActionStatus value, string reason)
-    {
-        lock (gate)
-        {
-            status = value;
-            text = reason;
-        }
-    }
+    /// <summary>Takes a status the client's engine decided, on the goal's queue (a status it cannot reach is older, and is ignored).</summary>
+    internal void SetStatus(ActionStatus value, string reason) => state.TryAdvance(value, reason, GoalTransitions.CanReach);
 
     internal void AddFeedback(TFeedback feedback) => core.AddFeedback(feedback);
 
     internal void Complete(GoalResult<TResult> result)
     {
-        SetStatus(result.Status, result.StatusText ?? "");
+        // The end first, then the result: a reader who sees a terminal status finds the result complete soon after, never the reverse.
+        state.End(result.Status, result.StatusText ?? "");
         core.Complete(result);
     }
 }
