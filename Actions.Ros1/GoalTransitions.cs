@@ -1,7 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros1;
 
 using System.Collections.Generic;
-using System.Linq;
+using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.Actionlib;
 
@@ -32,7 +32,7 @@ internal static class GoalTransitions
 
     // Statuses travel on separate topics whose handlers may run out of order; a client uses this
     // to tell an older report (unreachable from what it knows) from a newer one.
-    private static readonly HashSet<(ActionStatus From, ActionStatus To)> Reachable = Closure();
+    private static readonly HashSet<(ActionStatus From, ActionStatus To)> Reachable = StateReach.Closure(Table);
 
     public static bool IsTerminal(ActionStatus status) =>
         status is ActionStatus.PREEMPTED or ActionStatus.SUCCEEDED or ActionStatus.ABORTED
@@ -56,26 +56,4 @@ internal static class GoalTransitions
 
     /// <summary>Whether a goal in <paramref name="from"/> can later be in <paramref name="to"/> (in one step or several).</summary>
     public static bool CanReach(ActionStatus from, ActionStatus to) => Reachable.Contains((from, to));
-
-    private static HashSet<(ActionStatus, ActionStatus)> Closure()
-    {
-        var pairs = new HashSet<(ActionStatus, ActionStatus)>(Table.Select(edge => (edge.Key.From, edge.Value)));
-        bool grew = true;
-        while (grew)
-        {
-            grew = false;
-            foreach ((ActionStatus a, ActionStatus b) in pairs.ToArray())
-            {
-                foreach ((ActionStatus c, ActionStatus d) in pairs.ToArray())
-                {
-                    if (b == c && pairs.Add((a, d)))
-                    {
-                        grew = true;
-                    }
-                }
-            }
-        }
-
-        return pairs;
-    }
 }

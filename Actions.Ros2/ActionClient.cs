@@ -1,7 +1,6 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using System;
-using System.Collections.Concurrent;
 using System.Diagnostics;
 using System.Linq;
 using System.Threading;
@@ -45,8 +44,9 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
     private static readonly GoalIds Ids = new();
     private readonly RosSocket socket;
-    private readonly ConcurrentDictionary<string, LiveGoal> live = new(StringComparer.Ordinal);
-    private int disposed;
+
+    // The owner of this client's goals: every decision about them is made on its loop.
+    private readonly ClientEngine<ActionStatus, OutgoingGoal<TGoal>, TFeedback, TResult> engine;
 
     /// <summary>A client of the action <paramref name="actionName"/> on <paramref name="socket"/>.</summary>
     /// <param name="socket">The connection to rosbridge.</param>
@@ -56,6 +56,12 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     /// (<c>pkg/action/FooGoal</c> → <c>pkg/action/Foo</c>).
     /// </param>
     public ActionClient(RosSocket socket, string actionName, string? actionType = null)
+        : this(socket, actionName, actionType, null)
+    {
+    }
+
+    /// <summary>As the public constructor, on the clock <paramref name="time"/> (tests pass a fake one).</summary>
+    internal ActionClient(RosSocket socket, string actionName, string? actionType, TimeProvider? time)
     {
         this.socket = socket ?? throw new ArgumentNullException(nameof(socket));
         if (string.IsNullOrWhiteSpace(actionName))
@@ -65,6 +71,8 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
         ActionName = actionName;
         ActionType = actionType ?? ActionTypeNames.BaseOf<TGoal>();
+        engine = new(ActionClientDialect.Instance, new ActionClientWire<TGoal, TFeedback, TResult>(socket, ActionName, ActionType), socket.LogSink, $"ROS 2 action client {ActionName}", time);
+        engine.Start();
     }
 
     /// <summary>The action's name.</summary>
@@ -74,21 +82,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     public string ActionType { get; }
 
     /// <summary>Goals sent and not yet ended.</summary>
-    public int ActiveGoals => live.Count;
+    public int ActiveGoals => engine.ActiveGoals;
 
     /// <summary>Refuses new goals; goals still under way end <see cref="ActionStatus.STATUS_ABORTED"/> (the server is not told).</summary>
-    public void Dispose()
-    {
-        if (Interlocked.Exchange(ref disposed, 1) != 0)
-        {
-            return;
-        }
-
-        foreach (LiveGoal goal in live.Values)
-        {
-            goal.End(new GoalResult<TResult>(ActionStatus.STATUS_ABORTED, null, "the action client was disposed"));
-        }
-    }
+    public void Dispose() => engine.Dispose();
 
     /// <inheritdoc />
     public ValueTask DisposeAsync()
@@ -212,48 +209,28 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             throw new ArgumentNullException(nameof(goal));
         }
 
-        if (Volatile.Read(ref disposed) != 0)
+        if (engine.IsDisposed)
         {
             throw new ObjectDisposedException(GetType().Name);
         }
 
         // The id is chosen here, so the handle exists before any feedback can arrive for it.
-        var handle = new GoalHandle<TFeedback, TResult>($"send_action_goal:{ActionName}:{Ids.Next(DateTime.UtcNow)}", Cancel);
-        var tracked = new LiveGoal(this, handle, onResult);
-        live[handle.GoalId] = tracked;
-        try
-        {
-            socket.SendActionGoal<TGoal, TFeedback, TResult>(
-                ActionName,
-                ActionType,
-                goal,
-                value =>
-                {
-                    handle.OnFeedback(value);
-                    onFeedback?.Invoke(value);
-                },
-                received => tracked.End(ToResult(received)),
-                feedback,
-                fragmentSize == int.MaxValue ? null : fragmentSize,
-                compression == "none" ? null : compression,
-                handle.GoalId);
-        }
-        catch
-        {
-            live.TryRemove(handle.GoalId, out _);
-            throw;
-        }
-
-        if (Volatile.Read(ref disposed) != 0)
-        {
-            // Disposed while this goal was being sent: it ends as the others did.
-            tracked.End(new GoalResult<TResult>(ActionStatus.STATUS_ABORTED, null, "the action client was disposed"));
-        }
-
+        string id = $"send_action_goal:{ActionName}:{Ids.Next(engine.Time.GetUtcNow().UtcDateTime)}";
+        var handle = new GoalHandle<TFeedback, TResult>(id, h => engine.CancelAsync(new CancelRequest(h.GoalId, null)));
+        engine.Send(
+            new(
+                id,
+                engine.Time.GetUtcNow().UtcDateTime,
+                new OutgoingGoal<TGoal>(goal, feedback, fragmentSize == int.MaxValue ? null : fragmentSize, compression == "none" ? null : compression),
+                new ActionClientGoal<TFeedback, TResult>(handle, onFeedback, onResult),
+                new SerialQueue(socket.LogSink, $"goal {id}"),
+                ActionStatus.STATUS_UNKNOWN),
+            reconnecting: false);
         return handle;
     }
 
-    private void Cancel(string goalId) => socket.CancelActionGoal(ActionName, goalId);
+    /// <summary>The engine, for tests that step it.</summary>
+    internal ClientEngine<ActionStatus, OutgoingGoal<TGoal>, TFeedback, TResult> Engine => engine;
 
     // A service call's timeout becomes a CancelAfter, which takes at most int.MaxValue ms; a longer
     // wait is as good as one without end.
@@ -261,50 +238,4 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         deadline == long.MaxValue
             ? LongestCall
             : TimeSpan.FromSeconds(Math.Max(0, deadline - Stopwatch.GetTimestamp()) / (double)Stopwatch.Frequency);
-
-    private static GoalResult<TResult> ToResult(RosBridgeClient.Actions.ActionResultReceived<TResult> received)
-    {
-        var status = (ActionStatus)received.Status;
-        if (!received.Result && !GoalTransitions.IsTerminal(status))
-        {
-            // rosbridge refuses a goal (no server, invalid goal, bridge error) with status 0.
-            status = ActionStatus.STATUS_ABORTED;
-        }
-
-        return new GoalResult<TResult>(status, received.Values, received.Error);
-    }
-
-    /// <summary>A goal under way: ended once, by its result or by the client's disposal, whichever comes first.</summary>
-    private sealed class LiveGoal
-    {
-        private readonly ActionClient<TGoal, TFeedback, TResult> client;
-        private readonly GoalHandle<TFeedback, TResult> handle;
-        private readonly Action<GoalResult<TResult>>? onResult;
-        private int ended;
-
-        public LiveGoal(ActionClient<TGoal, TFeedback, TResult> client, GoalHandle<TFeedback, TResult> handle, Action<GoalResult<TResult>>? onResult)
-        {
-            this.client = client;
-            this.handle = handle;
-            this.onResult = onResult;
-        }
-
-        public void End(GoalResult<TResult> result)
-        {
-            if (Interlocked.Exchange(ref ended, 1) != 0)
-            {
-                return;
-            }
-
-            client.live.TryRemove(handle.GoalId, out _);
-            try
-            {
-                onResult?.Invoke(result);
-            }
-            finally
-            {
-                handle.OnResult(result);
-            }
-        }
-    }
 }

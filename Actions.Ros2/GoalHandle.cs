@@ -19,11 +19,10 @@ public sealed class GoalHandle<TFeedback, TResult>
     where TResult : class
 {
     private readonly GoalHandleCore<TFeedback, GoalResult<TResult>> core = new();
-    private readonly Action<string> cancel;
-    private readonly object gate = new();
-    private ActionStatus status = ActionStatus.STATUS_UNKNOWN;
+    private readonly Func<GoalHandle<TFeedback, TResult>, Task> cancel;
+    private readonly GoalStateCell<ActionStatus> state = new(ActionStatus.STATUS_UNKNOWN, null);
 
-    internal GoalHandle(string goalId, Action<string> cancel)
+    internal GoalHandle(string goalId, Func<GoalHandle<TFeedback, TResult>, Task> cancel)
     {
         GoalId = goalId;
         this.cancel = cancel;
@@ -45,16 +44,7 @@ public sealed class GoalHandle<TFeedback, TResult>
     /// (rosbridge sends no acceptance), then executing, canceling once a cancel was sent, and
     /// finally the terminal status of the result.
     /// </summary>
-    public ActionStatus Status
-    {
-        get
-        {
-            lock (gate)
-            {
-                return status;
-            }
-        }
-    }
+    public ActionStatus Status => state.State;
 
     /// <summary>Completes with the goal's end. It never fails: a refusal or a lost connection is an aborted result with an error.</summary>
     public Task<GoalResult<TResult>> Result => core.Outcome;
@@ -72,58 +62,33 @@ public sealed class GoalHandle<TFeedback, TResult>
         core.ReadFeedbackAsync(cancellationToken);
 
     /// <summary>
-    /// Asks the server to cancel the goal. The goal then ends as canceled — or succeeded or
-    /// aborted, if it finished first; await <see cref="Result"/> for that.
+    /// Asks the server to cancel the goal; <see cref="Status"/> is canceling from now on. The goal
+    /// then ends as canceled — or succeeded or aborted, if it finished first; await
+    /// <see cref="Result"/> for that.
     /// </summary>
+    /// <returns>A task that completes when the cancel was handed to the connection.</returns>
     public Task CancelAsync(CancellationToken cancellationToken = default)
     {
         cancellationToken.ThrowIfCancellationRequested();
-        Cancel();
-        return Task.CompletedTask;
-    }
-
-    internal void Cancel()
-    {
-        lock (gate)
+        if (core.IsDone)
         {
-            if (core.IsDone)
-            {
-                return;
-            }
-
-            status = ActionStatus.STATUS_CANCELING;
+            return Task.CompletedTask;
         }
 
-        cancel(GoalId);
+        // Marked here, so the caller reads it at once; the engine decides the same when it handles
+        // the cancel, and a feedback it handled before cannot move the goal back to executing.
+        state.TryAdvance(ActionStatus.STATUS_CANCELING, null, GoalTransitions.CanReach);
+        return cancel(this);
     }
 
-    internal void OnFeedback(TFeedback feedback)
+    internal void SetStatus(ActionStatus value) => state.TryAdvance(value, null, GoalTransitions.CanReach);
+
+    internal void AddFeedback(TFeedback feedback) => core.AddFeedback(feedback);
+
+    /// <summary>Ends the goal with <paramref name="result"/>: the engine decides the end once, so nothing races it.</summary>
+    internal void Complete(GoalResult<TResult> result)
     {
-        lock (gate)
-        {
-            if (status == ActionStatus.STATUS_UNKNOWN)
-            {
-                status = ActionStatus.STATUS_EXECUTING;
-            }
-        }
-
-        core.AddFeedback(feedback);
-    }
-
-    /// <summary>Ends the goal with <paramref name="result"/>, unless it has ended already (the client was disposed first).</summary>
-    internal bool OnResult(GoalResult<TResult> result)
-    {
-        lock (gate)
-        {
-            if (core.IsDone)
-            {
-                return false;
-            }
-
-            // Under the gate, so a result and a disposal racing set the status of the one that won.
-            // The result's continuations run asynchronously: no user code runs here.
-            status = result.Status;
-            return core.Complete(result);
-        }
+        state.End(result.Status, null);
+        core.Complete(result);
     }
 }

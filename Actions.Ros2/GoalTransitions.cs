@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using System.Collections.Generic;
+using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actionlib;
 
@@ -25,6 +26,12 @@ internal static class GoalTransitions
             [(ActionStatus.STATUS_CANCELING, GoalEvent.Succeed)] = ActionStatus.STATUS_SUCCEEDED,
             [(ActionStatus.STATUS_CANCELING, GoalEvent.Abort)] = ActionStatus.STATUS_ABORTED,
         };
+
+    // A goal's feedback and a cancel marked here may be seen out of order; the client keeps the newer.
+    private static readonly HashSet<(ActionStatus From, ActionStatus To)> Reachable = StateReach.Closure(Table);
+
+    /// <summary>Whether a goal in <paramref name="from"/> can later be in <paramref name="to"/> (in one step or several).</summary>
+    public static bool CanReach(ActionStatus from, ActionStatus to) => Reachable.Contains((from, to));
 
     public static bool IsTerminal(ActionStatus status) =>
         status is ActionStatus.STATUS_SUCCEEDED or ActionStatus.STATUS_CANCELED or ActionStatus.STATUS_ABORTED;
