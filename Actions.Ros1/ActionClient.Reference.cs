@@ -55,67 +55,44 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Whether the latest goal ended <see cref="GoalStatus.SUCCEEDED"/>; <c>false</c> from the moment a goal is sent.</summary>
     public bool lastResultSuccess;
 
+    // Guards which goal is current together with the shared fields it writes (goalStatus,
+    // lastResultSuccess, action's envelopes): a goal's message reaches them only while it is the
+    // latest, and a newer SendGoal cannot slip between that check and the write.
     private readonly object gate = new();
     private ActionClient<TGoal, TFeedback, TResult>? engine;
 
-    // The latest goal: only its handle's messages reach the shared fields.
+    // The latest goal: written under the gate, read without it by the getters.
     private GoalHandle<TFeedback, TResult>? current;
 
     /// <summary>The engine under this adapter, once initialized (tests wait on it for the server).</summary>
-    internal ActionClient<TGoal, TFeedback, TResult>? Engine
-    {
-        get
-        {
-            lock (gate)
-            {
-                return engine;
-            }
-        }
-    }
+    internal ActionClient<TGoal, TFeedback, TResult>? Engine => Volatile.Read(ref engine);
 
     /// <summary>The id of the latest goal, known as soon as it is sent.</summary>
-    public string? GoalId
-    {
-        get
-        {
-            lock (gate)
-            {
-                return current?.GoalId;
-            }
-        }
-    }
+    public string? GoalId => Volatile.Read(ref current)?.GoalId;
 
     /// <summary>Completes when the latest goal ends (also LOST); <c>null</c> before the first <see cref="SendGoal"/>.</summary>
-    public System.Threading.Tasks.Task<GoalResult<TResult>>? Result
-    {
-        get
-        {
-            lock (gate)
-            {
-                return current?.Result;
-            }
-        }
-    }
+    public System.Threading.Tasks.Task<GoalResult<TResult>>? Result => Volatile.Read(ref current)?.Result;
 
     /// <summary>Starts listening on the action's topics. <see cref="SendGoal"/> does it too, if need be.</summary>
     /// <exception cref="InvalidOperationException">The constructor left <see cref="rosSocket"/>, <see cref="actionName"/> or <see cref="action"/> unset.</exception>
     public void Initialize()
     {
-        ActionClient<TGoal, TFeedback, TResult> created;
-        lock (gate)
+        if (Engine is not null)
         {
-            if (engine is not null)
-            {
-                return;
-            }
+            return;
+        }
 
-            if (rosSocket is null || string.IsNullOrWhiteSpace(actionName) || action is null)
-            {
-                throw new InvalidOperationException("Set rosSocket, actionName and action in the constructor before using the action client.");
-            }
+        if (rosSocket is null || string.IsNullOrWhiteSpace(actionName) || action is null)
+        {
+            throw new InvalidOperationException("Set rosSocket, actionName and action in the constructor before using the action client.");
+        }
 
-            created = new ActionClient<TGoal, TFeedback, TResult>(rosSocket, actionName);
-            engine = created;
+        var created = new ActionClient<TGoal, TFeedback, TResult>(rosSocket, actionName);
+        if (Interlocked.CompareExchange(ref engine, created, null) is not null)
+        {
+            // Another thread initialized first; this one never started.
+            created.Dispose();
+            return;
         }
 
         // Listening from now on, so the server is known by the time the first goal is sent.
@@ -136,17 +113,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     }
 
     /// <summary>Stops listening; a goal under way ends <see cref="GoalStatus.LOST"/>. The socket stays open.</summary>
-    public void Terminate()
-    {
-        ActionClient<TGoal, TFeedback, TResult>? stopping;
-        lock (gate)
-        {
-            stopping = engine;
-            engine = null;
-        }
-
-        stopping?.Dispose();
-    }
+    public void Terminate() => Interlocked.Exchange(ref engine, null)?.Dispose();
 
     /// <summary>
     /// Sends the goal that <see cref="GetActionGoal"/> returns, under a new unique id (written
@@ -158,16 +125,15 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     {
         Initialize();
         TActionGoal actionGoal = GetActionGoal();
+        ActionClient<TGoal, TFeedback, TResult> client = Engine ?? throw new InvalidOperationException("The action client was terminated.");
         GoalHandle<TFeedback, TResult> handle;
         lock (gate)
         {
-            ActionClient<TGoal, TFeedback, TResult> client = engine ?? throw new InvalidOperationException("The action client was terminated.");
+            // Held while the goal is sent: its callbacks take the gate too (WhileCurrent), so the
+            // earliest of them finds its handle current, and no older goal's reach the fields meanwhile.
             lastResultSuccess = false;
-
-            // The observer's callbacks take the lock too, so the earliest of this goal's messages
-            // wait until its handle is current, and no older goal's reach the fields meanwhile.
-            handle = client.Send(actionGoal.goal, Observer());
-            current = handle;
+            handle = client.SendGoal(actionGoal.goal, Observer());
+            Volatile.Write(ref current, handle);
             Volatile.Write(ref goalStatus, new GoalStatus { goal_id = IdOf(handle), status = GoalStatus.PENDING });
         }
 
@@ -179,13 +145,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
     public void CancelGoal()
     {
-        GoalHandle<TFeedback, TResult>? handle;
-        lock (gate)
-        {
-            handle = current;
-        }
-
-        if (handle is not null)
+        if (Volatile.Read(ref current) is { } handle)
         {
             _ = handle.CancelAsync().ContinueWith(
                 static t => _ = t.Exception,
@@ -210,47 +170,42 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     private static GoalID IdOf(GoalHandle<TFeedback, TResult> handle) =>
         new() { id = handle.GoalId, stamp = RosTime.From(handle.Stamp!.Value) };
 
-    private bool IsCurrent(GoalHandle<TFeedback, TResult> handle) => ReferenceEquals(handle, current);
+    /// <summary>Runs <paramref name="write"/> under the gate if <paramref name="handle"/> is the current goal's; whether it ran.</summary>
+    private bool WhileCurrent(GoalHandle<TFeedback, TResult> handle, System.Action write)
+    {
+        lock (gate)
+        {
+            if (!ReferenceEquals(handle, current))
+            {
+                return false;
+            }
 
+            write();
+            return true;
+        }
+    }
+
+    // Built on the public API: the observer sees each status, and each feedback and result in the envelope it travelled in.
     private GoalObserver<TFeedback, TResult> Observer() => new()
     {
         Status = (handle, status, text) =>
         {
-            lock (gate)
+            if (WhileCurrent(handle, () => Volatile.Write(ref goalStatus, new GoalStatus { goal_id = IdOf(handle), status = (byte)status, text = text })))
             {
-                if (!IsCurrent(handle))
-                {
-                    return;
-                }
-
-                Volatile.Write(ref goalStatus, new GoalStatus { goal_id = IdOf(handle), status = (byte)status, text = text });
+                OnStatusUpdated();
             }
-
-            OnStatusUpdated();
         },
         Feedback = (handle, message) =>
         {
-            lock (gate)
+            if (WhileCurrent(handle, () => action.action_feedback = new TActionFeedback { header = message.header, status = message.status, feedback = message.feedback }))
             {
-                if (!IsCurrent(handle))
-                {
-                    return;
-                }
-
-                action.action_feedback = new TActionFeedback { header = message.header, status = message.status, feedback = message.feedback };
+                OnFeedbackReceived();
             }
-
-            OnFeedbackReceived();
         },
         Result = (handle, message, result) =>
         {
-            lock (gate)
+            bool current = WhileCurrent(handle, () =>
             {
-                if (!IsCurrent(handle))
-                {
-                    return;
-                }
-
                 var status = new GoalStatus { goal_id = IdOf(handle), status = (byte)result.Status, text = result.StatusText ?? "" };
                 if (message is not null)
                 {
@@ -260,6 +215,10 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
 
                 // Last: a poller that sees the goal ended must find its result already in place.
                 Volatile.Write(ref goalStatus, status);
+            });
+            if (!current)
+            {
+                return;
             }
 
             if (message is not null)

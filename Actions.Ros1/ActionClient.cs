@@ -131,7 +131,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         return false;
     }
 
-    /// <summary>Waits for the connection, then sends <paramref name="goal"/> as <see cref="SendGoal"/> does.</summary>
+    /// <summary>Waits for the connection, then sends <paramref name="goal"/> as <see cref="SendGoal(TGoal, Action{TFeedback}?, Action{GoalResult{TResult}}?, Action{ActionStatus}?)"/> does.</summary>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
     public async Task<GoalHandle<TFeedback, TResult>> SendGoalAsync(TGoal goal, CancellationToken cancellationToken = default)
     {
@@ -162,6 +162,23 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             Status = onStatus is null ? null : (_, status, _) => onStatus(status),
         });
 
+    /// <summary>
+    /// Sends <paramref name="goal"/> as <see cref="SendGoal(TGoal, Action{TFeedback}?, Action{GoalResult{TResult}}?, Action{ActionStatus}?)"/>
+    /// does, telling <paramref name="observer"/> of its statuses, and of its feedback and result in
+    /// the envelopes they travelled in (their header and the goal's <c>GoalStatus</c>).
+    /// </summary>
+    /// <exception cref="RosConnectionException">The socket is closed.</exception>
+    public GoalHandle<TFeedback, TResult> SendGoal(TGoal goal, GoalObserver<TFeedback, TResult> observer) =>
+        Send(goal, observer ?? throw new ArgumentNullException(nameof(observer)));
+
+    /// <summary>
+    /// Subscribes to the action's topics and advertises the goal and cancel topics now, rather than
+    /// at the first goal, so that the server is already known when it is sent (opening the
+    /// connection if need be). Once; later calls do nothing.
+    /// </summary>
+    /// <exception cref="ObjectDisposedException">The client was disposed.</exception>
+    public void Start() => engine.Start();
+
     /// <summary>Asks the server to cancel every goal, of any client (a <c>GoalID</c> with an empty id and a zero stamp).</summary>
     public void CancelAllGoals() => Observe(Cancel(CancelRequest.All));
 
@@ -181,8 +198,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     /// <summary>The engine, for tests that step it.</summary>
     internal ClientEngine<ActionStatus, WireGoal<TGoal>, WireFeedback<TFeedback>, WireResult<TResult>> Engine => engine;
 
-    /// <summary>Sends a goal whose events go to <paramref name="observer"/>.</summary>
-    internal GoalHandle<TFeedback, TResult> Send(TGoal goal, GoalObserver<TFeedback, TResult> observer)
+    private GoalHandle<TFeedback, TResult> Send(TGoal goal, GoalObserver<TFeedback, TResult> observer)
     {
         if (goal is null)
         {
@@ -207,9 +223,6 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             socket.State == RosSocketState.Reconnecting);
         return handle;
     }
-
-    /// <summary>Starts listening before the first goal.</summary>
-    internal void Start() => engine.Start();
 
     private Task Cancel(CancelRequest request)
     {

@@ -1,5 +1,6 @@
 namespace RosSharp.RosBridgeClient.Actionlib;
 
+using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actions.Ros2;
 
@@ -32,8 +33,13 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     where TResult : Message, new()
     where TFeedback : Message, new()
 {
+    // Guards which goal is current together with the shared fields it writes (goalStatus,
+    // lastResultSuccess, lastResultError, action's envelopes): a goal's message reaches them only
+    // while it is the latest, and a newer SendGoal cannot slip between that check and the write.
     private readonly object gate = new();
     private ActionClient<TGoal, TFeedback, TResult>? engine;
+
+    // Written under the gate; read without it by the getters.
     private GoalHandle<TFeedback, TResult>? current;
 
 #pragma warning disable CS8618 // ROS#'s subclasses assign these in their constructors.
@@ -57,28 +63,10 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     public string? lastResultError;
 
     /// <summary>The id of the latest goal, known as soon as it is sent.</summary>
-    public string? GoalId
-    {
-        get
-        {
-            lock (gate)
-            {
-                return current?.GoalId;
-            }
-        }
-    }
+    public string? GoalId => Volatile.Read(ref current)?.GoalId;
 
     /// <summary>Completes when the latest goal ends; <c>null</c> before the first <see cref="SendGoal"/>.</summary>
-    public System.Threading.Tasks.Task<GoalResult<TResult>>? Result
-    {
-        get
-        {
-            lock (gate)
-            {
-                return current?.Result;
-            }
-        }
-    }
+    public System.Threading.Tasks.Task<GoalResult<TResult>>? Result => Volatile.Read(ref current)?.Result;
 
     /// <summary>Sets the goal to send, as ROS# does.</summary>
     public abstract void SetActionGoal(TGoal goal, bool feedback = true, int fragmentSize = int.MaxValue, string compression = "none");
@@ -89,9 +77,14 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Prepares the client; <see cref="SendGoal"/> does it too when needed.</summary>
     public void Initialize()
     {
-        lock (gate)
+        if (Volatile.Read(ref engine) is null)
         {
-            engine ??= new ActionClient<TGoal, TFeedback, TResult>(rosSocket, actionName, Message.GetRosMessageName<TAction>());
+            var created = new ActionClient<TGoal, TFeedback, TResult>(rosSocket, actionName, Message.GetRosMessageName<TAction>());
+            if (Interlocked.CompareExchange(ref engine, created, null) is not null)
+            {
+                // Another thread prepared one first.
+                created.Dispose();
+            }
         }
     }
 
@@ -102,26 +95,14 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// </summary>
     /// <returns>Whether rosapi listed the action in time.</returns>
     /// <exception cref="RosapiUnavailableException">rosapi is not answering: whether a server is up cannot be known.</exception>
-    public System.Threading.Tasks.Task<bool> WaitForServerAsync(System.TimeSpan timeout, System.Threading.CancellationToken cancellationToken = default)
+    public System.Threading.Tasks.Task<bool> WaitForServerAsync(System.TimeSpan timeout, CancellationToken cancellationToken = default)
     {
         Initialize();
-        ActionClient<TGoal, TFeedback, TResult> client;
-        lock (gate)
-        {
-            client = engine!;
-        }
-
-        return client.WaitForServerAsync(timeout, cancellationToken);
+        return Volatile.Read(ref engine)!.WaitForServerAsync(timeout, cancellationToken);
     }
 
     /// <summary>Stops following the latest goal (it is not canceled).</summary>
-    public void Terminate()
-    {
-        lock (gate)
-        {
-            current = null;
-        }
-    }
+    public void Terminate() => Volatile.Write(ref current, null);
 
     /// <summary>
     /// Sends the goal from <see cref="GetActionGoal"/>. <see cref="lastResultSuccess"/> is reset
@@ -130,22 +111,24 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     public void SendGoal()
     {
         Initialize();
+        ActionClient<TGoal, TFeedback, TResult> client = Volatile.Read(ref engine)!;
         TActionGoal goal = GetActionGoal();
-        lastResultSuccess = false;
-        lastResultError = null;
-        goalStatus = new GoalStatus { status = (sbyte)ActionStatus.STATUS_UNKNOWN };
         lock (gate)
         {
-            // The callbacks take the lock too, so they find the handle assigned and current.
+            // Held while the goal is sent: its callbacks take the gate too (WhileCurrent), so they
+            // find the handle assigned and current.
+            lastResultSuccess = false;
+            lastResultError = null;
+            goalStatus = new GoalStatus { status = (sbyte)ActionStatus.STATUS_UNKNOWN };
             GoalHandle<TFeedback, TResult>? handle = null;
-            handle = engine!.SendGoal(
+            handle = client.SendGoal(
                 goal.args,
-                feedback => OnFeedback(handle, feedback),
-                result => OnResult(handle, result),
+                feedback => OnFeedback(() => handle, feedback),
+                result => OnResult(() => handle, result),
                 goal.feedback,
                 goal.fragment_size,
                 goal.compression);
-            current = handle;
+            Volatile.Write(ref current, handle);
             goal.id = handle.GoalId;
             goal.action = actionName;
         }
@@ -154,16 +137,18 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Asks the server to cancel the latest goal; its result still arrives.</summary>
     public void CancelGoal()
     {
-        GoalHandle<TFeedback, TResult>? handle;
-        lock (gate)
+        if (Volatile.Read(ref current) is { } handle && !handle.Result.IsCompleted)
         {
-            handle = current;
-        }
-
-        if (handle is not null && !handle.Result.IsCompleted)
-        {
-            _ = handle.CancelAsync();
-            ReportStatus(handle);
+            // The handle is canceling from now on; goalStatus shows what the handle says.
+            _ = handle.CancelAsync().ContinueWith(
+                static t => _ = t.Exception,
+                CancellationToken.None,
+                System.Threading.Tasks.TaskContinuationOptions.OnlyOnFaulted | System.Threading.Tasks.TaskContinuationOptions.ExecuteSynchronously,
+                System.Threading.Tasks.TaskScheduler.Default);
+            if (WhileCurrent(() => handle, ReportStatus))
+            {
+                OnStatusUpdated();
+            }
         }
     }
 
@@ -176,60 +161,71 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Called when the latest goal ends, after <c>action.action_result</c>, <see cref="goalStatus"/> and <see cref="lastResultSuccess"/> were set.</summary>
     protected abstract void OnResultReceived();
 
-    private bool IsCurrent(GoalHandle<TFeedback, TResult>? handle)
+    /// <summary>Runs <paramref name="write"/> under the gate if the goal <paramref name="goal"/> names is the current one; what it returns.</summary>
+    private bool WhileCurrent(System.Func<GoalHandle<TFeedback, TResult>?> goal, System.Func<GoalHandle<TFeedback, TResult>, bool> write)
     {
         lock (gate)
         {
-            return handle is not null && ReferenceEquals(handle, current);
+            return goal() is { } handle && ReferenceEquals(handle, current) && write(handle);
         }
     }
 
-    /// <summary>Copies the handle's status to <see cref="goalStatus"/> and runs the hook, if it changed.</summary>
-    private void ReportStatus(GoalHandle<TFeedback, TResult> handle)
+    /// <summary>Copies the handle's status to <see cref="goalStatus"/>; whether it changed. Under the gate.</summary>
+    private bool ReportStatus(GoalHandle<TFeedback, TResult> handle)
     {
         ActionStatus status = handle.Status;
-        if (goalStatus.status == (sbyte)status || !IsCurrent(handle))
+        if (goalStatus.status == (sbyte)status)
         {
-            return;
+            return false;
         }
 
         goalStatus = new GoalStatus { status = (sbyte)status };
-        OnStatusUpdated();
+        return true;
     }
 
-    private void OnFeedback(GoalHandle<TFeedback, TResult>? handle, TFeedback feedback)
+    private void OnFeedback(System.Func<GoalHandle<TFeedback, TResult>?> goal, TFeedback feedback)
     {
-        if (!IsCurrent(handle))
+        bool statusChanged = false;
+        bool current = WhileCurrent(goal, handle =>
         {
-            return;
-        }
+            action.action_feedback = new TActionFeedback { id = handle.GoalId, action = actionName, values = feedback };
+            statusChanged = ReportStatus(handle);
+            return true;
+        });
+        if (current)
+        {
+            if (statusChanged)
+            {
+                OnStatusUpdated();
+            }
 
-        action.action_feedback = new TActionFeedback { id = handle!.GoalId, action = actionName, values = feedback };
-        ReportStatus(handle);
-        OnFeedbackReceived();
+            OnFeedbackReceived();
+        }
     }
 
-    private void OnResult(GoalHandle<TFeedback, TResult>? handle, GoalResult<TResult> result)
+    private void OnResult(System.Func<GoalHandle<TFeedback, TResult>?> goal, GoalResult<TResult> result)
     {
-        if (!IsCurrent(handle))
+        bool current = WhileCurrent(goal, handle =>
         {
-            return;
+            action.action_result = new TActionResult
+            {
+                id = handle.GoalId,
+                action = actionName,
+                values = result.Result ?? new TResult(),
+                status = (sbyte)result.Status,
+                result = result.Status != ActionStatus.STATUS_ABORTED,
+            };
+            lastResultError = result.Error;
+            lastResultSuccess = result.Succeeded;
+
+            // The handle takes the result's status right after this callback; the result is the same news.
+            goalStatus = new GoalStatus { status = (sbyte)result.Status };
+            return true;
+        });
+        if (current)
+        {
+            OnStatusUpdated();
+            OnResultReceived();
         }
-
-        action.action_result = new TActionResult
-        {
-            id = handle!.GoalId,
-            action = actionName,
-            values = result.Result ?? new TResult(),
-            status = (sbyte)result.Status,
-            result = result.Status != ActionStatus.STATUS_ABORTED,
-        };
-        lastResultError = result.Error;
-        lastResultSuccess = result.Succeeded;
-
-        // The handle takes the result's status right after this callback; the result is the same news.
-        goalStatus = new GoalStatus { status = (sbyte)result.Status };
-        OnStatusUpdated();
-        OnResultReceived();
     }
 }
