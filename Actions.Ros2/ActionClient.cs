@@ -229,9 +229,6 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         return handle;
     }
 
-    /// <summary>The engine, for tests that step it.</summary>
-    internal ClientEngine<ActionStatus, OutgoingGoal<TGoal>, TFeedback, TResult> Engine => engine;
-
     // A service call's timeout becomes a CancelAfter, which takes at most int.MaxValue ms; a longer
     // wait is as good as one without end.
     private static TimeSpan Remaining(long deadline) =>
