@@ -30,9 +30,8 @@ public sealed class Ros1ClientOnFakeClockTests : LoopbackSocketTest
         (LoopbackBridge bridge, RosSocket socket) = session;
         var clock = new FakeTimeProvider();
         string action = UniqueName.For("/fibonacci");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, action, null, clock);
+        (var client, var goal) = await SendAsync(socket, action, clock);
 
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 });
         await StepAsync(client, clock, TimeSpan.FromMilliseconds(900));
         Assert.False(goal.Result.IsCompleted, "within the server timeout");
 
@@ -49,8 +48,7 @@ public sealed class Ros1ClientOnFakeClockTests : LoopbackSocketTest
         (LoopbackBridge bridge, RosSocket socket) = session;
         var clock = new FakeTimeProvider();
         string action = UniqueName.For("/fibonacci");
-        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, action, null, clock);
-        GoalHandle<FibonacciFeedback, FibonacciResult> goal = await client.SendGoalAsync(new FibonacciGoal { order = 3 });
+        (var client, var goal) = await SendAsync(socket, action, clock);
         await bridge.WaitForOpAsync("subscribe", op => op.GetProperty("topic").GetString() == action + "/status");
 
         await bridge.SendAsync(LoopbackBridge.ToJson(new
@@ -67,6 +65,12 @@ public sealed class Ros1ClientOnFakeClockTests : LoopbackSocketTest
         GoalResult<FibonacciResult> result = await goal.GetResultAsync(Bound);
         Assert.Equal(ActionStatus.LOST, result.Status);
         Assert.Equal($"the action server on {action} stopped publishing its status for 5 s", result.StatusText);
+    }
+
+    private static async Task<(ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>, GoalHandle<FibonacciFeedback, FibonacciResult>)> SendAsync(RosSocket socket, string action, FakeTimeProvider clock)
+    {
+        var client = new ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult>(socket, action, null, clock);
+        return (client, await client.SendGoalAsync(new FibonacciGoal { order = 3 }));
     }
 
     private static async Task StepAsync(ActionClient<FibonacciGoal, FibonacciFeedback, FibonacciResult> client, FakeTimeProvider clock, TimeSpan by)
