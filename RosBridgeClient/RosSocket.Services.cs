@@ -108,7 +108,7 @@ public sealed partial class RosSocket
             IncomingMessage response;
             try
             {
-                await WaitAsync(call.Response.Task, wait.Token).ConfigureAwait(false);
+                await Waits.WaitAsync(call.Response.Task, wait.Token).ConfigureAwait(false);
                 response = await call.Response.Task.ConfigureAwait(false);
             }
             catch (OperationCanceledException) when (!cancellationToken.IsCancellationRequested)
@@ -199,7 +199,7 @@ public sealed partial class RosSocket
                 ? Activator.CreateInstance<TRequest>()
                 : args.Deserialize<TRequest>();
             // The queue runs one call at a time; waiting here keeps calls of one service in order.
-            TResponse? response = handler(request, lifetime.Token).GetAwaiter().GetResult();
+            TResponse? response = handler(request, supervisor.Lifetime).GetAwaiter().GetResult();
             result = response is not null;
             if (!result)
             {

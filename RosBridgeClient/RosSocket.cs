@@ -21,8 +21,6 @@ using RosSharp.RosBridgeClient.Serializers;
 /// </remarks>
 public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 {
-    private static readonly TimeSpan CloseGrace = TimeSpan.FromSeconds(2);
-
     private readonly IProtocol protocol;
     private readonly ISerializer serializer;
     private readonly RosSocketOptions options;
@@ -31,25 +29,16 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     private readonly IncomingOperations incoming;
     private readonly OutgoingQueue<Outgoing> outgoing;
     private readonly OutgoingWriter writer;
+    private readonly ConnectionAuthentication authentication;
+    private readonly ConnectionSupervisor supervisor;
     private readonly bool pooledPublishes;
-    private readonly CancellationTokenSource lifetime = new();
-    private readonly object stateLock = new();
-    private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private long nextId;
 
     // Part of every id this socket mints. The real ROS 2 bridge keeps one goal table for all
     // connections, so a counter alone would collide with another process's `…:1`; 64 random bits
     // keep ids apart across sockets and processes while the counter keeps them readable.
     private readonly string idToken = NewIdToken();
-    private RosSocketState state = RosSocketState.Disconnected;
     private readonly Announcements announcements = new();
-    private readonly Random jitter = new();
-    private Task? connecting;
-    private SocketConnection? current;
-    private Task? reconnecting;
-    private Exception? closeReason;
-    private int connectionNumber;
-    private volatile bool closeRequested;
 
     /// <summary>
     /// A socket on <paramref name="protocol"/> with one of the built-in serializers, as ROS#'s
@@ -97,7 +86,23 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
-        incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, status => events.Post(() => StatusReceived?.Invoke(this, status)));
+        authentication = new ConnectionAuthentication(null, serializer);
+        incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, OnStatus);
+        supervisor = new ConnectionSupervisor(protocol, options, log, outgoing, writer, authentication, new ConnectionHooks(
+            stateChanged: state => events.Post(() => StateChanged?.Invoke(this, state)),
+            lost: lost =>
+            {
+                FailPendingCalls(lost);
+                EndSentGoals(lost.Cause);
+                events.Post(() => ConnectionLost?.Invoke(this, lost));
+            },
+            ended: lost =>
+            {
+                FailPendingCalls(lost);
+                EndSentGoals(lost.Cause);
+            },
+            received: incoming.ReceiveFrame,
+            pingAsync: (timeout, token) => PingAsync(timeout, token)));
         (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.WarnRepeated("Skipped an oversized message", text));
         if (options.AutoConnect)
         {
@@ -125,7 +130,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// Counts the connections opened so far (0 before the first): what was queued under one number
     /// and finds another when it is written was caught by a break (see <c>PublishExempt</c>'s <c>wanted</c>).
     /// </summary>
-    internal int ConnectionNumber => Volatile.Read(ref connectionNumber);
+    internal int ConnectionNumber => supervisor.ConnectionNumber;
 
     /// <summary>Where this socket, and the action clients and servers on it, write their log lines.</summary>
     internal LogSink LogSink => log;
@@ -134,371 +139,49 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     public ISerializer Serializer => serializer;
 
     /// <summary>Where the connection stands.</summary>
-    public RosSocketState State
-    {
-        get
-        {
-            lock (stateLock)
-            {
-                return state;
-            }
-        }
-    }
+    public RosSocketState State => supervisor.State;
 
     /// <summary>Why the socket closed, when it closed because of a failure.</summary>
-    public Exception? CloseReason
-    {
-        get
-        {
-            lock (stateLock)
-            {
-                return closeReason;
-            }
-        }
-    }
+    public Exception? CloseReason => supervisor.CloseReason;
 
     /// <summary>Completes when the socket has closed, for whatever reason.</summary>
-    public Task Completion => closed.Task;
+    public Task Completion => supervisor.Completion;
 
     /// <summary>
     /// Opens the connection, or awaits the attempt already under way. Fails with a
     /// <see cref="RosConnectionException"/> naming the address and the cause.
     /// </summary>
-    public Task ConnectAsync(CancellationToken cancellationToken = default)
-    {
-        Task attempt;
-        lock (stateLock)
-        {
-            // A closed socket never opens again: only an attempt that is failing, or has failed,
-            // is worth awaiting, for its own reason; a connection that was made and closed is not.
-            if (state == RosSocketState.Closed && connecting is not { Status: not TaskStatus.RanToCompletion })
-            {
-                return Task.FromException(new RosConnectionException(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed"));
-            }
-
-            connecting ??= ConnectCoreAsync();
-            attempt = connecting;
-        }
-
-        return cancellationToken.CanBeCanceled ? WaitAsync(attempt, cancellationToken) : attempt;
-    }
+    public Task ConnectAsync(CancellationToken cancellationToken = default) => supervisor.ConnectAsync(cancellationToken);
 
     /// <summary>Closes the connection after sending what is queued, as ROS#'s <c>Close</c> does; waits at most <paramref name="millisecondsWait"/> (at least 2 s) for the queue.</summary>
     public void Close(int millisecondsWait = 0)
     {
-        TimeSpan grace = TimeSpan.FromMilliseconds(Math.Max(millisecondsWait, CloseGrace.TotalMilliseconds));
+        TimeSpan grace = TimeSpan.FromMilliseconds(Math.Max(millisecondsWait, ConnectionSupervisor.CloseGrace.TotalMilliseconds));
         // Sync over async is safe here: nothing inside captures a context.
-        Task.Run(() => CloseAsync(grace)).GetAwaiter().GetResult();
+        Task.Run(() => supervisor.CloseAsync(grace)).GetAwaiter().GetResult();
     }
 
     /// <summary>Sends what is queued, then closes the connection. Safe to call more than once.</summary>
-    public Task CloseAsync(CancellationToken cancellationToken = default) => CloseAsync(CloseGrace, cancellationToken);
+    public Task CloseAsync(CancellationToken cancellationToken = default) => supervisor.CloseAsync(ConnectionSupervisor.CloseGrace, cancellationToken);
 
     /// <inheritdoc />
     public async ValueTask DisposeAsync()
     {
         await CloseAsync().ConfigureAwait(false);
-        lifetime.Dispose();
+        supervisor.Dispose();
     }
 
     /// <inheritdoc />
     public void Dispose() => Close();
 
-    private static Task WaitAsync(Task task, CancellationToken cancellationToken) => Waits.WaitAsync(task, cancellationToken);
-
     /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
-    private static void Observe(Task task) => _ = task.ContinueWith(
-        t => _ = t.Exception,
-        CancellationToken.None,
-        TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
-        TaskScheduler.Default);
+    private static void Observe(Task task) => ConnectionRunner.Observe(task);
 
-    private async Task ConnectCoreAsync()
+    /// <summary>A <c>status</c> from the bridge: noted by the lifecycle (it may say why an <c>auth</c> was refused), then raised.</summary>
+    private void OnStatus(RosStatusMessage status)
     {
-        SetState(RosSocketState.Connecting);
-        using var timeout = CancellationTokenSource.CreateLinkedTokenSource(lifetime.Token);
-        timeout.CancelAfter(options.ConnectTimeout);
-        try
-        {
-            await protocol.ConnectAsync(timeout.Token).ConfigureAwait(false);
-        }
-        catch (Exception e)
-        {
-            RosConnectionException failure = e switch
-            {
-                RosConnectionException known => known,
-                OperationCanceledException when lifetime.IsCancellationRequested => new RosConnectionException(Uri, "the socket was closed while connecting", e),
-                OperationCanceledException => new RosConnectionException(Uri, $"timed out after {options.ConnectTimeout.TotalSeconds:0.###} s", e),
-                _ => new RosConnectionException(Uri, RosConnectionException.Describe(e), e),
-            };
-            log.Error(failure.Message);
-            Shutdown(failure);
-            throw failure;
-        }
-
-        if (!SetState(RosSocketState.Connected))
-        {
-            // Closed while the transport was connecting: the connection must not come to life.
-            var late = new RosConnectionException(Uri, "the socket was closed while connecting");
-            await protocol.DisposeAsync().ConfigureAwait(false);
-            throw late;
-        }
-
-        log.Info($"Connected to {Uri}.");
-        StartConnection(restore: false);
-    }
-
-    private void StartConnection(bool restore)
-    {
-        var connection = new SocketConnection(lifetime.Token, restore);
-        lock (stateLock)
-        {
-            current = connection;
-        }
-
-        Interlocked.Increment(ref connectionNumber);
-
-        connection.Reader = Task.Run(() => ReadLoopAsync(connection));
-        connection.Writer = Task.Run(() => WriteLoopAsync(connection));
-        if (options.KeepAlive is { Enabled: true } keepAlive)
-        {
-            _ = Task.Run(() => KeepAliveWatch.RunAsync(
-                connection,
-                keepAlive,
-                probe: (timeout, token) => Observe(PingAsync(timeout, token)),
-                silentTooLong: silent =>
-                {
-                    var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
-                    log.Warn($"{Uri} sent nothing for {silent.TotalSeconds:0.0##} s; the connection is lost.");
-                    OnConnectionBroken(connection, lost);
-                }));
-        }
-
-        connection.Started.TrySetResult(true);
-    }
-
-    /// <summary>
-    /// An open connection broke: closes the socket, or, with reconnect on, fails what was in
-    /// flight and starts reconnecting. Runs once per connection, on its reader or writer.
-    /// </summary>
-    private void OnConnectionBroken(SocketConnection connection, RosConnectionException lost)
-    {
-        if (Interlocked.Exchange(ref connection.Broken, 1) != 0)
-        {
-            return;
-        }
-
-        if (!options.Reconnect.Enabled || closeRequested)
-        {
-            Shutdown(lost);
-            return;
-        }
-
-        connection.Stop();
-        if (!SetState(RosSocketState.Reconnecting))
-        {
-            return;
-        }
-
-        log.Warn($"Lost the connection to {Uri} ({lost.Cause}); reconnecting.");
-        FailPendingCalls(lost);
-        EndSentGoals(lost.Cause);
-        events.Post(() => ConnectionLost?.Invoke(this, lost));
-        lock (stateLock)
-        {
-            reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
-        }
-    }
-
-    private async Task ReconnectAsync(SocketConnection broken, RosConnectionException lost)
-    {
-        // The transport serves one connection at a time: the old one's loops must be done with it.
-        await broken.Started.Task.ConfigureAwait(false);
-        await Task.WhenAll(broken.Reader, broken.Writer).ConfigureAwait(false);
-        broken.Dispose();
-        ReconnectOptions policy = options.Reconnect;
-        string cause = lost.Cause;
-        int attempt = 0;
-        while (policy.MaxAttempts is not { } most || attempt < most)
-        {
-            attempt++;
-            try
-            {
-                await Task.Delay(policy.DelayBefore(attempt, jitter.NextDouble()), lifetime.Token).ConfigureAwait(false);
-                using var timeout = CancellationTokenSource.CreateLinkedTokenSource(lifetime.Token);
-                timeout.CancelAfter(options.ConnectTimeout);
-                await protocol.ConnectAsync(timeout.Token).ConfigureAwait(false);
-            }
-            catch (OperationCanceledException) when (lifetime.IsCancellationRequested)
-            {
-                return;
-            }
-#pragma warning disable CA1031 // Any failure to connect is one more attempt.
-            catch (Exception e)
-#pragma warning restore CA1031
-            {
-                cause = e is RosConnectionException known ? known.Cause : e is OperationCanceledException ? "timed out" : RosConnectionException.Describe(e);
-                log.Info($"Reconnect attempt {attempt} to {Uri} failed: {cause}.");
-                continue;
-            }
-
-            if (closeRequested || State != RosSocketState.Reconnecting)
-            {
-                return;
-            }
-
-            StartConnection(restore: true);
-            if (SetState(RosSocketState.Connected))
-            {
-                log.Info($"Reconnected to {Uri} after {attempt} attempt(s).");
-            }
-
-            return;
-        }
-
-        log.Error($"Gave up reconnecting to {Uri} after {attempt} attempt(s).");
-        Shutdown(new RosConnectionException(Uri, $"gave up reconnecting after {attempt} attempt(s): {cause}"));
-    }
-
-    private async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
-    {
-        Task? running;
-        Task? receiving;
-        lock (stateLock)
-        {
-            bool open = state != RosSocketState.Closed;
-            running = open ? current?.Writer : null;
-            receiving = open ? current?.Reader : null;
-        }
-
-        // From here on, the end of the stream is the close we asked for, not a lost connection.
-        closeRequested = true;
-        if (running is not null)
-        {
-            // Let the writer send what was queued before the close, then stop it.
-            outgoing.Complete();
-            using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
-            wait.CancelAfter(grace);
-            try
-            {
-                await WaitAsync(running, wait.Token).ConfigureAwait(false);
-            }
-            catch (OperationCanceledException)
-            {
-                log.Warn("Closing before every queued message was sent.");
-            }
-
-            try
-            {
-                await protocol.CloseAsync(wait.Token).ConfigureAwait(false);
-            }
-#pragma warning disable CA1031 // The connection is going away; a failed goodbye changes nothing.
-            catch (Exception e)
-#pragma warning restore CA1031
-            {
-                log.Debug("Close handshake failed: " + e.Message);
-            }
-
-            // The server answers our close frame with its own once it has read everything before
-            // it, and the stream then ends. Tearing the connection down sooner can reset it and
-            // lose the last messages still in flight, so wait for that end, within the grace.
-            if (receiving is not null)
-            {
-                try
-                {
-                    await WaitAsync(receiving, wait.Token).ConfigureAwait(false);
-                }
-                catch (OperationCanceledException)
-                {
-                    log.Debug("The server did not finish the close handshake in time.");
-                }
-            }
-        }
-
-        Shutdown(null);
-        Task? retrying;
-        lock (stateLock)
-        {
-            retrying = reconnecting;
-        }
-
-        // A reconnect under way stops at the lifetime's end; the transport must be free of it first.
-        if (retrying is not null)
-        {
-            await retrying.ConfigureAwait(false);
-        }
-
-        SocketConnection? last;
-        lock (stateLock)
-        {
-            last = current;
-        }
-
-        await protocol.DisposeAsync().ConfigureAwait(false);
-        if (last is not null)
-        {
-            await last.Started.Task.ConfigureAwait(false);
-            await last.Reader.ConfigureAwait(false);
-        }
-
-        // The receive loop may have counted more while the close was under way.
-        log.FlushRepeated();
-    }
-
-    /// <summary>Ends everything that waits on this connection, once: calls fail, goals end, queued messages fail.</summary>
-    private void Shutdown(Exception? reason)
-    {
-        lock (stateLock)
-        {
-            if (state == RosSocketState.Closed)
-            {
-                return;
-            }
-
-            closeReason = reason;
-        }
-
-        SetState(RosSocketState.Closed);
-        lifetime.Cancel();
-        outgoing.Complete();
-        var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
-        while (outgoing.TryTake(out Outgoing item))
-        {
-            item.Release();
-            item.Sent?.TrySetException(lost);
-        }
-
-        FailPendingCalls(lost);
-        EndSentGoals(lost.Cause);
-        closed.TrySetResult(true);
-        log.FlushRepeated();
-        if (reason is null)
-        {
-            log.Info($"Closed the connection to {Uri}.");
-        }
-    }
-
-    /// <summary>Moves to <paramref name="next"/>; nothing leaves <see cref="RosSocketState.Closed"/>.</summary>
-    /// <returns>Whether the state is now <paramref name="next"/>.</returns>
-    private bool SetState(RosSocketState next)
-    {
-        lock (stateLock)
-        {
-            if (state == next)
-            {
-                return true;
-            }
-
-            if (state == RosSocketState.Closed)
-            {
-                return false;
-            }
-
-            state = next;
-        }
-
-        events.Post(() => StateChanged?.Invoke(this, next));
-        return true;
+        supervisor.NoteStatus(status);
+        events.Post(() => StatusReceived?.Invoke(this, status));
     }
 
     /// <summary>A new id, <c>op:name:token:n</c>: unique across sockets and processes (see <see cref="idToken"/>).</summary>
@@ -552,92 +235,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     }
 
     /// <summary>Why nothing more can be sent: the socket is closed.</summary>
-    private RosConnectionException Closed() => new(Uri, CloseReason?.Message.TrimEnd('.') ?? "the socket is closed");
-
-    private async Task WriteLoopAsync(SocketConnection connection)
-    {
-        await connection.Started.Task.ConfigureAwait(false);
-        try
-        {
-            await writer.RunAsync(connection.Restore, connection.Token).ConfigureAwait(false);
-        }
-        catch (OperationCanceledException)
-        {
-            // Closing, or the connection broke and its reader saw it first.
-        }
-#pragma warning disable CA1031 // Any transport failure ends the connection the same way.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            log.Error($"Sending to {Uri} failed; the connection is lost.", e);
-            OnConnectionBroken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e));
-        }
-    }
-
-    private async Task ReadLoopAsync(SocketConnection connection)
-    {
-        await connection.Started.Task.ConfigureAwait(false);
-        CancellationToken token = connection.Token;
-        try
-        {
-            while (!token.IsCancellationRequested)
-            {
-                byte[]? message = await protocol.ReceiveAsync(token).ConfigureAwait(false);
-                if (message is null)
-                {
-                    // The server's answer to our own close handshake also ends the stream.
-                    if (State != RosSocketState.Closed && !token.IsCancellationRequested && !closeRequested)
-                    {
-                        log.Warn($"The connection to {Uri} was closed by the server.");
-                        OnConnectionBroken(connection, new RosConnectionException(Uri, "the connection was lost"));
-                        await AnswerServerCloseAsync(connection).ConfigureAwait(false);
-                    }
-
-                    return;
-                }
-
-                connection.Received();
-                incoming.ReceiveFrame(message);
-            }
-        }
-        catch (OperationCanceledException)
-        {
-            // Closing.
-        }
-#pragma warning disable CA1031 // A transport failure ends the connection; it must not go unobserved.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            if (closeRequested)
-            {
-                log.Debug($"Receiving ended while closing: {e.Message}");
-                return;
-            }
-
-            // A transport's own RosConnectionException already says why in words; keep it as the reason.
-            RosConnectionException reason = e as RosConnectionException ?? new RosConnectionException(Uri, "the connection was lost: " + e.Message, e);
-            log.Error($"Receiving from {Uri} failed; the connection is lost: {reason.Cause}.", e);
-            OnConnectionBroken(connection, reason);
-        }
-    }
-
-    /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
-    private async Task AnswerServerCloseAsync(SocketConnection connection)
-    {
-        // The writer stops when the connection breaks; only then may the close frame be sent.
-        await connection.Writer.ConfigureAwait(false);
-        using var wait = new CancellationTokenSource(CloseGrace);
-        try
-        {
-            await protocol.CloseAsync(wait.Token).ConfigureAwait(false);
-        }
-#pragma warning disable CA1031 // The server is gone either way.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            log.Debug("Answering the server's close failed: " + e.Message);
-        }
-    }
+    private RosConnectionException Closed() => supervisor.ClosedError();
 
     /// <summary>Asks the bridge to send only <c>status</c> messages of <paramref name="level"/> and above.</summary>
     /// <param name="level"><c>info</c>, <c>warning</c>, <c>error</c> or <c>none</c>.</param>
@@ -654,6 +252,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// <summary>
     /// Sends a rosauth <c>auth</c> operation; it must be the first message on the connection, so
     /// create the socket with <see cref="RosSocketOptions.AutoConnect"/> and call this before anything else.
+    /// After a reconnect the socket sends the same <c>auth</c> again, first; a bridge accepts a copy
+    /// only briefly (rosauth) or never (this project's bridge); one it refuses closes the socket.
     /// </summary>
     public Task AuthenticateAsync(Authentication authentication)
     {
@@ -662,6 +262,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentNullException(nameof(authentication));
         }
 
-        return Send(authentication, track: true);
+        Task sent = Send(authentication, track: true);
+        this.authentication.Remember(authentication);
+        return sent;
     }
 }

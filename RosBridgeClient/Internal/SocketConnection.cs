@@ -34,6 +34,15 @@ internal sealed class SocketConnection
     /// <summary>1 once the break has been handled.</summary>
     public int Broken;
 
+    /// <summary>
+    /// Set while an <c>auth</c> written on this connection awaits the bridge's answer to what
+    /// followed it: a bridge that closes the connection meanwhile has refused the authentication.
+    /// </summary>
+    public volatile bool AwaitingAuthentication;
+
+    /// <summary>The last <c>error</c> status received while <see cref="AwaitingAuthentication"/>, which names why the bridge refused.</summary>
+    public volatile string? RefusalText;
+
     /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
     public long LastReceived => Interlocked.Read(ref lastReceived);
 
