@@ -86,7 +86,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
-        authentication = new ConnectionAuthentication(null, serializer);
+        authentication = new ConnectionAuthentication(options.Authenticate, serializer);
         incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, OnStatus);
         supervisor = new ConnectionSupervisor(protocol, options, log, outgoing, writer, authentication, new ConnectionHooks(
             stateChanged: state => events.Post(() => StateChanged?.Invoke(this, state)),
@@ -253,7 +253,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     /// Sends a rosauth <c>auth</c> operation; it must be the first message on the connection, so
     /// create the socket with <see cref="RosSocketOptions.AutoConnect"/> and call this before anything else.
     /// After a reconnect the socket sends the same <c>auth</c> again, first; a bridge accepts a copy
-    /// only briefly (rosauth) or never (this project's bridge); one it refuses closes the socket.
+    /// only briefly (rosauth) or never (this project's bridge); one it refuses closes the socket. A
+    /// socket that reconnects should make a fresh one per connection with <see cref="RosSocketOptions.Authenticate"/>.
     /// </summary>
     public Task AuthenticateAsync(Authentication authentication)
     {

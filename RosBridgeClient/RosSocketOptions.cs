@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient;
 
 using System;
 using Microsoft.Extensions.Logging;
+using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>How a <see cref="RosSocket"/> behaves. Immutable; derive variants with <c>with</c>.</summary>
@@ -97,4 +98,16 @@ public sealed record RosSocketOptions
     /// <see cref="KeepAliveOptions.Default"/>), <see cref="KeepAliveOptions.Off"/> to turn it off.
     /// </summary>
     public KeepAliveOptions KeepAlive { get; init; } = KeepAliveOptions.Default;
+
+    /// <summary>
+    /// Makes the rosauth <c>auth</c> that the socket sends as the first message of every
+    /// connection, the first and each one after a reconnect, before any replayed subscription or
+    /// advertisement; none unless set. rosbridge authenticates each connection on its own and an
+    /// <c>auth</c> is good once (this project's bridge refuses a copy; rosauth one older than 5 s),
+    /// so it is called again for each connection, for example
+    /// <c>() =&gt; RosAuthentication.Create(secret, client, dest, "user", TimeSpan.FromMinutes(1))</c>.
+    /// A bridge that closes a connection before answering what followed its <c>auth</c> has
+    /// refused it: the socket then closes, and <see cref="RosSocket.CloseReason"/> says so.
+    /// </summary>
+    public Func<Authentication>? Authenticate { get; init; }
 }

@@ -16,7 +16,7 @@ internal sealed class ConnectionAuthentication
     private readonly ISerializer serializer;
     private Authentication? sent;
 
-    /// <param name="create">Makes a fresh <c>auth</c> for every connection ; <c>null</c> when the user authenticates by hand.</param>
+    /// <param name="create">Makes a fresh <c>auth</c> for every connection (<see cref="RosSocketOptions.Authenticate"/>); <c>null</c> when the user authenticates by hand.</param>
     /// <param name="serializer">The socket's serializer.</param>
     public ConnectionAuthentication(Func<Authentication>? create, ISerializer serializer)
     {
@@ -36,7 +36,7 @@ internal sealed class ConnectionAuthentication
     /// broken one, the one the user sent. The same one again is accepted only while the bridge's
     /// rules allow it (rosauth: within 5 s of its <c>t</c>; this project's bridge: never).
     /// </summary>
-    /// <exception cref="Exception">Whatever RosSocketOptions.Authenticate threw.</exception>
+    /// <exception cref="Exception">Whatever <see cref="RosSocketOptions.Authenticate"/> threw.</exception>
     public byte[]? ForConnection(bool replacesBroken)
     {
         Authentication? authentication = create is not null ? create() ?? throw new InvalidOperationException("RosSocketOptions.Authenticate returned null.")

@@ -121,8 +121,32 @@ internal sealed class ConnectionRunner
         catch (Exception e)
 #pragma warning restore CA1031
         {
-            log.Error($"Sending to {Uri} failed; the connection is lost.", e);
-            broken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e), false);
+            if (connection.AwaitingAuthentication)
+            {
+                // A bridge that refuses the auth closes the connection, and a send may fail on
+                // that before the reader has read the close: the reader says which it was.
+                await WithinCloseGraceAsync(connection.BreakReported).ConfigureAwait(false);
+            }
+
+            if (!connection.IsBroken)
+            {
+                log.Error($"Sending to {Uri} failed; the connection is lost.", e);
+                broken(connection, e as RosConnectionException ?? new RosConnectionException(Uri, "sending failed: " + e.Message, e), false);
+            }
+        }
+    }
+
+    /// <summary>Awaits <paramref name="task"/> for at most the close's grace.</summary>
+    private static async Task WithinCloseGraceAsync(Task task)
+    {
+        using var wait = new CancellationTokenSource(ConnectionSupervisor.CloseGrace);
+        try
+        {
+            await Waits.WaitAsync(task, wait.Token).ConfigureAwait(false);
+        }
+        catch (OperationCanceledException)
+        {
+            // Not in time: go on without it.
         }
     }
 

@@ -293,16 +293,14 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <param name="closedByServer">Whether the server ended it, rather than a failure of the transport.</param>
     private void OnConnectionBroken(SocketConnection connection, RosConnectionException lost, bool closedByServer)
     {
-        if (Interlocked.Exchange(ref connection.Broken, 1) != 0)
+        if (!connection.TryMarkBroken())
         {
             return;
         }
 
-        if (closedByServer && connection.AwaitingAuthentication)
+        if (closedByServer && RefusedAuthentication(connection) is { } refusal)
         {
             // Another connection would be refused the same way: close, saying why.
-            string why = connection.RefusalText is { } text ? ": " + text.TrimEnd('.') : " (it closed the connection before answering what followed the auth)";
-            var refusal = new RosConnectionException(Uri, "the bridge refused the authentication" + why);
             log.Error($"{Uri} refused the authentication; the socket closes.");
             Shutdown(refusal);
             return;
@@ -326,6 +324,30 @@ internal sealed class ConnectionSupervisor : IDisposable
         {
             reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
         }
+    }
+
+    /// <summary>
+    /// Whether the server's end of <paramref name="connection"/> was its refusal of the
+    /// <c>auth</c>: it came before the answer to what followed the <c>auth</c>, and the bridge
+    /// closed with 1008 (policy violation: this project's bridge, which says why in an error
+    /// <c>status</c> first and in the close's reason) or without a status (rosbridge's ROS 1 handlers). A close that says the
+    /// server is done, going away, restarting or full (1000, 1001, 1012, 1013), or a reset (1006),
+    /// is a lost connection like any other. With a user's transport, which does not tell, any close is.
+    /// </summary>
+    /// <returns>The error to close the socket with, or <c>null</c>.</returns>
+    private RosConnectionException? RefusedAuthentication(SocketConnection connection)
+    {
+        var report = protocol as IServerCloseReport;
+        int? status = report?.LastCloseStatus;
+        if (!connection.AwaitingAuthentication || status is not (null or 1005 or 1008))
+        {
+            return null;
+        }
+
+        string why = (connection.RefusalText ?? report?.LastCloseReason) is { } text
+            ? text.TrimEnd('.')
+            : "it closed the connection before answering what followed the auth" + (status is { } code ? $" (close status {code})" : "");
+        return new RosConnectionException(Uri, "the bridge refused the authentication: " + why);
     }
 
     private async Task ReconnectAsync(SocketConnection broken, RosConnectionException lost)

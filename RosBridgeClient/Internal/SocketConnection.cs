@@ -31,8 +31,8 @@ internal sealed class SocketConnection
 
     public Task Writer { get; set; } = Task.CompletedTask;
 
-    /// <summary>1 once the break has been handled.</summary>
-    public int Broken;
+    private readonly TaskCompletionSource<bool> breakReported = new(TaskCreationOptions.RunContinuationsAsynchronously);
+    private int broken;
 
     /// <summary>
     /// Set while an <c>auth</c> written on this connection awaits the bridge's answer to what
@@ -52,6 +52,24 @@ internal sealed class SocketConnection
 
     /// <summary>Notes that a frame arrived: the server is alive.</summary>
     public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
+
+    /// <summary>Completes once the break has been reported, by whichever loop saw it first.</summary>
+    public Task BreakReported => breakReported.Task;
+
+    /// <summary>Whether the break was already reported.</summary>
+    public bool IsBroken => Volatile.Read(ref broken) != 0;
+
+    /// <summary>Marks the connection broken; true only for the first caller, who handles the break.</summary>
+    public bool TryMarkBroken()
+    {
+        if (Interlocked.Exchange(ref broken, 1) != 0)
+        {
+            return false;
+        }
+
+        breakReported.TrySetResult(true);
+        return true;
+    }
 
     public void Stop() => stop.Cancel();
 

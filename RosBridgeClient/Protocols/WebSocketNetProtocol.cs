@@ -14,7 +14,7 @@ using RosSharp.RosBridgeClient.Internal;
 /// <see cref="RosSocketOptions.MaxMessageSize"/> bytes is read to its end and thrown away as it
 /// arrives, never assembled, with a warning that names its size; the connection goes on.
 /// </remarks>
-public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
+public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerCloseReport
 {
     private const int ReceiveChunk = 64 * 1024;
     private ClientWebSocket socket = new();
@@ -23,6 +23,8 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
     private readonly byte[] buffer = new byte[ReceiveChunk];
     private long maxBytes = long.MaxValue;
     private Action<string>? skipped;
+    private volatile int lastCloseStatus; // 0 until the connection ends
+    private volatile string? lastCloseReason;
 
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketNetProtocol(string uri)
@@ -53,6 +55,12 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
     public bool IsAlive => socket.State == WebSocketState.Open;
 
     /// <inheritdoc />
+    int? IServerCloseReport.LastCloseStatus => lastCloseStatus is 0 ? null : lastCloseStatus;
+
+    /// <inheritdoc />
+    string? IServerCloseReport.LastCloseReason => lastCloseReason;
+
+    /// <inheritdoc />
     /// <remarks>Called again after a connection has ended, it opens a new one, so a <see cref="RosSocket"/> can reconnect.</remarks>
     public async Task ConnectAsync(CancellationToken cancellationToken)
     {
@@ -62,6 +70,9 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
             socket.Dispose();
             socket = new ClientWebSocket();
         }
+
+        lastCloseStatus = 0;
+        lastCloseReason = null;
 
         if (RemoteCertificateValidationCallback is not null)
         {
@@ -117,6 +128,8 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
                 WebSocketReceiveResult result = await socket.ReceiveAsync(new ArraySegment<byte>(buffer), cancellationToken).ConfigureAwait(false);
                 if (result.MessageType == WebSocketMessageType.Close)
                 {
+                    lastCloseStatus = (int)(socket.CloseStatus ?? WebSocketCloseStatus.Empty);
+                    lastCloseReason = string.IsNullOrEmpty(socket.CloseStatusDescription) ? null : socket.CloseStatusDescription;
                     return null;
                 }
 
@@ -163,6 +176,7 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
         catch (WebSocketException)
         {
             // A reset or an abrupt end: the connection is over, which the caller learns from null.
+            lastCloseStatus = 1006;
             return null;
         }
     }

@@ -20,7 +20,7 @@ using WebSocketSharp;
 /// size, only after websocket-sharp has held it in memory. <see cref="WebSocketNetProtocol"/>
 /// bounds messages as they arrive.
 /// </remarks>
-public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
+public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver, IServerCloseReport
 {
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private WebSocket socket;
@@ -31,6 +31,8 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
     private Task? connecting;
     private long maxBytes = long.MaxValue;
     private volatile Action<string>? skipped;
+    private volatile int lastCloseStatus; // 0 until the connection ends
+    private volatile string? lastCloseReason;
 
     /// <summary>A transport to <paramref name="uri"/>, for example <c>ws://localhost:9090</c>.</summary>
     public WebSocketSharpProtocol(string uri)
@@ -61,6 +63,12 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
 
     /// <inheritdoc />
     public bool IsAlive => socket.ReadyState == WebSocketState.Open;
+
+    /// <inheritdoc />
+    int? IServerCloseReport.LastCloseStatus => lastCloseStatus is 0 ? null : lastCloseStatus;
+
+    /// <inheritdoc />
+    string? IServerCloseReport.LastCloseReason => lastCloseReason;
 
     /// <inheritdoc />
     void IBoundedReceiver.Limit(long maxBytes, Action<string> skipped)
@@ -107,7 +115,17 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
             lastException = e.Exception;
             lastError = e.Message;
         };
-        socket.OnClose += (_, _) => inbox.Writer.TryComplete();
+        socket.OnClose += (sender, e) =>
+        {
+            // Only the current connection's end counts, not a late event of an old one.
+            if (ReferenceEquals(sender, this.socket))
+            {
+                lastCloseStatus = (int)e.Code;
+                lastCloseReason = string.IsNullOrEmpty(e.Reason) ? null : e.Reason;
+            }
+
+            inbox.Writer.TryComplete();
+        };
         return socket;
     }
 
@@ -138,6 +156,9 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver
             lastError = null;
             lastException = null;
         }
+
+        lastCloseStatus = 0;
+        lastCloseReason = null;
 
         used = true;
         if (Uri.Scheme == "wss")
