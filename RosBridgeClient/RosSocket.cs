@@ -106,7 +106,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         (protocol as IBoundedReceiver)?.Limit(options.MaxMessageSize, text => log.WarnRepeated("Skipped an oversized message", text));
         if (options.AutoConnect)
         {
-            Observe(ConnectAsync(CancellationToken.None));
+            Waits.Observe(ConnectAsync(CancellationToken.None));
         }
     }
 
@@ -173,9 +173,6 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
     /// <inheritdoc />
     public void Dispose() => Close();
-
-    /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
-    private static void Observe(Task task) => ConnectionRunner.Observe(task);
 
     /// <summary>A <c>status</c> from the bridge: noted by the lifecycle (it may say why an <c>auth</c> was refused), then raised.</summary>
     private void OnStatus(RosStatusMessage status)
@@ -263,8 +260,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
             throw new ArgumentNullException(nameof(authentication));
         }
 
-        Task sent = Send(authentication, track: true);
+        // Kept first, so a connection that opens meanwhile sends this one; then it is not sent again there.
+        byte[] bytes = serializer.Serialize(authentication);
         this.authentication.Remember(authentication);
-        return sent;
+        return SendRaw(bytes, track: true, wanted: () => !this.authentication.WrittenFirstOn(ConnectionNumber));
     }
 }

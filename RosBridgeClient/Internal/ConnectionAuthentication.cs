@@ -15,6 +15,7 @@ internal sealed class ConnectionAuthentication
     private readonly Func<Authentication>? create;
     private readonly ISerializer serializer;
     private Authentication? sent;
+    private int writtenFirstOn;
 
     /// <param name="create">Makes a fresh <c>auth</c> for every connection (<see cref="RosSocketOptions.Authenticate"/>); <c>null</c> when the user authenticates by hand.</param>
     /// <param name="serializer">The socket's serializer.</param>
@@ -37,11 +38,26 @@ internal sealed class ConnectionAuthentication
     /// rules allow it (rosauth: within 5 s of its <c>t</c>; this project's bridge: never).
     /// </summary>
     /// <exception cref="Exception">Whatever <see cref="RosSocketOptions.Authenticate"/> threw.</exception>
-    public byte[]? ForConnection(bool replacesBroken)
+    /// <param name="replacesBroken">Whether the connection replaces a broken one.</param>
+    /// <param name="number">The connection's number, kept when an <c>auth</c> is returned (see <see cref="WrittenFirstOn"/>).</param>
+    public byte[]? ForConnection(bool replacesBroken, int number)
     {
         Authentication? authentication = create is not null ? create() ?? throw new InvalidOperationException("RosSocketOptions.Authenticate returned null.")
             : replacesBroken ? System.Threading.Volatile.Read(ref sent)
             : null;
-        return authentication is null ? null : serializer.Serialize(authentication);
+        if (authentication is null)
+        {
+            return null;
+        }
+
+        System.Threading.Volatile.Write(ref writtenFirstOn, number);
+        return serializer.Serialize(authentication);
     }
+
+    /// <summary>
+    /// Whether connection <paramref name="number"/> began with an <c>auth</c> of this: one the user
+    /// queued by hand must not follow it there again (a bridge refuses a second copy), for example
+    /// one sent while reconnecting, which the new connection already sent first.
+    /// </summary>
+    public bool WrittenFirstOn(int number) => System.Threading.Volatile.Read(ref writtenFirstOn) == number;
 }

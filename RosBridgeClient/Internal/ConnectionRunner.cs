@@ -64,7 +64,7 @@ internal sealed class ConnectionRunner
             _ = Task.Run(() => KeepAliveWatch.RunAsync(
                 connection,
                 keepAlive,
-                probe: (timeout, token) => Observe(hooks.PingAsync(timeout, token)),
+                probe: (timeout, token) => Waits.Observe(hooks.PingAsync(timeout, token)),
                 silentTooLong: silent =>
                 {
                     var lost = new RosConnectionException(Uri, $"the server was silent for {silent.TotalSeconds:0.0##} s and did not answer a probe");
@@ -93,13 +93,6 @@ internal sealed class ConnectionRunner
             log.Debug("Answering the server's close failed: " + e.Message);
         }
     }
-
-    /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
-    internal static void Observe(Task task) => _ = task.ContinueWith(
-        t => _ = t.Exception,
-        CancellationToken.None,
-        TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
-        TaskScheduler.Default);
 
     private async Task WriteLoopAsync(SocketConnection connection)
     {
@@ -161,7 +154,7 @@ internal sealed class ConnectionRunner
         byte[]? auth;
         try
         {
-            auth = authentication.ForConnection(connection.Restore);
+            auth = authentication.ForConnection(connection.Restore, connection.Number);
         }
 #pragma warning disable CA1031 // The user's factory may throw anything; the socket closes saying so.
         catch (Exception e)
@@ -179,7 +172,7 @@ internal sealed class ConnectionRunner
 
         connection.AwaitingAuthentication = true;
         await protocol.SendAsync(auth, connection.Token).ConfigureAwait(false);
-        Observe(ConfirmAsync(connection));
+        Waits.Observe(ConfirmAsync(connection));
         return true;
     }
 

@@ -267,20 +267,19 @@ internal sealed class ConnectionSupervisor : IDisposable
         }
         catch (OperationCanceledException) when (!connect.IsCompleted)
         {
-            ConnectionRunner.Observe(connect);
+            Waits.Observe(connect);
             throw;
         }
     }
 
     private void StartConnection(bool restore)
     {
-        var connection = new SocketConnection(Lifetime, restore);
+        var connection = new SocketConnection(Lifetime, restore, Interlocked.Increment(ref connectionNumber));
         lock (stateLock)
         {
             current = connection;
         }
 
-        Interlocked.Increment(ref connectionNumber);
         runner.Run(connection);
     }
 
@@ -415,7 +414,7 @@ internal sealed class ConnectionSupervisor : IDisposable
         }
         catch (OperationCanceledException) when (wait.IsCancellationRequested)
         {
-            ConnectionRunner.Observe(task);
+            Waits.Observe(task);
             log.Warn($"{what} within {grace.TotalSeconds:0.###} s of the close; the socket closed without it.");
         }
     }

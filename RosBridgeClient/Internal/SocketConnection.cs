@@ -12,12 +12,16 @@ internal sealed class SocketConnection
 
     private long lastReceived = Stopwatch.GetTimestamp();
 
-    public SocketConnection(CancellationToken lifetime, bool restore)
+    public SocketConnection(CancellationToken lifetime, bool restore, int number)
     {
         stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
         Token = stop.Token;
         Restore = restore;
+        Number = number;
     }
+
+    /// <summary>Which connection of the socket this is, from 1.</summary>
+    public int Number { get; }
 
     public CancellationToken Token { get; }
 

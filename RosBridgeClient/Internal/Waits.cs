@@ -3,7 +3,7 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System.Threading;
 using System.Threading.Tasks;
 
-/// <summary>Awaiting a task under a token, on every target: netstandard2.1 has no <c>Task.WaitAsync</c>.</summary>
+/// <summary>Awaiting a task under a token, on every target (netstandard2.1 has no <c>Task.WaitAsync</c>), and not awaiting one safely.</summary>
 internal static class Waits
 {
     /// <summary>Awaits <paramref name="task"/>, or throws <see cref="System.OperationCanceledException"/> once <paramref name="cancellationToken"/> is canceled; the task itself runs on.</summary>
@@ -26,4 +26,11 @@ internal static class Waits
 
         await task.ConfigureAwait(false);
     }
+
+    /// <summary>Marks a task nobody awaits as observed, so its failure is not an unobserved exception.</summary>
+    public static void Observe(Task task) => _ = task.ContinueWith(
+        t => _ = t.Exception,
+        CancellationToken.None,
+        TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously,
+        TaskScheduler.Default);
 }

@@ -48,6 +48,28 @@ public class AuthenticationAfterReconnectTests : LoopbackSocketTest
     }
 
     [Fact]
+    public async Task An_auth_sent_by_hand_while_reconnecting_goes_first_on_the_new_connection_and_only_once()
+    {
+        LoopbackBridge bridge = await StartAsync();
+        int port = bridge.Uri.Port;
+        await using RosSocket socket = await ConnectAsync(bridge, "net");
+        await socket.AuthenticateAsync(ByHand("r1")).WaitAsync(Bound);
+        socket.Subscribe<Std.String>(UniqueName.For("/heard"), _ => { });
+        await socket.PingAsync().WaitAsync(Bound);
+
+        await bridge.DisposeAsync();
+        await Poll.UntilAsync(() => socket.State == RosSocketState.Reconnecting, "the socket to start reconnecting");
+        Task sent = socket.AuthenticateAsync(ByHand("r2"));
+        await using LoopbackBridge restarted = await StartAsync(port: port);
+        await sent.WaitAsync(Bound);
+        await Poll.UntilAsync(() => socket.State == RosSocketState.Connected, "the socket to reconnect");
+        await socket.PingAsync().WaitAsync(Bound);
+
+        Assert.Equal(new[] { "r2" }, restarted.ReceivedOps("auth").Select(m => m.GetProperty("rand").GetString()).ToArray());
+        Assert.Equal(new[] { "auth", "subscribe" }, restarted.ReceivedMessages().Select(m => m.GetProperty("op").GetString()).Take(2).ToArray());
+    }
+
+    [Fact]
     public async Task With_Authenticate_set_every_connection_starts_with_a_fresh_auth_and_the_first_ping_after_it_is_answered()
     {
         await using LoopbackBridge bridge = await StartAsync();
@@ -101,10 +123,10 @@ public class AuthenticationAfterReconnectTests : LoopbackSocketTest
         Assert.Equal(3, bridge.CountOf("auth"));
     }
 
-    /// <summary>A scripted bridge that refuses every call at once, as rosbridge refuses a ping; and closes connection <paramref name="closeAuthOnConnection"/> politely (1000) when its auth arrives.</summary>
-    private static async Task<LoopbackBridge> StartAsync(int closeAuthOnConnection = 0)
+    /// <summary>A scripted bridge (on <paramref name="port"/>, or one the OS picks) that refuses every call at once, as rosbridge refuses a ping; and closes connection <paramref name="closeAuthOnConnection"/> politely (1000) when its auth arrives.</summary>
+    private static async Task<LoopbackBridge> StartAsync(int closeAuthOnConnection = 0, int port = 0)
     {
-        LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        LoopbackBridge bridge = await LoopbackBridge.StartAsync(port);
         bridge.OnText = async (connection, text) =>
         {
             using JsonDocument message = JsonDocument.Parse(text);
@@ -122,6 +144,9 @@ public class AuthenticationAfterReconnectTests : LoopbackSocketTest
         };
         return bridge;
     }
+
+    private static Authentication ByHand(string rand) =>
+        RosAuthentication.Create("secret", "client", "bridge", "user", rand, DateTimeOffset.UtcNow, DateTimeOffset.UtcNow.AddMinutes(1));
 
     private async Task<RosSocket> ConnectAsync(LoopbackBridge bridge, string transport, Func<Authentication>? authenticate = null) =>
         await TestTransports.ConnectAsync(transport, "microsoft", bridge.Uri, Output, o => o with { Reconnect = Fast, Authenticate = authenticate });
