@@ -12,12 +12,16 @@ internal sealed class SocketConnection
 
     private long lastReceived = Stopwatch.GetTimestamp();
 
-    public SocketConnection(CancellationToken lifetime, bool restore)
+    public SocketConnection(CancellationToken lifetime, bool restore, int number)
     {
         stop = CancellationTokenSource.CreateLinkedTokenSource(lifetime);
         Token = stop.Token;
         Restore = restore;
+        Number = number;
     }
+
+    /// <summary>Which connection of the socket this is, from 1.</summary>
+    public int Number { get; }
 
     public CancellationToken Token { get; }
 
@@ -31,8 +35,17 @@ internal sealed class SocketConnection
 
     public Task Writer { get; set; } = Task.CompletedTask;
 
-    /// <summary>1 once the break has been handled.</summary>
-    public int Broken;
+    private readonly TaskCompletionSource<bool> breakReported = new(TaskCreationOptions.RunContinuationsAsynchronously);
+    private int broken;
+
+    /// <summary>
+    /// Set while an <c>auth</c> written on this connection awaits the bridge's answer to what
+    /// followed it: a bridge that closes the connection meanwhile has refused the authentication.
+    /// </summary>
+    public volatile bool AwaitingAuthentication;
+
+    /// <summary>The last <c>error</c> status received while <see cref="AwaitingAuthentication"/>, which names why the bridge refused.</summary>
+    public volatile string? RefusalText;
 
     /// <summary>When the last frame arrived, or the connection opened, as a <see cref="Stopwatch"/> timestamp.</summary>
     public long LastReceived => Interlocked.Read(ref lastReceived);
@@ -43,6 +56,24 @@ internal sealed class SocketConnection
 
     /// <summary>Notes that a frame arrived: the server is alive.</summary>
     public void Received() => Interlocked.Exchange(ref lastReceived, Stopwatch.GetTimestamp());
+
+    /// <summary>Completes once the break has been reported, by whichever loop saw it first.</summary>
+    public Task BreakReported => breakReported.Task;
+
+    /// <summary>Whether the break was already reported.</summary>
+    public bool IsBroken => Volatile.Read(ref broken) != 0;
+
+    /// <summary>Marks the connection broken; true only for the first caller, who handles the break.</summary>
+    public bool TryMarkBroken()
+    {
+        if (Interlocked.Exchange(ref broken, 1) != 0)
+        {
+            return false;
+        }
+
+        breakReported.TrySetResult(true);
+        return true;
+    }
 
     public void Stop() => stop.Cancel();
 
