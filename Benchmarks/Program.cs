@@ -16,7 +16,8 @@ using RosSharp.Benchmarks.Micro;
 /// <summary>
 /// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file]</c>: the
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
-/// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
+/// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// </summary>
 public static class Program
 {
@@ -49,6 +50,8 @@ public static class Program
                 return 0;
             case PublishLoopMemory.Mode:
                 return await PublishLoopMemory.ChildAsync(args);
+            case GoalRowProcess.Mode:
+                return await GoalRowProcess.ChildAsync(args);
             case "goals":
                 // The concurrent-goal rows alone (ROS 1, ROS 2 or both), printed, not written to results/latest.md.
                 var goalsClock = Stopwatch.StartNew();

@@ -17,28 +17,28 @@ public static class EndToEndRun
         var rates = new System.Collections.Generic.Dictionary<string, (double Small, double Large)>();
 
         Progress("relay limit");
-        double relaySmall = await RelayThroughput.MessagesPerSecondAsync(Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
-        double relayLarge = await RelayThroughput.MessagesPerSecondAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+        LoopResult relaySmall = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
+        LoopResult relayLarge = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
 
         Progress("roslibjs");
         string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
-        double? jsSmall = null, jsLarge = null;
+        LoopResult? jsSmall = null, jsLarge = null;
         if (roslibjsMissing is null)
         {
-            jsSmall = await RoslibjsThroughput.PerSecondAsync("string", Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
-            jsLarge = await RoslibjsThroughput.PerSecondAsync("image", Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
+            jsSmall = await PublishLoop.MedianAsync(() => RoslibjsThroughput.RunAsync(BenchTopic.Strings, Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
+            jsLarge = await PublishLoop.MedianAsync(() => RoslibjsThroughput.RunAsync(BenchTopic.Images, Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
         }
 
-        table.Add(new ResultRow("relay limit, 64 B text frames", PerSecond(relaySmall), 1));
-        table.Add(new ResultRow("relay limit, 1 MB frames", MBps(relayLarge), 1));
+        table.Add(LossRow("relay limit, 64 B text frames", PerSecond(relaySmall.PerSecond), relaySmall, 1, null));
+        table.Add(LossRow("relay limit, 1 MB frames", MBps(relayLarge.PerSecond), relayLarge, 1, null));
         foreach (ISerializer serializer in serializers)
         {
             Progress("ours, " + serializer.Name);
-            double small = await RosSocketThroughput.StringsPerSecondAsync(serializer, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow);
-            double large = await RosSocketThroughput.ImagesPerSecondAsync(serializer, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small), small / relaySmall, jsSmall is null ? null : small / jsSmall, small: true));
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large), large / relayLarge, jsLarge is null ? null : large / jsLarge, small: false));
-            rates[serializer.Name] = (small, large);
+            LoopResult small = await PublishLoop.MedianAsync(() => RosSocketThroughput.StringsAsync(serializer, Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
+            LoopResult large = await PublishLoop.MedianAsync(() => RosSocketThroughput.ImagesAsync(serializer, Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small.PerSecond), small, relaySmall, jsSmall, small: true));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large.PerSecond), large, relayLarge, jsLarge, small: false));
+            rates[serializer.Name] = (small.PerSecond, large.PerSecond);
         }
 
         // Issue 15: the Newtonsoft serializer at ≥ 0.5× System.Text.Json's rate, through the same bridge.
@@ -50,15 +50,15 @@ public static class EndToEndRun
             Target: "≥ 0.5× both",
             Met: nsSmall / stjSmall >= 0.5 && nsLarge / stjLarge >= 0.5));
 
-        table.Add(await CompressionRowAsync(work, relayLarge));
+        table.Add(await CompressionRowAsync(work, relayLarge.PerSecond));
         table.Add(await PublishLoopRowAsync());
 
-        // Where the time goes: the same sockets through the raw forwarder, without the bridge.
+        // Where the time goes: the same publishing socket through the raw forwarder, without the bridge.
         Progress("ours, client only");
-        double clientSmall = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, Workload.SmallWindow, clientOnly: true);
-        double clientLarge = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, clientOnly: true);
-        table.Add(new ResultRow("diagnostic: our sockets (microsoft) through the raw forwarder, no bridge, 64 B", PerSecond(clientSmall), clientSmall / relaySmall));
-        table.Add(new ResultRow("diagnostic: our sockets (microsoft) through the raw forwarder, no bridge, 1 MB", MBps(clientLarge), clientLarge / relayLarge));
+        LoopResult clientSmall = await PublishLoop.MedianAsync(() => RosSocketThroughput.StringsAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, clientOnly: true));
+        LoopResult clientLarge = await PublishLoop.MedianAsync(() => RosSocketThroughput.ImagesAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, clientOnly: true));
+        table.Add(LossRow("diagnostic: our publishing socket (microsoft) through the raw forwarder, no bridge, 64 B", PerSecond(clientSmall.PerSecond), clientSmall, clientSmall.PerSecond / relaySmall.PerSecond, null));
+        table.Add(LossRow("diagnostic: our publishing socket (microsoft) through the raw forwarder, no bridge, 1 MB", MBps(clientLarge.PerSecond), clientLarge, clientLarge.PerSecond / relayLarge.PerSecond, null));
 
         if (jsSmall is null || jsLarge is null)
         {
@@ -67,8 +67,8 @@ public static class EndToEndRun
         }
         else
         {
-            table.Add(new ResultRow("roslibjs 2.1.0, 64 B std_msgs/String", PerSecond(jsSmall.Value), jsSmall / relaySmall, 1));
-            table.Add(new ResultRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", MBps(jsLarge.Value), jsLarge / relayLarge, 1));
+            table.Add(LossRow("roslibjs 2.1.0, 64 B std_msgs/String", PerSecond(jsSmall.PerSecond), jsSmall, jsSmall.PerSecond / relaySmall.PerSecond, 1));
+            table.Add(LossRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", MBps(jsLarge.PerSecond), jsLarge, jsLarge.PerSecond / relayLarge.PerSecond, 1));
         }
 
         Progress("ROS 2 actions");
@@ -76,21 +76,20 @@ public static class EndToEndRun
         {
             LatencyResult latency = await GoalRuns.SequentialAsync(ros2.Send, work.SequentialGoals, warmup: Math.Min(200, work.SequentialGoals));
             AddLatency(table, "ROS 2", latency, withTargets: true);
-            ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros2.Send, work.ConcurrentGoals);
-            AddConcurrent(table, "ROS 2", concurrent, TimeSpan.FromSeconds(10));
             ReportFailures("ROS 2", ros2);
         }
+
+        AddConcurrent(table, "ROS 2", await GoalRowProcess.RunAsync("ros2", work.ConcurrentGoals), TimeSpan.FromSeconds(10));
 
         Progress("ROS 1 actions");
         await using (FibonacciSession ros1 = await FibonacciSession.Ros1Async(MicrosoftSerializer.Instance))
         {
             LatencyResult latency = await GoalRuns.SequentialAsync(ros1.Send, work.Ros1Goals, warmup: Math.Min(100, work.Ros1Goals));
             AddLatency(table, "ROS 1", latency, withTargets: false);
-            ConcurrentResult concurrent = await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals);
-            AddConcurrent(table, "ROS 1", concurrent, Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
             ReportFailures("ROS 1", ros1);
         }
 
+        AddConcurrent(table, "ROS 1", await GoalRowProcess.RunAsync("ros1", work.Ros1Goals), Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
         return table;
     }
 
@@ -103,24 +102,22 @@ public static class EndToEndRun
     {
         Progress("ours, cbor vs JSON");
         const int Rounds = 3;
-        var jsonRates = new double[Rounds];
-        var cborRates = new double[Rounds];
+        var jsonRounds = new LoopResult[Rounds];
+        var cborRounds = new LoopResult[Rounds];
         for (int round = 0; round < Rounds; round++)
         {
-            jsonRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
-            cborRates[round] = await RosSocketThroughput.ImagesPerSecondAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow, compression: "cbor");
+            jsonRounds[round] = await RosSocketThroughput.ImagesToSocketAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, compression: "none");
+            cborRounds[round] = await RosSocketThroughput.ImagesToSocketAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, compression: "cbor");
         }
 
-        Array.Sort(jsonRates);
-        Array.Sort(cborRates);
-        double json = jsonRates[Rounds / 2];
-        double cbor = cborRates[Rounds / 2];
+        LoopResult json = LoopResult.Median(jsonRounds);
+        LoopResult cbor = LoopResult.Median(cborRounds);
         return new ResultRow(
-            "ours (microsoft), 1 MB sensor_msgs/Image, subscribed with cbor vs JSON (medians of 3)",
-            Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor / json:0.00}×"),
-            cbor / relayLarge,
-            Target: "cbor ≥ 3× JSON",
-            Met: cbor / json >= 3);
+            "ours (microsoft), 1 MB sensor_msgs/Image, plain Publish loop to a RosSocket subscriber decoding cbor vs JSON (medians of 3)",
+            Invariant($"{MBps(cbor.PerSecond)} vs {MBps(json.PerSecond)}: {cbor.PerSecond / json.PerSecond:0.00}×; cbor {cbor.Counts()}; JSON {json.Counts()}"),
+            cbor.PerSecond / relayLarge,
+            Target: "cbor ≥ 3× JSON, 0 lost",
+            Met: cbor.PerSecond / json.PerSecond >= 3 && cbor.Lost + json.Lost == 0);
     }
 
     /// <summary>
@@ -139,24 +136,20 @@ public static class EndToEndRun
             Met: r.PeakWorkingSet < 100 * MB && r.Dropped == 0);
     }
 
-    /// <summary>Only the concurrent-goal rows (<c>Benchmarks goals --dialect ros1|ros2|both</c>), each on a fresh session.</summary>
+    /// <summary>Only the concurrent-goal rows (<c>Benchmarks goals --dialect ros1|ros2|both</c>), each in a process of its own.</summary>
     public static async Task<ResultTable> ConcurrentGoalsOnlyAsync(Workload work, string dialect)
     {
         var table = new ResultTable();
         if (dialect is "ros2" or "both")
         {
             Progress("ROS 2 concurrent goals");
-            await using FibonacciSession ros2 = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance);
-            AddConcurrent(table, "ROS 2", await GoalRuns.ConcurrentAsync(ros2.Send, work.ConcurrentGoals), TimeSpan.FromSeconds(10));
-            ReportFailures("ROS 2", ros2);
+            AddConcurrent(table, "ROS 2", await GoalRowProcess.RunAsync("ros2", work.ConcurrentGoals), TimeSpan.FromSeconds(10));
         }
 
         if (dialect is "ros1" or "both")
         {
             Progress("ROS 1 concurrent goals");
-            await using FibonacciSession ros1 = await FibonacciSession.Ros1Async(MicrosoftSerializer.Instance);
-            AddConcurrent(table, "ROS 1", await GoalRuns.ConcurrentAsync(ros1.Send, work.Ros1Goals), Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
-            ReportFailures("ROS 1", ros1);
+            AddConcurrent(table, "ROS 1", await GoalRowProcess.RunAsync("ros1", work.Ros1Goals), Ros1ConcurrentLimit, Ros1ConcurrentPeakLimit);
         }
 
         return table;
@@ -166,19 +159,25 @@ public static class EndToEndRun
     public static async Task<ResultTable> CompressionOnlyAsync(Workload work)
     {
         var table = new ResultTable();
-        double relayLarge = await RelayThroughput.MessagesPerSecondAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount, Workload.LargeWindow);
-        table.Add(new ResultRow("relay limit, 1 MB frames", MBps(relayLarge), 1));
-        table.Add(await CompressionRowAsync(work, relayLarge));
+        LoopResult relayLarge = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
+        table.Add(LossRow("relay limit, 1 MB frames", MBps(relayLarge.PerSecond), relayLarge, 1, null));
+        table.Add(await CompressionRowAsync(work, relayLarge.PerSecond));
         return table;
     }
 
-    /// <summary>A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs, at 1 MiB ≥ 0.5× and ≥ 2×.</summary>
-    private static ResultRow ThroughputRow(string name, string value, double vsRelay, double? vsJs, bool small)
+    /// <summary>A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs, at 1 MiB ≥ 0.5× and ≥ 2×; 0 lost in every row.</summary>
+    private static ResultRow ThroughputRow(string name, string rate, LoopResult result, LoopResult relay, LoopResult? js, bool small)
     {
-        (double relay, double js) = small ? (0.8, 1.5) : (0.5, 2.0);
-        bool met = vsRelay >= relay && (vsJs is null || vsJs >= js);
-        return new ResultRow(name, value, vsRelay, vsJs, Invariant($"≥ {relay:0.0}× relay, ≥ {js:0.0}× roslibjs"), met);
+        (double vsRelay, double vsJs) = small ? (0.8, 1.5) : (0.5, 2.0);
+        double toRelay = result.PerSecond / relay.PerSecond;
+        double? toJs = js is null ? null : result.PerSecond / js.PerSecond;
+        bool met = toRelay >= vsRelay && (toJs is null || toJs >= vsJs) && result.Lost == 0 && relay.Lost == 0 && (js is null || js.Lost == 0);
+        return new ResultRow(name, Invariant($"{rate}; {result.Counts()}"), toRelay, toJs, Invariant($"≥ {vsRelay:0.0}× relay, ≥ {vsJs:0.0}× roslibjs, 0 lost"), met);
     }
+
+    /// <summary>A baseline or diagnostic row: its rate, its counts, no target.</summary>
+    private static ResultRow LossRow(string name, string rate, LoopResult result, double? vsRelay, double? vsJs) =>
+        new(name, Invariant($"{rate}; {result.Counts()}"), vsRelay, vsJs);
 
     private static void AddLatency(ResultTable table, string dialect, LatencyResult r, bool withTargets)
     {

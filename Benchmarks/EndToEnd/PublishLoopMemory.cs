@@ -66,7 +66,8 @@ public static class PublishLoopMemory
     }
 
     /// <summary>Under <c>dotnet</c> (as <c>dotnet run</c> may start it), the child needs this program's path as its first argument.</summary>
-    private static string Self() =>
+    /// <summary>What runs this program again in a child: the assembly's path when the host is <c>dotnet</c>.</summary>
+    internal static string Self() =>
         Path.GetFileNameWithoutExtension(Environment.ProcessPath) == "dotnet" ? $"\"{typeof(PublishLoopMemory).Assembly.Location}\" " : "";
 
     /// <summary>The child: publishes <c>count</c> 1 MiB images in a plain loop, closes (sending what is queued), and prints its peak working set and the socket's dropped count.</summary>

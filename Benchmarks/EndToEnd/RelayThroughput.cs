@@ -5,50 +5,29 @@ using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 
-/// <summary>Raw <see cref="ClientWebSocket"/> sender and receiver through the <see cref="FrameForwarder"/>.</summary>
+/// <summary>Raw <see cref="ClientWebSocket"/> sender in a plain loop, through the <see cref="FrameForwarder"/>, to a <see cref="CountingSubscriber"/>.</summary>
 public static class RelayThroughput
 {
     /// <summary>Messages per second of <paramref name="bytes"/>-byte text frames.</summary>
-    public static async Task<double> MessagesPerSecondAsync(int bytes, int warmup, int count, int window)
+    public static async Task<LoopResult> RunAsync(int bytes, int warmup, int count)
     {
         await using FrameForwarder forwarder = await FrameForwarder.StartAsync();
-        using var receiver = new ClientWebSocket();
-        await receiver.ConnectAsync(new Uri(forwarder.Uri, "/sub"), CancellationToken.None);
+        await using CountingSubscriber receiver = await CountingSubscriber.ConnectAsync(new Uri(forwarder.Uri, "/sub"), subscribe: null);
         using var sender = new ClientWebSocket();
         await sender.ConnectAsync(new Uri(forwarder.Uri, "/pub"), CancellationToken.None);
-
-        var meter = new FlowMeter();
-        Task reading = ReadAsync(receiver, meter);
         var payload = new byte[bytes];
         payload.AsSpan().Fill((byte)'x');
-        double rate = await meter.RatePerSecondAsync(
-            warmup,
-            count,
-            window,
-            () => sender.SendAsync(payload.AsMemory(), WebSocketMessageType.Text, true, CancellationToken.None).AsTask(),
-            Workload.Timeout);
-        // The measurement is over: abort rather than handshake, and let the reader end with the socket.
-        sender.Abort();
-        receiver.Abort();
-        await reading.ContinueWith(t => t.Exception, TaskScheduler.Default);
-        return rate;
-    }
-
-    private static async Task ReadAsync(ClientWebSocket socket, FlowMeter meter)
-    {
-        var buffer = new byte[256 * 1024];
-        while (true)
+        LoopResult result = await PublishLoop.RunAsync(receiver.CountWith, warmup, count, async total =>
         {
-            ValueWebSocketReceiveResult result = await socket.ReceiveAsync(buffer.AsMemory(), CancellationToken.None);
-            if (result.MessageType == WebSocketMessageType.Close)
+            for (int i = 0; i < total; i++)
             {
-                return;
+                await sender.SendAsync(payload.AsMemory(), WebSocketMessageType.Text, true, CancellationToken.None);
             }
 
-            if (result.EndOfMessage)
-            {
-                meter.Received();
-            }
-        }
+            return total;
+        });
+        // The measurement is over: abort rather than handshake.
+        sender.Abort();
+        return result;
     }
 }

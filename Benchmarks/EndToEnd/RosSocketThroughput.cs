@@ -11,16 +11,36 @@ using RosSharp.RosBridgeClient.Serializers;
 using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
 using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
-/// <summary>Publisher → our bridge → subscriber, each a <see cref="RosSocket"/> on its own connection.</summary>
+/// <summary>A <see cref="RosSocket"/> publisher's plain <c>Publish</c> loop → our bridge → a <see cref="CountingSubscriber"/>.</summary>
 public static class RosSocketThroughput
 {
-    /// <summary>Messages per second of a <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
-    public static Task<double> StringsPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false) =>
-        RateAsync(serializer, new Ros2String { data = new string('x', bytes) }, warmup, count, window, clientOnly, "none");
+    // Through the bridge or the forwarder, our publishes (and only they) carry this.
+    private const string PublishMark = "\"op\":\"publish\"";
 
-    /// <summary>Messages per second of a <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data, subscribed with <paramref name="compression"/>.</summary>
-    public static Task<double> ImagesPerSecondAsync(ISerializer serializer, int bytes, int warmup, int count, int window, bool clientOnly = false, string compression = "none") =>
-        RateAsync(serializer, Micro.SamplePayloads.Image(bytes), warmup, count, window, clientOnly, compression);
+    /// <summary>A <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
+    public static Task<LoopResult> StringsAsync(ISerializer serializer, int bytes, int warmup, int count, bool clientOnly = false) =>
+        RunAsync(serializer, new Ros2String { data = new string('x', bytes) }, BenchTopic.Strings, warmup, count, clientOnly);
+
+    /// <summary>A <c>sensor_msgs/Image</c> with <paramref name="bytes"/> of pixel data.</summary>
+    public static Task<LoopResult> ImagesAsync(ISerializer serializer, int bytes, int warmup, int count, bool clientOnly = false) =>
+        RunAsync(serializer, Micro.SamplePayloads.Image(bytes), BenchTopic.Images, warmup, count, clientOnly);
+
+    /// <summary>
+    /// The same loop of images, received by a <see cref="RosSocket"/> subscriber asking for
+    /// <paramref name="compression"/>, which decodes every message (the compression row).
+    /// </summary>
+    public static async Task<LoopResult> ImagesToSocketAsync(ISerializer serializer, int bytes, int warmup, int count, string compression)
+    {
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        await using RosSocket subscriber = await ConnectAsync(new Uri(bridge.Uri, "/sub"), serializer);
+        await using RosSocket publisher = await ConnectAsync(new Uri(bridge.Uri, "/pub"), serializer);
+        ArrivalCounter? counter = null;
+        subscriber.Subscribe<Ros2Image>(BenchTopic.Images.Name, _ => counter?.Arrive(), compression: compression);
+        await subscriber.PingAsync();
+        string id = publisher.Advertise<Ros2Image>(BenchTopic.Images.Name);
+        await publisher.PingAsync();
+        return await PublishLoop.RunAsync(next => counter = next, warmup, count, PlainLoop(publisher, id, Micro.SamplePayloads.Image(bytes)));
+    }
 
     /// <summary>Connects a socket to <paramref name="uri"/> with <paramref name="serializer"/>.</summary>
     public static async Task<RosSocket> ConnectAsync(Uri uri, ISerializer serializer)
@@ -31,38 +51,36 @@ public static class RosSocketThroughput
     }
 
     /// <param name="clientOnly">
-    /// Through the <see cref="FrameForwarder"/> instead of the bridge: what the two sockets cost
-    /// without the bridge's parse and re-serialization, to tell the two apart.
+    /// Through the <see cref="FrameForwarder"/> instead of the bridge: what the publishing socket
+    /// costs without the bridge's parse and checks, to tell the two apart.
     /// </param>
-    /// <param name="compression">The subscriber's <c>compression</c>; the publisher always sends JSON, as to a real bridge.</param>
-    private static async Task<double> RateAsync<T>(ISerializer serializer, T message, int warmup, int count, int window, bool clientOnly, string compression)
+    private static async Task<LoopResult> RunAsync<T>(ISerializer serializer, T message, BenchTopic topic, int warmup, int count, bool clientOnly)
         where T : Message
     {
         await using RosBridgeServer? bridge = clientOnly ? null : await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
         await using FrameForwarder? forwarder = clientOnly ? await FrameForwarder.StartAsync() : null;
         Uri uri = bridge?.Uri ?? forwarder!.Uri;
-        await using RosSocket subscriber = await ConnectAsync(new Uri(uri, "/sub"), serializer);
-        await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
-        const string topic = "/bench";
-        var meter = new FlowMeter();
-        subscriber.Subscribe<T>(topic, _ => meter.Received(), compression: compression);
-        string id = publisher.Advertise<T>(topic);
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(
+            new Uri(uri, "/sub"), clientOnly ? null : CountingSubscriber.Subscribe(topic.Name, topic.Type), PublishMark);
         if (bridge is not null)
         {
-            // The forwarder answers no calls; through it the subscription is local and needs no wait.
-            await subscriber.PingAsync();
-            await publisher.PingAsync();
+            await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
         }
 
-        return await meter.RatePerSecondAsync(
-            warmup,
-            count,
-            window,
-            () =>
-            {
-                publisher.Publish(id, message);
-                return Task.CompletedTask;
-            },
-            Workload.Timeout);
+        await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
+        string id = publisher.Advertise<T>(topic.Name);
+        return await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, PlainLoop(publisher, id, message));
     }
+
+    /// <summary>What a user writes: <c>Publish</c> in a loop, which waits only when the socket's outgoing queue is full.</summary>
+    private static Func<int, Task<int>> PlainLoop(RosSocket publisher, string id, Message message) => total =>
+    {
+        for (int i = 0; i < total; i++)
+        {
+            publisher.Publish(id, message);
+        }
+
+        // Dropped ones were sent in the user's eyes; they count as lost below.
+        return Task.FromResult(total);
+    };
 }

@@ -8,7 +8,7 @@ using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.Bridge;
 
-/// <summary>roslibjs 2.1.0 publisher and subscriber (Benchmarks/roslibjs/pubsub.mjs) through our bridge.</summary>
+/// <summary>roslibjs 2.1.0's publish loop (Benchmarks/roslibjs/pubsub.mjs) through our bridge, to a <see cref="CountingSubscriber"/>.</summary>
 public static class RoslibjsThroughput
 {
     private static readonly string Folder = Path.Combine(RepositoryPaths.Benchmarks, "roslibjs");
@@ -31,27 +31,44 @@ public static class RoslibjsThroughput
         return ci is { ExitCode: 0 } ? null : "not run: npm ci failed: " + (ci?.Output.Trim() ?? "npm missing");
     }
 
-    /// <summary>Messages per second for <paramref name="kind"/> (<c>string</c> or <c>image</c>) of <paramref name="bytes"/>.</summary>
-    public static async Task<double> PerSecondAsync(string kind, int bytes, int warmup, int count, int window)
+    /// <summary>One run of <paramref name="topic"/>'s messages of <paramref name="bytes"/>.</summary>
+    public static async Task<LoopResult> RunAsync(BenchTopic topic, int bytes, int warmup, int count)
     {
         await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
-        string[] args =
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(new Uri(bridge.Uri, "/sub"), CountingSubscriber.Subscribe(topic.Name, topic.Type));
+        await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
+        string kind = topic == BenchTopic.Images ? "image" : "string";
+        Process? node = null;
+        try
         {
-            "pubsub.mjs", bridge.Uri.ToString(), kind, bytes.ToString(CultureInfo.InvariantCulture),
-            warmup.ToString(CultureInfo.InvariantCulture), count.ToString(CultureInfo.InvariantCulture), window.ToString(CultureInfo.InvariantCulture),
-        };
-        (int ExitCode, string Output)? run = await RunAsync("node", Folder, Workload.Timeout, args);
-        if (run is not { ExitCode: 0 })
-        {
-            throw new InvalidOperationException("roslibjs run failed: " + run?.Output);
-        }
+            return await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
+            {
+                node = Start("node", Folder, "pubsub.mjs", new Uri(bridge.Uri, "/pub").ToString(), topic.Name, kind, Invariant(bytes), Invariant(total));
+                // Its one line comes once every publish call has returned; what it says it sent is what is counted.
+                string? line = await node.StandardOutput.ReadLineAsync().WaitAsync(Workload.Timeout);
+                if (line is null)
+                {
+                    throw new InvalidOperationException("roslibjs run failed: " + await node.StandardError.ReadToEndAsync());
+                }
 
-        string line = run.Value.Output.Trim().Split('\n')[^1];
-        using JsonDocument result = JsonDocument.Parse(line);
-        return result.RootElement.GetProperty("perSecond").GetDouble();
+                using JsonDocument said = JsonDocument.Parse(line);
+                return said.RootElement.GetProperty("sent").GetInt32();
+            });
+        }
+        finally
+        {
+            if (node is not null)
+            {
+                node.Kill(entireProcessTree: true);
+                await node.WaitForExitAsync();
+                node.Dispose();
+            }
+        }
     }
 
-    private static async Task<(int ExitCode, string Output)?> RunAsync(string program, string directory, TimeSpan timeout, params string[] args)
+    private static string Invariant(int value) => value.ToString(CultureInfo.InvariantCulture);
+
+    private static Process Start(string program, string directory, params string[] args)
     {
         var start = new ProcessStartInfo(program)
         {
@@ -65,10 +82,15 @@ public static class RoslibjsThroughput
             start.ArgumentList.Add(arg);
         }
 
+        return Process.Start(start)!;
+    }
+
+    private static async Task<(int ExitCode, string Output)?> RunAsync(string program, string directory, TimeSpan timeout, params string[] args)
+    {
         Process process;
         try
         {
-            process = Process.Start(start)!;
+            process = Start(program, directory, args);
         }
         catch (System.ComponentModel.Win32Exception)
         {

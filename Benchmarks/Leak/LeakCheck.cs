@@ -24,15 +24,15 @@ public static class LeakCheck
         const int Batch = 100;
         // Warm up both paths so the baseline includes JIT, pools and caches, which a leak is not.
         Console.Error.WriteLine("warming up");
-        await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 1_000, 10_000, Workload.SmallWindow);
+        await RosSocketThroughput.StringsAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 1_000, 10_000);
         await using FibonacciSession session = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance);
         await GoalBatchesAsync(session, 1_000, Batch);
         Snapshot before = Snapshot.Take();
 
         Console.Error.WriteLine("measuring");
         var clock = Stopwatch.StartNew();
-        double rate = await RosSocketThroughput.StringsPerSecondAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 0, work.Publishes, Workload.SmallWindow);
-        Console.WriteLine(Invariant($"{work.Publishes} publishes of 64 B through the bridge: {rate:0} msg/s"));
+        LoopResult publishes = await RosSocketThroughput.StringsAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, 1, work.Publishes);
+        Console.WriteLine(Invariant($"{work.Publishes} publishes of 64 B through the bridge: {publishes.PerSecond:0} msg/s; {publishes.Counts()}"));
         int failed = await GoalBatchesAsync(session, work.Goals, Batch);
         Console.WriteLine(Invariant($"{work.Goals} ROS 2 goals in batches of {Batch}: {failed} lost or wrong, {clock.Elapsed.TotalSeconds:0.0} s in all"));
         Snapshot after = Snapshot.Take();
