@@ -159,7 +159,7 @@ internal sealed class OperationDispatcher
                 topics.Unadvertise(client, fields.RequireString("topic"), id);
                 break;
             case "publish":
-                topics.Publish(client, fields.RequireString("topic"), fields.RequireJson("msg"));
+                topics.Publish(client, fields.RequireString("topic"), fields.RequireElement("msg"));
                 break;
             case "subscribe":
                 topics.Subscribe(

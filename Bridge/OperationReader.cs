@@ -1,6 +1,8 @@
 namespace RosSharp.Bridge;
 
+using System.Text.Json;
 using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 /// <summary>
 /// Reads the fields of one received operation and refuses, with a message naming the operation
@@ -53,6 +55,21 @@ internal readonly struct OperationReader
 
     public RawJson RequireJson(string field) =>
         OptionalJson(field) ?? throw Refuse(field, "a JSON value");
+
+    /// <summary>
+    /// Any JSON value as parsed: over the received frame's UTF-8 bytes, so it must not outlive the
+    /// dispatch of that frame. From another serializer's message, the value is parsed from its text.
+    /// </summary>
+    public JsonElement RequireElement(string field)
+    {
+        if (message is MicrosoftIncomingMessage parsed)
+        {
+            return parsed.TryGetElement(field, out JsonElement value) ? value : throw Refuse(field, "a JSON value");
+        }
+
+        using JsonDocument document = JsonDocument.Parse(RequireJson(field).Text);
+        return document.RootElement.Clone();
+    }
 
     /// <summary>
     /// An advertiser's answer <c>values</c>: the object, or <c>null</c> when absent. rosbridge

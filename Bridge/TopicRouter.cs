@@ -4,6 +4,7 @@ using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Linq;
+using System.Text.Json;
 using RosSharp.Bridge.Compression;
 using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
@@ -98,21 +99,30 @@ internal sealed class TopicRouter
         }
     }
 
-    public void Publish(BridgeConnection client, string topic, RawJson msg)
+    /// <summary>
+    /// Relays one <c>publish</c>: <paramref name="msg"/> is the message as parsed in the frame that
+    /// brought it, checked and completed when its type is known, and written once, in UTF-8, into
+    /// the one frame every subscriber gets (see <see cref="PublishFrame"/>).
+    /// </summary>
+    public void Publish(BridgeConnection client, string topic, JsonElement msg)
     {
+        byte[] json;
         if (conformers.TryGetValue(topic, out MessageConformer? conformer))
         {
             try
             {
-                msg = conformer.Conform(msg);
+                json = conformer.ConformPublish(topic, msg);
             }
             catch (ConformanceException e)
             {
                 throw new OperationRefusedException($"publish: {e.Message}; the message was not published on {topic}.");
             }
         }
+        else
+        {
+            json = PublishFrame.Relay(topic, msg);
+        }
 
-        byte[] json = serializer.Serialize(new Publication { topic = topic, msg = msg });
         lock (gate)
         {
             if (!topics.TryGetValue(topic, out Topic? state))

@@ -30,6 +30,31 @@ internal sealed class MessageConformer
     /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
     public RawJson ConformArguments(RawJson args) => Apply(args, ShapeWriter.WriteArguments);
 
+    /// <summary>
+    /// The whole <c>publish</c> frame to relay for <paramref name="message"/> on
+    /// <paramref name="topic"/>: the message checked and completed as <see cref="Conform"/> does,
+    /// written in UTF-8 straight from the parsed frame it came in, so a large message is copied
+    /// once and never turned into text (see <see cref="PublishFrame"/>).
+    /// </summary>
+    /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
+    public byte[] ConformPublish(string topic, JsonElement message)
+    {
+        ConformanceException? first = null;
+        foreach (MessageShape shape in candidates)
+        {
+            try
+            {
+                return PublishFrame.Write(topic, message, (writer, msg) => ShapeWriter.WriteTo(writer, shape, msg));
+            }
+            catch (ConformanceException e)
+            {
+                first ??= e;
+            }
+        }
+
+        throw first!;
+    }
+
     private RawJson Apply(RawJson json, System.Func<MessageShape, JsonElement, string> write)
     {
         JsonDocument document;

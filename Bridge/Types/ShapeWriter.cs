@@ -5,6 +5,7 @@ using System.Buffers;
 using System.Buffers.Text;
 using System.Collections.Generic;
 using System.Globalization;
+using System.Runtime.InteropServices;
 using System.Text;
 using System.Text.Json;
 using RosSharp.MessageGeneration;
@@ -38,20 +39,19 @@ internal sealed class ShapeWriter
 
     /// <summary>The message conformed to <paramref name="shape"/>, as compact JSON text.</summary>
     /// <exception cref="ConformanceException">It does not fit; the text names the field.</exception>
-    public static string Write(MessageShape shape, JsonElement message)
-    {
-        if (shape.AsTime is { } time)
-        {
-            return Written(shape, writer => writer.Time(time, message));
-        }
+    public static string Write(MessageShape shape, JsonElement message) => Written(shape, writer => writer.Whole(shape, message));
 
-        if (message.ValueKind != JsonValueKind.Object)
-        {
-            throw new ConformanceException($"{shape.TypeName} is a message: it must be a JSON object, not {Found(message)}");
-        }
+    /// <summary>
+    /// The message conformed to <paramref name="shape"/>, written as the next value of
+    /// <paramref name="output"/> (made with <see cref="WriterOptions"/>): the publish path writes
+    /// it straight into the frame it relays, in UTF-8, with no text in between.
+    /// </summary>
+    /// <exception cref="ConformanceException">It does not fit; the text names the field. What was written is then to be discarded.</exception>
+    public static void WriteTo(Utf8JsonWriter output, MessageShape shape, JsonElement message) =>
+        new ShapeWriter(shape, output).Whole(shape, message);
 
-        return Written(shape, writer => writer.Message(shape, message));
-    }
+    /// <summary>How the writers this class writes into are made.</summary>
+    public static JsonWriterOptions WriterOptions { get; } = new() { SkipValidation = true };
 
     /// <summary>
     /// A request or goal from <c>args</c>, which rosbridge reads three ways: an object as the
@@ -92,12 +92,28 @@ internal sealed class ShapeWriter
     private static string Written(MessageShape shape, Action<ShapeWriter> write)
     {
         var buffer = new ArrayBufferWriter<byte>();
-        using (var writer = new Utf8JsonWriter(buffer, new JsonWriterOptions { SkipValidation = true }))
+        using (var writer = new Utf8JsonWriter(buffer, WriterOptions))
         {
             write(new ShapeWriter(shape, writer));
         }
 
         return Encoding.UTF8.GetString(buffer.WrittenSpan);
+    }
+
+    private void Whole(MessageShape shape, JsonElement message)
+    {
+        if (shape.AsTime is { } time)
+        {
+            Time(time, message);
+            return;
+        }
+
+        if (message.ValueKind != JsonValueKind.Object)
+        {
+            throw new ConformanceException($"{shape.TypeName} is a message: it must be a JSON object, not {Found(message)}");
+        }
+
+        Message(shape, message);
     }
 
     private void Message(MessageShape shape, JsonElement value)
@@ -163,14 +179,7 @@ internal sealed class ShapeWriter
 
         if (field.Binary && value.ValueKind == JsonValueKind.String)
         {
-            // Checked without decoding: an image's data is large, and it goes on as text anyway.
-            if (!Base64.IsValid(value.GetString()!, out int count))
-            {
-                throw Mismatch($"base64 text or a list of {field.Element.RosName} ({field.TypeText})", value, "a string that is not base64");
-            }
-
-            CheckLength(field, count);
-            value.WriteTo(writer);
+            Binary(field, value);
             return;
         }
 
@@ -190,6 +199,63 @@ internal sealed class ShapeWriter
         }
 
         writer.WriteEndArray();
+    }
+
+    /// <summary>
+    /// base64 text for a <c>uint8[]</c>: checked without decoding (an image's data is large, and it
+    /// goes on as text anyway), on its UTF-8 bytes as received and, unless it holds escapes
+    /// (base64 needs none, but JSON allows <c>\/</c>), copied on as those bytes: no string of it is made.
+    /// </summary>
+    private void Binary(FieldShape field, JsonElement value)
+    {
+        ReadOnlySpan<byte> literal = JsonMarshal.GetRawUtf8Value(value);
+        ReadOnlySpan<byte> text = literal[1..^1];
+        bool plain = text.IndexOf((byte)'\\') < 0;
+        int count;
+        bool valid = plain ? IsBase64(text, out count) : Base64.IsValid(value.GetString()!, out count);
+        if (!valid)
+        {
+            throw Mismatch($"base64 text or a list of {field.Element.RosName} ({field.TypeText})", value, "a string that is not base64");
+        }
+
+        CheckLength(field, count);
+        if (plain)
+        {
+            writer.WriteRawValue(literal, skipInputValidation: true);
+        }
+        else
+        {
+            value.WriteTo(writer);
+        }
+    }
+
+    /// <summary>
+    /// <see cref="Base64.IsValid(ReadOnlySpan{byte}, out int)"/>, faster for large text: decoding
+    /// into a pooled scratch buffer is vectorized, where the check walks byte by byte (a 1 MiB
+    /// image: about 0.2 ms against 1 ms). Only text the decoder refuses is checked the slow way,
+    /// which then has the last word.
+    /// </summary>
+    private static bool IsBase64(ReadOnlySpan<byte> text, out int count)
+    {
+        if (text.Length < 4096)
+        {
+            return Base64.IsValid(text, out count);
+        }
+
+        byte[] scratch = ArrayPool<byte>.Shared.Rent(Base64.GetMaxDecodedFromUtf8Length(text.Length));
+        try
+        {
+            if (Base64.DecodeFromUtf8(text, scratch, out _, out count) == OperationStatus.Done)
+            {
+                return true;
+            }
+        }
+        finally
+        {
+            ArrayPool<byte>.Shared.Return(scratch);
+        }
+
+        return Base64.IsValid(text, out count);
     }
 
     private void CheckLength(FieldShape field, int count)

@@ -19,6 +19,9 @@ internal sealed class PooledBufferWriter : IBufferWriter<byte>
         buffer = ArrayPool<byte>.Shared.Rent(initialCapacity);
     }
 
+    /// <summary>The bytes written so far.</summary>
+    public ReadOnlySpan<byte> WrittenSpan => buffer.AsSpan(0, written);
+
     /// <inheritdoc />
     public void Advance(int count) => written += count;
 

@@ -44,4 +44,7 @@ internal sealed class MicrosoftIncomingMessage : IncomingMessage
         root.TryGetProperty(field, out JsonElement value) ? new MicrosoftPayload(value) : null;
 
     public override string GetRawText() => root.GetRawText();
+
+    /// <summary>The field as parsed, over the received UTF-8 bytes (valid only while they are): the bridge relays a published <c>msg</c> from it without making text of it.</summary>
+    internal bool TryGetElement(string field, out JsonElement value) => root.TryGetProperty(field, out value);
 }

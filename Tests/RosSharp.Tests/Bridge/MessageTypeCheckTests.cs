@@ -1,6 +1,7 @@
 namespace RosSharp.Tests.Bridge;
 
 using System;
+using System.Text;
 using System.Text.Json;
 using System.Threading.Tasks;
 using Xunit;
@@ -153,6 +154,79 @@ public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
 
         Assert.Equal(Msg, delivered.GetProperty("msg").GetRawText());
         Assert.Empty(await pair.Talker.CaughtUpAsync());
+    }
+
+    [Fact]
+    public async Task A_message_of_a_type_without_a_definition_arrives_in_the_same_bytes_it_was_sent_in()
+    {
+        await using Pair pair = await Pair.OpenAsync(bridge.Uri, "rossharp_unknown_msgs/Anything");
+        // Spacing, a character past ASCII, and an escape: the bridge relays the bytes, it rewrites none.
+        const string Msg = "{ \"text\" : \"grüße \\u00e9\\/\", \"list\": [1 ,2] }";
+
+        await pair.Talker.SendTextAsync($$"""{"op":"publish","topic":"{{pair.Topic}}","msg":{{Msg}}}""");
+        (_, byte[] frame) = await pair.Listener.ReceiveFrameAsync();
+
+        Assert.Equal($$"""{"op":"publish","topic":"{{pair.Topic}}","msg":{{Msg}}}""", Encoding.UTF8.GetString(frame));
+    }
+
+    [Fact]
+    public async Task A_large_image_is_relayed_with_its_pixels_byte_for_byte_and_its_missing_fields_completed()
+    {
+        await using Pair pair = await Pair.OpenAsync(bridge.Uri, "sensor_msgs/msg/Image");
+        byte[] pixels = Pixels(256 * 1024);
+        string data = Convert.ToBase64String(pixels);
+
+        await pair.Talker.SendTextAsync($$$"""{"op":"publish","topic":"{{{pair.Topic}}}","msg":{"height":256,"width":1024,"data":"{{{data}}}"}}""");
+        (_, byte[] frame) = await pair.Listener.ReceiveFrameAsync();
+
+        string expected = $$$"""{"op":"publish","topic":"{{{pair.Topic}}}","msg":{"header":{"stamp":{"sec":0,"nanosec":0},"frame_id":""},"height":256,"width":1024,"encoding":"","is_bigendian":0,"step":0,"data":"{{{data}}}"}}""";
+        Assert.Equal(expected, Encoding.UTF8.GetString(frame));
+    }
+
+    [Theory]
+    // One bad character deep inside, past what is checked the slow way.
+    [InlineData(100_000, "!")]
+    // A length no base64 text has.
+    [InlineData(100_000, "A")]
+    [InlineData(10, "!")]
+    public async Task A_large_image_whose_data_is_not_base64_is_refused_and_not_relayed(int at, string insert)
+    {
+        await using Pair pair = await Pair.OpenAsync(bridge.Uri, "sensor_msgs/msg/Image");
+        string data = Convert.ToBase64String(Pixels(256 * 1024)).Insert(at, insert);
+
+        await pair.Talker.SendTextAsync($$$"""{"op":"publish","topic":"{{{pair.Topic}}}","msg":{"data":"{{{data}}}"}}""");
+        JsonElement status = await pair.Talker.ExpectAsync("status");
+
+        Assert.Contains("needs base64 text or a list of uint8 (uint8[]) for field 'data', but got a string that is not base64", status.Str("msg"));
+        Assert.Empty(await pair.Listener.CaughtUpAsync());
+    }
+
+    [Theory]
+    [InlineData(3)]
+    [InlineData(256 * 1024)]
+    public async Task Base64_written_with_json_escapes_is_read_as_the_same_pixels(int size)
+    {
+        await using Pair pair = await Pair.OpenAsync(bridge.Uri, "sensor_msgs/msg/Image");
+        byte[] pixels = Pixels(size);
+        // JSON lets "/" be written "\/"; base64 has many.
+        string escaped = Convert.ToBase64String(pixels).Replace("/", "\\/", StringComparison.Ordinal).Replace("A", "\\u0041", StringComparison.Ordinal);
+
+        await pair.Talker.SendTextAsync($$$"""{"op":"publish","topic":"{{{pair.Topic}}}","msg":{"data":"{{{escaped}}}"}}""");
+        JsonElement delivered = await pair.Listener.ExpectAsync("publish");
+
+        Assert.Equal(pixels, delivered.GetProperty("msg").GetProperty("data").GetBytesFromBase64());
+    }
+
+    // Every byte value, so the base64 has every character, '/' and '+' included.
+    private static byte[] Pixels(int size)
+    {
+        var pixels = new byte[size];
+        for (int i = 0; i < size; i++)
+        {
+            pixels[i] = (byte)(i * 31 + i / 256);
+        }
+
+        return pixels;
     }
 
     [Fact]
