@@ -69,7 +69,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
-        var topics = new TopicRouter(serializer, Types.TypeRegistry.Standard);
+        var topics = new TopicRouter(Types.TypeRegistry.Standard);
         var actions = new ActionRouter(Types.TypeRegistry.Standard);
         dispatcher = new OperationDispatcher(
             serializer,

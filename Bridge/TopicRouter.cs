@@ -26,16 +26,14 @@ internal sealed class TopicRouter
 {
     private readonly object gate = new();
     private readonly Dictionary<string, Topic> topics = new(StringComparer.Ordinal);
-    private readonly ISerializer serializer;
     private readonly TypeRegistry types;
 
     // The topics whose type has a definition, read without the lock on each publish: a topic of
     // an unknown type costs one lookup more than before.
     private readonly ConcurrentDictionary<string, MessageConformer> conformers = new(StringComparer.Ordinal);
 
-    public TopicRouter(ISerializer serializer, TypeRegistry types)
+    public TopicRouter(TypeRegistry types)
     {
-        this.serializer = serializer;
         this.types = types;
     }
 
