@@ -405,7 +405,21 @@ internal sealed class BridgeConnection
 
     private async Task<string> ReadLoopAsync()
     {
-        var message = new ArrayBufferWriter<byte>(ReceiveChunk);
+        // Rented: a large message's buffer goes back to the pool, and the next large one (an image
+        // stream) grows into pooled arrays again instead of allocating and clearing new ones.
+        var message = new PooledBufferWriter(ReceiveChunk);
+        try
+        {
+            return await ReadMessagesAsync(message).ConfigureAwait(false);
+        }
+        finally
+        {
+            message.Release();
+        }
+    }
+
+    private async Task<string> ReadMessagesAsync(PooledBufferWriter message)
+    {
         byte[] discard = new byte[ReceiveChunk];
         long length = 0;
         bool tooLarge = false;
@@ -427,7 +441,7 @@ internal sealed class BridgeConnection
                 {
                     // Read the rest of it and throw it away, so the connection stays usable.
                     tooLarge = true;
-                    message.ResetWrittenCount();
+                    message.Clear();
                 }
             }
 
@@ -461,11 +475,12 @@ internal sealed class BridgeConnection
             tooLarge = false;
             if (message.Capacity > RetainedBuffer)
             {
-                message = new ArrayBufferWriter<byte>(ReceiveChunk);
+                // Back to the pool; the next message rents as it grows.
+                message.Release();
             }
             else
             {
-                message.ResetWrittenCount();
+                message.Clear();
             }
         }
     }

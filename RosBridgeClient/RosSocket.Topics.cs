@@ -135,7 +135,7 @@ public sealed partial class RosSocket
         var publication = new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message };
         if (pooledPublishes)
         {
-            (byte[] rented, int length) = MicrosoftSerializer.SerializePooled(publication);
+            (byte[] rented, int length) = serializer is NewtonsoftSerializer ? NewtonsoftSerializer.SerializePooled(publication) : MicrosoftSerializer.SerializePooled(publication);
             // What the queue holds is the whole rented array, so that is what counts against its bound.
             size = rented.Length;
             return new Outgoing(rented, sent, wanted, length);

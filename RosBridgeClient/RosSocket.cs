@@ -94,7 +94,7 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
         writer = new OutgoingWriter(protocol, serializer, options.FragmentSize, outgoing, announcements);
         // Only a built-in transport is known to be done with the bytes once its send completes;
         // a user's own might keep them, so it gets arrays of its own.
-        pooledPublishes = serializer is MicrosoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
+        pooledPublishes = serializer is MicrosoftSerializer or NewtonsoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
         incoming = new IncomingOperations(options, serializer, log, protocol.Uri, topics, pendingCalls, services, sentGoals, actions, status => events.Post(() => StatusReceived?.Invoke(this, status)));

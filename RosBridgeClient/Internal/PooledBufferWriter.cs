@@ -22,6 +22,15 @@ internal sealed class PooledBufferWriter : IBufferWriter<byte>
     /// <summary>The bytes written so far.</summary>
     public ReadOnlySpan<byte> WrittenSpan => buffer.AsSpan(0, written);
 
+    /// <summary>The bytes written so far.</summary>
+    public ReadOnlyMemory<byte> WrittenMemory => buffer.AsMemory(0, written);
+
+    /// <summary>How many bytes the rented array holds.</summary>
+    public int Capacity => buffer.Length;
+
+    /// <summary>Starts over in the same array.</summary>
+    public void Clear() => written = 0;
+
     /// <inheritdoc />
     public void Advance(int count) => written += count;
 
@@ -48,7 +57,7 @@ internal sealed class PooledBufferWriter : IBufferWriter<byte>
         return result;
     }
 
-    /// <summary>Returns the array to the pool, unless it was detached.</summary>
+    /// <summary>Returns the array to the pool, unless it was detached; the writer may be written to again, renting anew.</summary>
     public void Release()
     {
         if (buffer.Length > 0)
@@ -71,7 +80,11 @@ internal sealed class PooledBufferWriter : IBufferWriter<byte>
         long grown = Math.Max((long)buffer.Length * 2, (long)written + needed);
         byte[] bigger = ArrayPool<byte>.Shared.Rent((int)Math.Min(grown, int.MaxValue));
         buffer.AsSpan(0, written).CopyTo(bigger);
-        ArrayPool<byte>.Shared.Return(buffer);
+        if (buffer.Length > 0)
+        {
+            ArrayPool<byte>.Shared.Return(buffer);
+        }
+
         buffer = bigger;
     }
 }

@@ -6,6 +6,7 @@ using System.Runtime.InteropServices;
 using System.Text;
 using Newtonsoft.Json;
 using Newtonsoft.Json.Linq;
+using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 /// <summary>The serializer on Newtonsoft.Json, for code bases that already use it.</summary>
@@ -45,6 +46,29 @@ public sealed class NewtonsoftSerializer : ISerializer
         }
 
         return stream.ToArray();
+    }
+
+    /// <summary>
+    /// Serializes <paramref name="value"/> as <see cref="Serialize{T}"/> does, byte for byte, encoded
+    /// as it is written into an array rented from the shared pool; the caller returns it there once done with it.
+    /// </summary>
+    internal static (byte[] Buffer, int Length) SerializePooled(object value)
+    {
+        var output = new PooledBufferWriter();
+        try
+        {
+            using (var text = new Utf8BufferTextWriter(output))
+            using (var json = new JsonTextWriter(text))
+            {
+                Writer.Serialize(json, value);
+            }
+
+            return output.Detach();
+        }
+        finally
+        {
+            output.Release();
+        }
     }
 
     /// <inheritdoc />
