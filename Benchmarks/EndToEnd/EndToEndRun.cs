@@ -1,6 +1,7 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
 using System;
+using System.Collections.Generic;
 using System.Globalization;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Serializers;
@@ -14,28 +15,42 @@ public static class EndToEndRun
     {
         var table = new ResultTable();
         ISerializer[] serializers = { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance };
-        var rates = new System.Collections.Generic.Dictionary<string, (double Small, double Large)>();
+        var rates = new Dictionary<string, (double Small, double Large)>();
 
-        Progress("relay limit");
-        LoopResult relaySmall = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
-        LoopResult relayLarge = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
-
-        Progress("roslibjs");
         string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
-        LoopResult? jsSmall = null, jsLarge = null;
-        if (roslibjsMissing is null)
+        var runs = new List<(string, Func<Task<LoopResult>>)>();
+        foreach (bool small in new[] { true, false })
         {
-            jsSmall = await PublishLoop.MedianAsync(() => RoslibjsThroughput.RunAsync(BenchTopic.Strings, Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
-            jsLarge = await PublishLoop.MedianAsync(() => RoslibjsThroughput.RunAsync(BenchTopic.Images, Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
+            (int bytes, int warmup, int count) = small ? (Workload.SmallBytes, work.SmallWarmup, work.SmallCount) : (Workload.LargeBytes, work.LargeWarmup, work.LargeCount);
+            string size = small ? "small" : "large";
+            runs.Add(("relay " + size, () => RelayThroughput.RunAsync(bytes, warmup, count)));
+            if (roslibjsMissing is null)
+            {
+                runs.Add(("roslibjs " + size, () => RoslibjsThroughput.RunAsync(small ? BenchTopic.Strings : BenchTopic.Images, bytes, warmup, count)));
+            }
+
+            foreach (ISerializer serializer in serializers)
+            {
+                runs.Add(($"{serializer.Name} {size}", () => small
+                    ? RosSocketThroughput.StringsAsync(serializer, bytes, warmup, count)
+                    : RosSocketThroughput.ImagesAsync(serializer, bytes, warmup, count)));
+            }
+
+            // Where the time goes: the same publishing socket through the raw forwarder, without the bridge.
+            runs.Add(("client only " + size, () => small
+                ? RosSocketThroughput.StringsAsync(MicrosoftSerializer.Instance, bytes, warmup, count, clientOnly: true)
+                : RosSocketThroughput.ImagesAsync(MicrosoftSerializer.Instance, bytes, warmup, count, clientOnly: true)));
         }
 
+        Dictionary<string, LoopResult> medians = await PublishLoop.MediansAsync(runs);
+        LoopResult relaySmall = medians["relay small"], relayLarge = medians["relay large"];
+        LoopResult? jsSmall = medians.GetValueOrDefault("roslibjs small"), jsLarge = medians.GetValueOrDefault("roslibjs large");
         table.Add(LossRow("relay limit, 64 B text frames", PerSecond(relaySmall.PerSecond), relaySmall, 1, null));
         table.Add(LossRow("relay limit, 1 MB frames", MBps(relayLarge.PerSecond), relayLarge, 1, null));
         foreach (ISerializer serializer in serializers)
         {
-            Progress("ours, " + serializer.Name);
-            LoopResult small = await PublishLoop.MedianAsync(() => RosSocketThroughput.StringsAsync(serializer, Workload.SmallBytes, work.SmallWarmup, work.SmallCount));
-            LoopResult large = await PublishLoop.MedianAsync(() => RosSocketThroughput.ImagesAsync(serializer, Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
+            LoopResult small = medians[serializer.Name + " small"];
+            LoopResult large = medians[serializer.Name + " large"];
             table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small.PerSecond), small, relaySmall, jsSmall, small: true));
             table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large.PerSecond), large, relayLarge, jsLarge, small: false));
             rates[serializer.Name] = (small.PerSecond, large.PerSecond);
@@ -53,10 +68,7 @@ public static class EndToEndRun
         table.Add(await CompressionRowAsync(work, relayLarge.PerSecond));
         table.Add(await PublishLoopRowAsync());
 
-        // Where the time goes: the same publishing socket through the raw forwarder, without the bridge.
-        Progress("ours, client only");
-        LoopResult clientSmall = await PublishLoop.MedianAsync(() => RosSocketThroughput.StringsAsync(MicrosoftSerializer.Instance, Workload.SmallBytes, work.SmallWarmup, work.SmallCount, clientOnly: true));
-        LoopResult clientLarge = await PublishLoop.MedianAsync(() => RosSocketThroughput.ImagesAsync(MicrosoftSerializer.Instance, Workload.LargeBytes, work.LargeWarmup, work.LargeCount, clientOnly: true));
+        LoopResult clientSmall = medians["client only small"], clientLarge = medians["client only large"];
         table.Add(LossRow("diagnostic: our publishing socket (microsoft) through the raw forwarder, no bridge, 64 B", PerSecond(clientSmall.PerSecond), clientSmall, clientSmall.PerSecond / relaySmall.PerSecond, null));
         table.Add(LossRow("diagnostic: our publishing socket (microsoft) through the raw forwarder, no bridge, 1 MB", MBps(clientLarge.PerSecond), clientLarge, clientLarge.PerSecond / relayLarge.PerSecond, null));
 
@@ -159,7 +171,7 @@ public static class EndToEndRun
     public static async Task<ResultTable> CompressionOnlyAsync(Workload work)
     {
         var table = new ResultTable();
-        LoopResult relayLarge = await PublishLoop.MedianAsync(() => RelayThroughput.RunAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount));
+        LoopResult relayLarge = (await PublishLoop.MediansAsync(new (string, Func<Task<LoopResult>>)[] { ("relay large", () => RelayThroughput.RunAsync(Workload.LargeBytes, work.LargeWarmup, work.LargeCount)) }))["relay large"];
         table.Add(LossRow("relay limit, 1 MB frames", MBps(relayLarge.PerSecond), relayLarge, 1, null));
         table.Add(await CompressionRowAsync(work, relayLarge.PerSecond));
         return table;

@@ -1,6 +1,8 @@
 namespace RosSharp.Benchmarks.EndToEnd;
 
 using System;
+using System.Collections.Generic;
+using System.Linq;
 using System.Threading.Tasks;
 
 /// <summary>
@@ -25,15 +27,24 @@ public static class PublishLoop
         return await counter.ResultAsync(sent, Quiet, Workload.Timeout).ConfigureAwait(false);
     }
 
-    /// <summary>The median of <paramref name="rounds"/> runs of <paramref name="run"/>, their messages summed (issue 15: medians of 3 rounds).</summary>
-    public static async Task<LoopResult> MedianAsync(Func<Task<LoopResult>> run, int rounds = 3)
+    /// <summary>
+    /// Each of <paramref name="runs"/> <paramref name="rounds"/> times, one after the other in each
+    /// round, and the median of each with its messages summed (issue 15: medians of 3 rounds).
+    /// Interleaved, so a burst of load on a shared machine falls on one round of every row, and
+    /// the ratios between rows, measured minutes apart otherwise, hold better.
+    /// </summary>
+    public static async Task<Dictionary<string, LoopResult>> MediansAsync(IReadOnlyList<(string Name, Func<Task<LoopResult>> Run)> runs, int rounds = 3)
     {
-        var results = new LoopResult[rounds];
-        for (int i = 0; i < rounds; i++)
+        var results = runs.ToDictionary(r => r.Name, _ => new LoopResult[rounds]);
+        for (int round = 0; round < rounds; round++)
         {
-            results[i] = await run().ConfigureAwait(false);
+            foreach ((string name, Func<Task<LoopResult>> run) in runs)
+            {
+                Console.Error.WriteLine($"[{DateTime.Now:HH:mm:ss}] round {round + 1}: {name}");
+                results[name][round] = await run().ConfigureAwait(false);
+            }
         }
 
-        return LoopResult.Median(results);
+        return results.ToDictionary(r => r.Key, r => LoopResult.Median(r.Value));
     }
 }
