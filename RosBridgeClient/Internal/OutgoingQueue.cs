@@ -176,7 +176,7 @@ internal sealed class OutgoingQueue<T>
                     break;
                 }
 
-                // Woken whenever the writer takes a publish or the queue completes.
+                // Woken when the writer has freed a quarter of the bound, or the queue completes.
                 blocked++;
                 bool woken = Monitor.Wait(gate, left);
                 blocked--;
@@ -265,7 +265,13 @@ internal sealed class OutgoingQueue<T>
                 bytes -= entry.Size;
                 publishes--;
                 stalled = false;
-                WakeWaiters();
+                // Waiting publishes are woken once a quarter of the bound is free, not on every
+                // take: a loop that outruns the connection then refills the queue in one go
+                // instead of trading the lock with the writer, a wake-up per message.
+                if (bytes <= maxBytes - (maxBytes / 4))
+                {
+                    WakeWaiters();
+                }
             }
 
             item = entry.Item;

@@ -37,7 +37,8 @@ public sealed class MicrosoftSerializer : ISerializer
     /// </summary>
     internal static (byte[] Buffer, int Length) SerializePooled(object value)
     {
-        var output = new PooledBufferWriter();
+        // Small to start: the outgoing queue counts the whole rented array against its bound.
+        var output = new PooledBufferWriter(512);
         try
         {
             using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { Encoder = Options.Encoder, Indented = Options.WriteIndented, MaxDepth = Options.MaxDepth }))

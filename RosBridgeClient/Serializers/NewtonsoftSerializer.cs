@@ -54,7 +54,8 @@ public sealed class NewtonsoftSerializer : ISerializer
     /// </summary>
     internal static (byte[] Buffer, int Length) SerializePooled(object value)
     {
-        var output = new PooledBufferWriter();
+        // Small to start: the outgoing queue counts the whole rented array against its bound.
+        var output = new PooledBufferWriter(512);
         try
         {
             using (var text = new Utf8BufferTextWriter(output))
