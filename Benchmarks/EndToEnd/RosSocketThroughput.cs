@@ -3,6 +3,7 @@ namespace RosSharp.Benchmarks.EndToEnd;
 extern alias ros2;
 
 using System;
+using System.Linq;
 using System.Threading.Tasks;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
@@ -39,7 +40,8 @@ public static class RosSocketThroughput
         await subscriber.PingAsync();
         string id = publisher.Advertise<Ros2Image>(BenchTopic.Images.Name);
         await publisher.PingAsync();
-        return await PublishLoop.RunAsync(next => counter = next, warmup, count, PlainLoop(publisher, id, Micro.SamplePayloads.Image(bytes)));
+        LoopResult result = await PublishLoop.RunAsync(next => counter = next, warmup, count, PlainLoop(publisher, id, Micro.SamplePayloads.Image(bytes)));
+        return result with { DroppedByBridge = DroppedBy(bridge), DroppedByClient = publisher.DroppedPublishes };
     }
 
     /// <summary>Connects a socket to <paramref name="uri"/> with <paramref name="serializer"/>.</summary>
@@ -69,8 +71,12 @@ public static class RosSocketThroughput
 
         await using RosSocket publisher = await ConnectAsync(new Uri(uri, "/pub"), serializer);
         string id = publisher.Advertise<T>(topic.Name);
-        return await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, PlainLoop(publisher, id, message));
+        LoopResult result = await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, PlainLoop(publisher, id, message));
+        return result with { DroppedByBridge = bridge is null ? 0 : DroppedBy(bridge), DroppedByClient = publisher.DroppedPublishes };
     }
+
+    /// <summary>What the bridge dropped for lagging clients, all its connections together.</summary>
+    public static long DroppedBy(RosBridgeServer bridge) => bridge.GetConnectionStatistics().Sum(c => c.DroppedMessages);
 
     /// <summary>What a user writes: <c>Publish</c> in a loop, which waits only when the socket's outgoing queue is full.</summary>
     private static Func<int, Task<int>> PlainLoop(RosSocket publisher, string id, Message message) => total =>

@@ -41,7 +41,7 @@ public static class RoslibjsThroughput
         Process? node = null;
         try
         {
-            return await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
+            LoopResult result = await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
             {
                 node = Start("node", Folder, "pubsub.mjs", new Uri(bridge.Uri, "/pub").ToString(), topic.Name, kind, Invariant(bytes), Invariant(total));
                 // Its one line comes once every publish call has returned; what it says it sent is what is counted.
@@ -54,6 +54,7 @@ public static class RoslibjsThroughput
                 using JsonDocument said = JsonDocument.Parse(line);
                 return said.RootElement.GetProperty("sent").GetInt32();
             });
+            return result with { DroppedByBridge = RosSocketThroughput.DroppedBy(bridge) };
         }
         finally
         {
