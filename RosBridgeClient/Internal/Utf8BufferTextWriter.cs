@@ -65,6 +65,18 @@ internal sealed class Utf8BufferTextWriter : TextWriter
     /// <inheritdoc />
     public override void Flush() => Encode(flush: true);
 
+    /// <summary>
+    /// Writes <paramref name="bytes"/> as base64 straight into the buffer, after what is pending:
+    /// the 4/3 of a large array goes in once, in UTF-8, never as characters.
+    /// </summary>
+    public void WriteBase64(ReadOnlySpan<byte> bytes)
+    {
+        Encode(flush: true);
+        int length = System.Buffers.Text.Base64.GetMaxEncodedToUtf8Length(bytes.Length);
+        System.Buffers.Text.Base64.EncodeToUtf8(bytes, output.GetSpan(length), out _, out int written);
+        output.Advance(written);
+    }
+
     protected override void Dispose(bool disposing)
     {
         if (disposing && pending.Length > 0)

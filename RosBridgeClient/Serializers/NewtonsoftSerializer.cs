@@ -59,7 +59,7 @@ public sealed class NewtonsoftSerializer : ISerializer
         try
         {
             using (var text = new Utf8BufferTextWriter(output))
-            using (var json = new JsonTextWriter(text))
+            using (var json = new Utf8BufferJsonWriter(text))
             {
                 Writer.Serialize(json, value);
             }
