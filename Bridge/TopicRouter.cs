@@ -4,6 +4,7 @@ using System;
 using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Linq;
+using System.Text.Json;
 using RosSharp.Bridge.Compression;
 using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
@@ -25,16 +26,14 @@ internal sealed class TopicRouter
 {
     private readonly object gate = new();
     private readonly Dictionary<string, Topic> topics = new(StringComparer.Ordinal);
-    private readonly ISerializer serializer;
     private readonly TypeRegistry types;
 
     // The topics whose type has a definition, read without the lock on each publish: a topic of
     // an unknown type costs one lookup more than before.
     private readonly ConcurrentDictionary<string, MessageConformer> conformers = new(StringComparer.Ordinal);
 
-    public TopicRouter(ISerializer serializer, TypeRegistry types)
+    public TopicRouter(TypeRegistry types)
     {
-        this.serializer = serializer;
         this.types = types;
     }
 
@@ -98,21 +97,30 @@ internal sealed class TopicRouter
         }
     }
 
-    public void Publish(BridgeConnection client, string topic, RawJson msg)
+    /// <summary>
+    /// Relays one <c>publish</c>: <paramref name="msg"/> is the message as parsed in the frame that
+    /// brought it, checked and completed when its type is known, and written once, in UTF-8, into
+    /// the one frame every subscriber gets (see <see cref="PublishFrame"/>).
+    /// </summary>
+    public void Publish(BridgeConnection client, string topic, JsonElement msg)
     {
+        byte[] json;
         if (conformers.TryGetValue(topic, out MessageConformer? conformer))
         {
             try
             {
-                msg = conformer.Conform(msg);
+                json = conformer.ConformPublish(topic, msg);
             }
             catch (ConformanceException e)
             {
                 throw new OperationRefusedException($"publish: {e.Message}; the message was not published on {topic}.");
             }
         }
+        else
+        {
+            json = PublishFrame.Relay(topic, msg);
+        }
 
-        byte[] json = serializer.Serialize(new Publication { topic = topic, msg = msg });
         lock (gate)
         {
             if (!topics.TryGetValue(topic, out Topic? state))
