@@ -1,10 +1,10 @@
 namespace RosSharp.RosBridgeClient.Compression;
 
 using System;
-using System.Buffers.Binary;
 using System.Formats.Cbor;
 using System.IO;
 using System.Text.Json;
+using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// Turns one CBOR frame from rosbridge (<c>compression: "cbor"</c> or <c>"cbor-raw"</c>) into the
@@ -31,23 +31,35 @@ internal static class CborToJson
     /// <exception cref="FormatException">The bytes are not one well-formed CBOR item that JSON can express.</exception>
     public static byte[] Convert(ReadOnlyMemory<byte> cbor)
     {
+        using var output = new MemoryStream(cbor.Length * 2);
+        using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { SkipValidation = false, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }))
+        {
+            Walk(cbor, writer);
+        }
+
+        return output.ToArray();
+    }
+
+    /// <summary>
+    /// Checks that <paramref name="cbor"/> is what <see cref="Convert"/> takes, without writing
+    /// anything: the same walk, so a frame the direct decoder reads is one the JSON route would
+    /// have read, and a frame it would have refused is refused up front, whole.
+    /// </summary>
+    /// <exception cref="FormatException">The bytes are not one well-formed CBOR item that JSON can express.</exception>
+    public static void Check(ReadOnlyMemory<byte> cbor) => Walk(cbor, null);
+
+    private static void Walk(ReadOnlyMemory<byte> cbor, Utf8JsonWriter? writer)
+    {
         try
         {
             // Lax: rosbridge's encoders (python cbor, cbor2) write canonical-enough CBOR, but a
             // reader should not refuse a message over key order or integer width.
             var reader = new CborReader(cbor, CborConformanceMode.Lax);
-            using var output = new MemoryStream(cbor.Length * 2);
-            using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { SkipValidation = false, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }))
-            {
-                WriteItem(reader, writer, 0);
-            }
-
+            WriteItem(reader, writer, 0);
             if (reader.BytesRemaining != 0)
             {
                 throw new FormatException($"{reader.BytesRemaining} bytes follow the CBOR item.");
             }
-
-            return output.ToArray();
         }
         catch (CborContentException e)
         {
@@ -59,7 +71,7 @@ internal static class CborToJson
         }
     }
 
-    private static void WriteItem(CborReader reader, Utf8JsonWriter writer, int depth)
+    private static void WriteItem(CborReader reader, Utf8JsonWriter? writer, int depth)
     {
         if (depth > MaxDepth)
         {
@@ -70,7 +82,7 @@ internal static class CborToJson
         {
             case CborReaderState.StartMap:
                 reader.ReadStartMap();
-                writer.WriteStartObject();
+                writer?.WriteStartObject();
                 while (reader.PeekState() != CborReaderState.EndMap)
                 {
                     if (reader.PeekState() != CborReaderState.TextString)
@@ -78,77 +90,120 @@ internal static class CborToJson
                         throw new FormatException("A CBOR map key is not a text string; JSON cannot express it.");
                     }
 
-                    writer.WritePropertyName(reader.ReadTextString());
+                    if (writer is null)
+                    {
+                        CheckText(reader);
+                    }
+                    else
+                    {
+                        writer.WritePropertyName(reader.ReadTextString());
+                    }
+
                     WriteItem(reader, writer, depth + 1);
                 }
 
                 reader.ReadEndMap();
-                writer.WriteEndObject();
+                writer?.WriteEndObject();
                 break;
             case CborReaderState.StartArray:
                 reader.ReadStartArray();
-                writer.WriteStartArray();
+                writer?.WriteStartArray();
                 while (reader.PeekState() != CborReaderState.EndArray)
                 {
                     WriteItem(reader, writer, depth + 1);
                 }
 
                 reader.ReadEndArray();
-                writer.WriteEndArray();
+                writer?.WriteEndArray();
                 break;
             case CborReaderState.UnsignedInteger:
-                writer.WriteNumberValue(reader.ReadUInt64());
+                ulong unsigned = reader.ReadUInt64();
+                writer?.WriteNumberValue(unsigned);
                 break;
             case CborReaderState.NegativeInteger:
                 ulong encoded = reader.ReadCborNegativeIntegerRepresentation();
-                if (encoded > long.MaxValue)
+                if (writer is not null)
                 {
                     // Below long.MinValue: no ROS integer type holds it, JSON can only approximate it.
-                    writer.WriteNumberValue(-1.0 - encoded);
-                }
-                else
-                {
-                    writer.WriteNumberValue(-1L - (long)encoded);
+                    if (encoded > long.MaxValue)
+                    {
+                        writer.WriteNumberValue(-1.0 - encoded);
+                    }
+                    else
+                    {
+                        writer.WriteNumberValue(-1L - (long)encoded);
+                    }
                 }
 
                 break;
             case CborReaderState.HalfPrecisionFloat:
             case CborReaderState.SinglePrecisionFloat:
-                WriteFloat(writer, reader.ReadSingle());
+                float single = reader.ReadSingle();
+                if (writer is not null)
+                {
+                    WriteFloat(writer, single);
+                }
+
                 break;
             case CborReaderState.DoublePrecisionFloat:
-                WriteFloat(writer, reader.ReadDouble());
+                double value = reader.ReadDouble();
+                if (writer is not null)
+                {
+                    WriteFloat(writer, value);
+                }
+
                 break;
             case CborReaderState.TextString:
-                writer.WriteStringValue(reader.ReadTextString());
+                if (writer is null)
+                {
+                    CheckText(reader);
+                }
+                else
+                {
+                    writer.WriteStringValue(reader.ReadTextString());
+                }
+
                 break;
             case CborReaderState.StartIndefiniteLengthTextString:
-                writer.WriteStringValue(reader.ReadTextString());
+                string chunked = reader.ReadTextString();
+                writer?.WriteStringValue(chunked);
                 break;
             case CborReaderState.ByteString:
                 // Without a copy: an image's pixels go straight from the frame into base64.
-                writer.WriteBase64StringValue(reader.ReadDefiniteLengthByteString().Span);
+                ReadOnlyMemory<byte> bytes = reader.ReadDefiniteLengthByteString();
+                writer?.WriteBase64StringValue(bytes.Span);
                 break;
             case CborReaderState.StartIndefiniteLengthByteString:
-                writer.WriteBase64StringValue(reader.ReadByteString());
+                byte[] joined = reader.ReadByteString();
+                writer?.WriteBase64StringValue(joined);
                 break;
             case CborReaderState.Boolean:
-                writer.WriteBooleanValue(reader.ReadBoolean());
+                bool flag = reader.ReadBoolean();
+                writer?.WriteBooleanValue(flag);
                 break;
             case CborReaderState.Null:
                 reader.ReadNull();
-                writer.WriteNullValue();
+                writer?.WriteNullValue();
                 break;
             case CborReaderState.SimpleValue:
                 // undefined (23) and unassigned simple values: JSON's nearest is null.
                 reader.ReadSimpleValue();
-                writer.WriteNullValue();
+                writer?.WriteNullValue();
                 break;
             case CborReaderState.Tag:
                 WriteTagged(reader, writer, depth);
                 break;
             default:
                 throw new FormatException($"CBOR item of kind {reader.PeekState()} has no JSON form.");
+        }
+    }
+
+    // What ReadTextString refuses, checked without making the string.
+    private static void CheckText(CborReader reader)
+    {
+        if (!Utf8Text.IsValid(reader.ReadDefiniteLengthTextStringBytes().Span))
+        {
+            throw new FormatException("Malformed CBOR: a text string is not valid UTF-8.");
         }
     }
 
@@ -177,11 +232,11 @@ internal static class CborToJson
         }
     }
 
-    private static void WriteTagged(CborReader reader, Utf8JsonWriter writer, int depth)
+    private static void WriteTagged(CborReader reader, Utf8JsonWriter? writer, int depth)
     {
         CborTag tag = reader.ReadTag();
         ulong number = (ulong)tag;
-        if (number < 64 || number > 87)
+        if (!TypedArray.IsTypedArrayTag(number))
         {
             // Other tags (dates, bignums, self-describe) annotate a value JSON already has a form for.
             WriteItem(reader, writer, depth + 1);
@@ -193,137 +248,48 @@ internal static class CborToJson
             throw new FormatException($"CBOR typed array tag {number} does not hold a byte string.");
         }
 
-        byte[] bytes = reader.ReadByteString();
-        if (number is 64 or 68)
+        ReadOnlyMemory<byte> bytes = reader.PeekState() == CborReaderState.ByteString ? reader.ReadDefiniteLengthByteString() : reader.ReadByteString();
+        if (TypedArray.IsByteTag(number))
         {
             // uint8 arrays: rosbridge's JSON form of uint8[] is base64.
-            writer.WriteBase64StringValue(bytes);
+            writer?.WriteBase64StringValue(bytes.Span);
             return;
         }
 
         TypedArray layout = TypedArray.Of(number);
-        if (bytes.Length % layout.Size != 0)
+        int count = layout.CountOf(bytes.Length, number);
+        if (writer is null)
         {
-            throw new FormatException($"CBOR typed array tag {number} holds {bytes.Length} bytes, not a whole number of {layout.Size}-byte elements.");
+            return;
         }
 
         writer.WriteStartArray();
-        for (int offset = 0; offset < bytes.Length; offset += layout.Size)
+        ReadOnlySpan<byte> span = bytes.Span;
+        for (int i = 0; i < count; i++)
         {
-            WriteElement(writer, layout, bytes.AsSpan(offset, layout.Size));
+            ReadOnlySpan<byte> e = span.Slice(i * layout.Size, layout.Size);
+            switch (layout.Kind)
+            {
+                case TypedArrayKind.Unsigned:
+                    writer.WriteNumberValue(layout.ReadUnsigned(e));
+                    break;
+                case TypedArrayKind.Signed:
+                    writer.WriteNumberValue(layout.ReadSigned(e));
+                    break;
+                default:
+                    if (layout.Size == 8)
+                    {
+                        WriteFloat(writer, layout.ReadDouble(e));
+                    }
+                    else
+                    {
+                        WriteFloat(writer, layout.ReadSingle(e));
+                    }
+
+                    break;
+            }
         }
 
         writer.WriteEndArray();
-    }
-
-    private static void WriteElement(Utf8JsonWriter writer, TypedArray layout, ReadOnlySpan<byte> e)
-    {
-        bool little = layout.LittleEndian;
-        switch (layout.Kind)
-        {
-            case ElementKind.Unsigned:
-                ulong u = layout.Size switch
-                {
-                    1 => e[0],
-                    2 => little ? BinaryPrimitives.ReadUInt16LittleEndian(e) : BinaryPrimitives.ReadUInt16BigEndian(e),
-                    4 => little ? BinaryPrimitives.ReadUInt32LittleEndian(e) : BinaryPrimitives.ReadUInt32BigEndian(e),
-                    _ => little ? BinaryPrimitives.ReadUInt64LittleEndian(e) : BinaryPrimitives.ReadUInt64BigEndian(e),
-                };
-                writer.WriteNumberValue(u);
-                break;
-            case ElementKind.Signed:
-                long s = layout.Size switch
-                {
-                    1 => (sbyte)e[0],
-                    2 => little ? BinaryPrimitives.ReadInt16LittleEndian(e) : BinaryPrimitives.ReadInt16BigEndian(e),
-                    4 => little ? BinaryPrimitives.ReadInt32LittleEndian(e) : BinaryPrimitives.ReadInt32BigEndian(e),
-                    _ => little ? BinaryPrimitives.ReadInt64LittleEndian(e) : BinaryPrimitives.ReadInt64BigEndian(e),
-                };
-                writer.WriteNumberValue(s);
-                break;
-            default:
-                if (layout.Size == 2)
-                {
-                    WriteFloat(writer, HalfToSingle(little ? BinaryPrimitives.ReadUInt16LittleEndian(e) : BinaryPrimitives.ReadUInt16BigEndian(e)));
-                }
-                else if (layout.Size == 4)
-                {
-                    int bits = little ? BinaryPrimitives.ReadInt32LittleEndian(e) : BinaryPrimitives.ReadInt32BigEndian(e);
-                    WriteFloat(writer, BitConverter.Int32BitsToSingle(bits));
-                }
-                else
-                {
-                    long bits = little ? BinaryPrimitives.ReadInt64LittleEndian(e) : BinaryPrimitives.ReadInt64BigEndian(e);
-                    WriteFloat(writer, BitConverter.Int64BitsToDouble(bits));
-                }
-
-                break;
-        }
-    }
-
-    // IEEE 754 binary16 to binary32; netstandard2.1 has no System.Half.
-    private static float HalfToSingle(ushort half)
-    {
-        int sign = (half >> 15) & 1;
-        int exponent = (half >> 10) & 0x1F;
-        int fraction = half & 0x3FF;
-        float magnitude = exponent switch
-        {
-            0 => fraction * (1f / (1 << 24)),
-            31 => fraction == 0 ? float.PositiveInfinity : float.NaN,
-            _ => (1f + (fraction / 1024f)) * (float)Math.Pow(2, exponent - 15),
-        };
-        return sign == 1 ? -magnitude : magnitude;
-    }
-
-    private enum ElementKind
-    {
-        Unsigned,
-        Signed,
-        Float,
-    }
-
-    // RFC 8746 §2: tag 64 + f·16 + s·8 + l·4 + ll, with f float, s signed, l little-endian, ll the size.
-    private readonly struct TypedArray
-    {
-        private TypedArray(ElementKind kind, int size, bool littleEndian)
-        {
-            Kind = kind;
-            Size = size;
-            LittleEndian = littleEndian;
-        }
-
-        public ElementKind Kind { get; }
-
-        public int Size { get; }
-
-        public bool LittleEndian { get; }
-
-        public static TypedArray Of(ulong tag)
-        {
-            int bits = (int)(tag - 64);
-            bool isFloat = (bits & 0x10) != 0;
-            bool signed = (bits & 0x08) != 0;
-            bool little = (bits & 0x04) != 0;
-            int ll = bits & 0x03;
-            if (isFloat)
-            {
-                // Tags 80–87: ll alone gives the size (16, 32, 64, 128 bits); s is 0 below tag 88.
-                int size = 2 << ll;
-                if (size > 8)
-                {
-                    throw new FormatException($"CBOR typed array tag {tag} holds 128-bit floats, which no ROS type has.");
-                }
-
-                return new TypedArray(ElementKind.Float, size, little);
-            }
-
-            if (signed && ll == 0 && little)
-            {
-                throw new FormatException("CBOR tag 76 is reserved, not a typed array.");
-            }
-
-            return new TypedArray(signed ? ElementKind.Signed : ElementKind.Unsigned, 1 << ll, little);
-        }
     }
 }

@@ -5,11 +5,12 @@ using System.Linq;
 using System.Text;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Serializers;
+using RosSharp.RosBridgeClient.Serializers.Cbor;
 
 /// <summary>
-/// What a socket does with each frame it receives: unpacks CBOR frames, <c>png</c> messages and
-/// <c>fragment</c> series to the JSON text they stand for, so everything past that point sees one
-/// format, then routes the message by its op to the registry it is for. Runs on the receive loop:
+/// What a socket does with each frame it receives: reads CBOR frames as envelopes of their own
+/// (<see cref="CborIncomingMessage"/>), unpacks <c>png</c> messages and <c>fragment</c> series to
+/// the JSON text they stand for, then routes the message by its op to the registry it is for. Runs on the receive loop:
 /// nothing here may run user code or block, so each handler's work is only ever queued.
 /// </summary>
 internal sealed class IncomingOperations
@@ -83,19 +84,36 @@ internal sealed class IncomingOperations
             return;
         }
 
-        byte[] json;
+        IncomingMessage message;
         try
         {
-            json = CborToJson.Convert(frame);
+            message = ReadCbor(frame);
         }
         catch (FormatException e)
         {
             log.WarnRepeated("Skipped an unreadable binary message", $"Skipped a binary message from the bridge: {e.Message}");
             return;
         }
+        catch (RosSerializationException e)
+        {
+            log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
+            return;
+        }
 
-        Receive(json);
+        Route(message);
     }
+
+    /// <summary>
+    /// A binary frame as an envelope. With the built-in serializers, read directly, its payloads
+    /// decoded straight into their types (no JSON, no base64 of a byte string); a user's own
+    /// serializer gets the frame's JSON form, as it always has.
+    /// </summary>
+    private IncomingMessage ReadCbor(byte[] frame) => serializer switch
+    {
+        MicrosoftSerializer => CborIncomingMessage.Read(frame, serializer, ignoreCase: false),
+        NewtonsoftSerializer => CborIncomingMessage.Read(frame, serializer, ignoreCase: true),
+        _ => serializer.Parse(CborToJson.Convert(frame)),
+    };
 
     /// <summary>Parses and routes one message.</summary>
     private void Receive(byte[] utf8)
@@ -111,6 +129,12 @@ internal sealed class IncomingOperations
             return;
         }
 
+        Route(message);
+    }
+
+    /// <summary>Routes one parsed message by its op.</summary>
+    private void Route(IncomingMessage message)
+    {
         string? op = message.Op;
         switch (op)
         {

@@ -15,10 +15,6 @@ public sealed class MicrosoftSerializer : ISerializer
 
     internal static readonly JsonSerializerOptions Options = CreateOptions();
 
-#if !NET8_0_OR_GREATER
-    private static readonly System.Text.UTF8Encoding StrictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
-#endif
-
     /// <inheritdoc />
     public string Name => "microsoft";
 
@@ -58,7 +54,7 @@ public sealed class MicrosoftSerializer : ISerializer
     {
         // JsonDocument checks the UTF-8 of strings only when they are read; a bad byte would then
         // surface as an InvalidOperationException on the receive loop, far from here.
-        if (!IsUtf8(utf8Json.Span))
+        if (!Utf8Text.IsValid(utf8Json.Span))
         {
             throw new RosSerializationException("The message is not valid UTF-8.");
         }
@@ -117,23 +113,6 @@ public sealed class MicrosoftSerializer : ISerializer
         {
             throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
         }
-    }
-
-    private static bool IsUtf8(ReadOnlySpan<byte> text)
-    {
-#if NET8_0_OR_GREATER
-        return System.Text.Unicode.Utf8.IsValid(text);
-#else
-        try
-        {
-            _ = StrictUtf8.GetCharCount(text);
-            return true;
-        }
-        catch (System.Text.DecoderFallbackException)
-        {
-            return false;
-        }
-#endif
     }
 
     private static JsonSerializerOptions CreateOptions()
