@@ -120,7 +120,7 @@ internal sealed class TopicRouter
                 return; // Nobody advertises or subscribes: nothing to deliver or latch.
             }
 
-            var publish = new OutgoingPublish(topic, state.Type, json);
+            var publish = new OutgoingPublish(topic, state.Type, json, conformer);
             if (state.Publishers.TryGetValue(client, out Dictionary<string, bool>? advertisements) && advertisements.ContainsValue(true))
             {
                 state.Latched[client] = publish;

@@ -1,7 +1,9 @@
 namespace RosSharp.Bridge.Compression;
 
 using System;
+using System.Collections.Generic;
 using System.Text.Json;
+using RosSharp.Bridge.Types;
 
 /// <summary>
 /// One relayed <c>publish</c> and its encodings, each made at most once however many subscribers
@@ -12,16 +14,22 @@ internal sealed class OutgoingPublish
 {
     private readonly string topic;
     private readonly string? type;
+    private readonly IReadOnlyList<MessageShape>? shapes;
     private byte[]? png;
     private byte[]? cbor;
     private byte[]? raw;
     private string? rawError;
     private string? cborError;
 
-    public OutgoingPublish(string topic, string? type, byte[] json)
+    /// <param name="topic">The topic it was published on.</param>
+    /// <param name="type">The topic's type, if known.</param>
+    /// <param name="json">The publish as JSON text, with its message checked against <paramref name="conformer"/>'s type.</param>
+    /// <param name="conformer">The topic's type as the bridge knows it, so that the CBOR form has rosbridge's byte strings and typed arrays; <c>null</c> when it has no definition.</param>
+    public OutgoingPublish(string topic, string? type, byte[] json, MessageConformer? conformer = null)
     {
         this.topic = topic;
         this.type = type;
+        shapes = conformer?.Shapes;
         Json = json;
     }
 
@@ -42,7 +50,7 @@ internal sealed class OutgoingPublish
                     try
                     {
                         using JsonDocument document = Parse();
-                        cbor = JsonToCbor.Publish(topic, document.RootElement.GetProperty("msg"), type);
+                        cbor = JsonToCbor.Publish(topic, document.RootElement.GetProperty("msg"), shapes, Json.Length);
                     }
                     catch (JsonException e)
                     {

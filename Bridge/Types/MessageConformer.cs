@@ -19,6 +19,9 @@ internal sealed class MessageConformer
         this.candidates = candidates;
     }
 
+    /// <summary>The type's definitions, in the order messages are tried against them.</summary>
+    public IReadOnlyList<MessageShape> Shapes => candidates;
+
     /// <summary>The type's name as the first dialect that defines it writes it.</summary>
     public string TypeName => candidates[0].TypeName;
 

@@ -196,7 +196,7 @@ public class MessageJsonTests
 
     private static IEnumerable<Type> AllMessageTypes() => Types.Value.Values;
 
-    private static Type TypeNamed(string name) => Types.Value[name];
+    internal static Type TypeNamed(string name) => Types.Value[name];
 
     /// <summary>The dialect and the name below the MessageTypes namespace (<c>Ros1 Std.String</c>), short enough for a test's display name.</summary>
     private static string ShortName(Type type) =>
