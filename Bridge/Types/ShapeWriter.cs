@@ -92,7 +92,11 @@ internal sealed class ShapeWriter
     private static string Written(MessageShape shape, Action<ShapeWriter> write)
     {
         var buffer = new ArrayBufferWriter<byte>();
-        using (var writer = new Utf8JsonWriter(buffer, new JsonWriterOptions { SkipValidation = true }))
+        // Escaped only where JSON needs it, as the rest of the bridge's output (MicrosoftSerializer)
+        // and rosbridge's json.dumps write it: the default encoder's \u002B for every + of a base64
+        // image made each reader unescape 1.4 MB before decoding it (a 1 MiB image took a
+        // subscriber 20 ms instead of 1 ms, the cbor encoding 18 ms instead of 2).
+        using (var writer = new Utf8JsonWriter(buffer, new JsonWriterOptions { SkipValidation = true, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }))
         {
             write(new ShapeWriter(shape, writer));
         }
