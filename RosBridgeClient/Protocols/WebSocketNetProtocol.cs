@@ -1,7 +1,7 @@
 namespace RosSharp.RosBridgeClient.Protocols;
 
 using System;
-using System.IO;
+using System.Buffers;
 using System.Net.Security;
 using System.Net.WebSockets;
 using System.Threading;
@@ -106,15 +106,23 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
     }
 
     /// <inheritdoc />
+    /// <remarks>
+    /// A message that fits one read is copied once, out of the receive buffer. A longer one is read
+    /// straight into an array rented from the pool, grown by doubling, and copied once into the
+    /// array handed over: no stream whose every growth is another copy and, past 85 KB, another
+    /// large-object array left behind.
+    /// </remarks>
     public async Task<byte[]?> ReceiveAsync(CancellationToken cancellationToken)
     {
-        MemoryStream? message = null;
+        byte[]? assembly = null;
+        int assembled = 0;
         long length = 0;
         try
         {
             while (true)
             {
-                WebSocketReceiveResult result = await socket.ReceiveAsync(new ArraySegment<byte>(buffer), cancellationToken).ConfigureAwait(false);
+                Memory<byte> target = assembly is null ? buffer : Room(ref assembly, assembled);
+                ValueWebSocketReceiveResult result = await socket.ReceiveAsync(target, cancellationToken).ConfigureAwait(false);
                 if (result.MessageType == WebSocketMessageType.Close)
                 {
                     return null;
@@ -126,7 +134,8 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
                 {
                     // Over the limit: the rest is read into the one buffer and forgotten, so a
                     // hostile frame costs no memory and the connection stays usable.
-                    message = null;
+                    Return(ref assembly);
+                    assembled = 0;
                     if (result.EndOfMessage)
                     {
                         skipped?.Invoke(OversizedMessage.Describe(Uri, length, maxBytes));
@@ -136,19 +145,24 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
                     continue;
                 }
 
-                if (result.EndOfMessage && message is null)
+                if (assembly is null)
                 {
-                    // The common case: the whole message in one read, copied once.
-                    var whole = new byte[result.Count];
-                    Buffer.BlockCopy(buffer, 0, whole, 0, result.Count);
-                    return whole;
+                    if (result.EndOfMessage)
+                    {
+                        // The common case: the whole message in one read, copied once.
+                        return buffer.AsSpan(0, result.Count).ToArray();
+                    }
+
+                    assembly = ArrayPool<byte>.Shared.Rent(2 * ReceiveChunk);
+                    buffer.AsSpan(0, result.Count).CopyTo(assembly);
+                    assembled = result.Count;
+                    continue;
                 }
 
-                message ??= new MemoryStream();
-                message.Write(buffer, 0, result.Count);
+                assembled += result.Count;
                 if (result.EndOfMessage)
                 {
-                    return message.ToArray();
+                    return assembly.AsSpan(0, assembled).ToArray();
                 }
             }
         }
@@ -164,6 +178,33 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver
         {
             // A reset or an abrupt end: the connection is over, which the caller learns from null.
             return null;
+        }
+        finally
+        {
+            Return(ref assembly);
+        }
+    }
+
+    // At least a receive chunk free after the assembled bytes, in a pooled array twice as large when not.
+    private static Memory<byte> Room(ref byte[] assembly, int assembled)
+    {
+        if (assembly.Length - assembled < ReceiveChunk)
+        {
+            byte[] larger = ArrayPool<byte>.Shared.Rent((int)Math.Min((long)assembly.Length * 2, int.MaxValue));
+            assembly.AsSpan(0, assembled).CopyTo(larger);
+            ArrayPool<byte>.Shared.Return(assembly);
+            assembly = larger;
+        }
+
+        return assembly.AsMemory(assembled);
+    }
+
+    private static void Return(ref byte[]? assembly)
+    {
+        if (assembly is not null)
+        {
+            ArrayPool<byte>.Shared.Return(assembly);
+            assembly = null;
         }
     }
 
