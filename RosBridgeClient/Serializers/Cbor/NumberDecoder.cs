@@ -25,7 +25,8 @@ internal abstract class NumberDecoder<T> : CborDecoder<T>
                 return encoded > long.MaxValue ? throw Mismatch() : FromSigned(-1L - (long)encoded);
             case CborReaderState.DoublePrecisionFloat:
                 return FromDouble(reader.ReadDouble());
-            case CborReaderState.SinglePrecisionFloat:
+            case CborReaderState.SinglePrecisionFloat or CborReaderState.HalfPrecisionFloat:
+                // Encoders that shrink floats do it only where no precision is lost; the value is exact.
                 return FromSingle(reader.ReadSingle());
             default:
                 return IsNull(reader) ? FromNull() : throw Mismatch();
@@ -38,8 +39,7 @@ internal abstract class NumberDecoder<T> : CborDecoder<T>
         TypedArrayKind.Unsigned => FromUnsigned(layout.ReadUnsigned(element)),
         TypedArrayKind.Signed => FromSigned(layout.ReadSigned(element)),
         _ when layout.Size == 8 => FromDouble(layout.ReadDouble(element)),
-        _ when layout.Size == 4 => FromSingle(layout.ReadSingle(element)),
-        _ => throw Mismatch(),
+        _ => FromSingle(layout.ReadSingle(element)),
     };
 
     protected abstract T FromUnsigned(ulong value);
