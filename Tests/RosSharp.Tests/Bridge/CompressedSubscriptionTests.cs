@@ -92,6 +92,50 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
 
     [Theory]
     [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
+    public async Task A_cbor_subscriber_gets_typed_arrays_and_nested_messages_as_a_plain_one(string transport, string serializer)
+    {
+        // The bridge writes these by their definitions: float32[] as typed arrays, the
+        // PointField[] list of maps, uint8[] as a byte string; the client reads them directly.
+        string scans = Names.Unique("/scans");
+        string clouds = Names.Unique("/clouds");
+        await using RosSocket subscriber = await TestTransports.ConnectAsync(transport, serializer, bridge.Uri, output);
+        await using RosSocket plain = await BridgeClient.ConnectAsync(bridge.Uri);
+        var cborScans = new Inbox<Sensor.LaserScan>();
+        var plainScans = new Inbox<Sensor.LaserScan>();
+        var cborClouds = new Inbox<Sensor.PointCloud2>();
+        var plainClouds = new Inbox<Sensor.PointCloud2>();
+        subscriber.Subscribe<Sensor.LaserScan>(scans, cborScans.Add, compression: "cbor");
+        subscriber.Subscribe<Sensor.PointCloud2>(clouds, cborClouds.Add, compression: "cbor");
+        plain.Subscribe<Sensor.LaserScan>(scans, plainScans.Add);
+        plain.Subscribe<Sensor.PointCloud2>(clouds, plainClouds.Add);
+        await subscriber.CaughtUpAsync();
+        await plain.CaughtUpAsync();
+
+        var scan = new Sensor.LaserScan { header = { frame_id = "laser ✓", seq = 2 }, angle_min = -1.5f, angle_increment = 0.25f, range_max = 30, ranges = Enumerable.Range(0, 1000).Select(i => i * 0.03f).ToArray(), intensities = new[] { 1e-3f, 3e38f } };
+        var cloud = new Sensor.PointCloud2
+        {
+            header = { frame_id = "map" },
+            height = 1,
+            width = 2,
+            fields = new[] { new Sensor.PointField { name = "x", offset = 0, datatype = 7, count = 1 }, new Sensor.PointField { name = "y", offset = 4, datatype = 7, count = 1 } },
+            point_step = 8,
+            row_step = 16,
+            data = Payloads(16),
+            is_dense = true,
+        };
+        await plain.PublishAsync(plain.Advertise<Sensor.LaserScan>(scans), scan);
+        await plain.PublishAsync(plain.Advertise<Sensor.PointCloud2>(clouds), cloud);
+
+        Sensor.LaserScan scanViaCbor = await cborScans.NextAsync(Generous);
+        Sensor.PointCloud2 cloudViaCbor = await cborClouds.NextAsync(Generous);
+        Assert.Equal(scan.ranges, scanViaCbor.ranges);
+        Assert.Equal(cloud.data, cloudViaCbor.data);
+        Assert.Equal(JsonSerializer.Serialize(await plainScans.NextAsync(Generous)), JsonSerializer.Serialize(scanViaCbor));
+        Assert.Equal(JsonSerializer.Serialize(await plainClouds.NextAsync(Generous)), JsonSerializer.Serialize(cloudViaCbor));
+    }
+
+    [Theory]
+    [MemberData(nameof(TestTransports.WithSerializers), MemberType = typeof(TestTransports))]
     public async Task A_cbor_raw_subscriber_gets_the_ROS_1_serialized_bytes_of_a_string(string transport, string serializer)
     {
         string topic = Names.Unique("/raw");
