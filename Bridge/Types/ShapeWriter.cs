@@ -51,7 +51,15 @@ internal sealed class ShapeWriter
         new ShapeWriter(shape, output).Whole(shape, message);
 
     /// <summary>How the writers this class writes into are made.</summary>
-    public static JsonWriterOptions WriterOptions { get; } = new() { SkipValidation = true };
+    // Escaped only where JSON needs it, as the rest of the bridge's output (MicrosoftSerializer)
+    // and rosbridge's json.dumps write it: the default encoder's \u002B for every + of a base64
+    // image made each reader unescape 1.4 MB before decoding it (a 1 MiB image took a subscriber
+    // 20 ms instead of 1 ms, the cbor encoding 18 ms instead of 2).
+    public static JsonWriterOptions WriterOptions { get; } = new()
+    {
+        SkipValidation = true,
+        Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping,
+    };
 
     /// <summary>
     /// A request or goal from <c>args</c>, which rosbridge reads three ways: an object as the
