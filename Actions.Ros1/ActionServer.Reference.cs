@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actionlib;
 
 using System;
+using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
 using RosSharp.RosBridgeClient.Actions.Ros1;
@@ -72,7 +73,6 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     protected float timeStep = 0.2f;
 
     private static readonly Log Silent = _ => { };
-    private readonly object gate = new();
     private ActionServer<TGoal, TFeedback, TResult>? engine;
     private volatile GoalContext<TGoal, TFeedback, TResult>? current;
 
@@ -80,56 +80,40 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     /// <exception cref="InvalidOperationException">The constructor left <see cref="rosSocket"/>, <see cref="actionName"/> or <see cref="action"/> unset.</exception>
     public void Initialize()
     {
-        ActionServer<TGoal, TFeedback, TResult> created;
-        lock (gate)
+        if (Volatile.Read(ref engine) is not null)
         {
-            if (engine is not null)
-            {
-                return;
-            }
-
-            if (rosSocket is null || string.IsNullOrWhiteSpace(actionName) || action is null)
-            {
-                throw new InvalidOperationException("Set rosSocket, actionName and action in the constructor before initializing the action server.");
-            }
-
-            var options = new ActionServerOptions
-            {
-                Policy = GoalPolicy.Simple,
-                StatusPeriod = TimeSpan.FromSeconds(timeStep > 0 ? timeStep : 0.2),
-            };
-            created = new ActionServer<TGoal, TFeedback, TResult>(
-                rosSocket,
-                actionName,
-                options,
-                Log,
-                OnHandedOver,
-                OnCancelRequested);
-            engine = created;
+            return;
         }
 
-        created.Start();
+        if (rosSocket is null || string.IsNullOrWhiteSpace(actionName) || action is null)
+        {
+            throw new InvalidOperationException("Set rosSocket, actionName and action in the constructor before initializing the action server.");
+        }
+
+        var options = new ActionServerOptions
+        {
+            Policy = GoalPolicy.Simple,
+            StatusPeriod = TimeSpan.FromSeconds(timeStep > 0 ? timeStep : 0.2),
+            Log = log is null || log == Silent ? null : log,
+        };
+        var created = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnHandedOver, OnCancelRequested, options);
+
+        // A second Initialize racing this one keeps the first server; the spare was never started.
+        if (Interlocked.CompareExchange(ref engine, created, null) is null)
+        {
+            created.Start();
+        }
     }
 
     /// <summary>Stops taking goals; a goal under way ends (aborted, or rejected if never accepted) and the topics are withdrawn. No hooks run.</summary>
-    public void Terminate()
-    {
-        ActionServer<TGoal, TFeedback, TResult>? stopping;
-        lock (gate)
-        {
-            stopping = engine;
-            engine = null;
-        }
-
-        // StopAsync finishes synchronously: the goals end and the topics are withdrawn before it returns.
-        stopping?.StopAsync().GetAwaiter().GetResult();
-    }
+    public void Terminate() =>
+        Interlocked.Exchange(ref engine, null)?.StopAsync().GetAwaiter().GetResult();
 
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/>, or <see cref="ActionStatus.NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => current?.Status ?? ActionStatus.NO_GOAL;
 
     /// <summary>Publishes the status array now (it is also published on change, at most once per 50 ms, and every <see cref="timeStep"/>).</summary>
-    public void PublishStatus() => engine?.PublishStatus();
+    public void PublishStatus() => Volatile.Read(ref engine)?.PublishStatus();
 
     /// <summary>Publishes <c>action.action_feedback.feedback</c> for the current goal, with its id and status; refused unless it is active or preempting.</summary>
     public void PublishFeedback()
@@ -137,7 +121,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         GoalContext<TGoal, TFeedback, TResult>? goal = current;
         if (goal is null)
         {
-            Log.Warn($"{actionName}: feedback refused: there is no goal.");
+            Warn($"{actionName}: feedback refused: there is no goal.");
             return;
         }
 
@@ -151,9 +135,9 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     public void PublishResult()
     {
         GoalContext<TGoal, TFeedback, TResult>? goal = current;
-        if (goal is not null && !GoalTransitions.IsTerminal(goal.Status))
+        if (goal is not null && !goal.Completion.IsCompleted)
         {
-            Log.Warn($"{actionName}: a result is published when goal {goal.GoalId.id} ends; call SetSucceeded, SetAborted or SetCanceled.");
+            Warn($"{actionName}: a result is published when goal {goal.GoalId.id} ends; call SetSucceeded, SetAborted or SetCanceled.");
         }
     }
 
@@ -167,22 +151,17 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         GoalContext<TGoal, TFeedback, TResult>? goal = current;
         if (goal is null)
         {
-            Log.Warn($"{actionName}: cannot set the status to {status}: there is no goal.");
+            Warn($"{actionName}: cannot set the status to {status}: there is no goal.");
             return;
         }
 
-        ActionStatus from = goal.Status;
-        if (from == status)
+        if (goal.Status == status)
         {
             PublishStatus();
         }
-        else if (GoalTransitions.TryFindEvent(from, status, out GoalEvent trigger))
-        {
-            goal.Fire(trigger, null, action.action_result.result);
-        }
         else
         {
-            Log.Warn($"Goal {goal.GoalId.id} of {actionName}: no transition leads from {from} to {status}; refused.");
+            goal.MoveTo(status, action.action_result.result);
         }
     }
 
@@ -226,14 +205,25 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>Ends the current goal as preempted or recalled with <paramref name="result"/>, or <c>action.action_result.result</c> (then <see cref="OnGoalCanceled"/>).</summary>
     protected void SetCanceled(TResult? result = null, string text = "") => Transition(GoalEvent.Canceled, text, result);
 
-    private LogSink Log => log is null || log == Silent ? rosSocket.LogSink : new LogSink(null, log);
+    // The subclass's log once set, else the socket's, as the engine's own lines go.
+    private void Warn(string line)
+    {
+        if (log is null || log == Silent)
+        {
+            rosSocket.LogSink.Warn(line);
+        }
+        else
+        {
+            log(line);
+        }
+    }
 
     private void Transition(GoalEvent trigger, string text, TResult? result)
     {
         GoalContext<TGoal, TFeedback, TResult>? goal = current;
         if (goal is null)
         {
-            Log.Warn($"{actionName}: {trigger} refused: there is no goal.");
+            Warn($"{actionName}: {trigger} refused: there is no goal.");
             return;
         }
 
@@ -244,7 +234,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
 
         // A rejected goal has no result of its own; the shared one may still hold the last goal's.
         TResult? sent = trigger == GoalEvent.Reject ? null : action.action_result.result;
-        if (goal.Fire(trigger, text, sent, quiet: false, out ActionStatus reached))
+        if (goal.Apply(trigger, sent, text, out ActionStatus reached))
         {
             RunHook(goal, reached);
         }

@@ -23,6 +23,16 @@ public sealed record ActionServerOptions
     /// <summary>The actionlib action type, <c>pkg/FooAction</c>; derived from the goal's name (<c>pkg/FooGoal</c>) unless set.</summary>
     public string? ActionType { get; init; }
 
+    /// <summary>
+    /// Where the server's own lines go (refused transitions, rejected goals, failed handlers,
+    /// publications that could not be sent), as ROS# takes a log (<c>Console.WriteLine</c>,
+    /// <c>Debug.Log</c>); the socket's log unless set.
+    /// </summary>
+    public Log? Log { get; init; }
+
+    /// <summary>The clock of the status timers and stamps; tests set a fake one to step time by hand.</summary>
+    internal TimeProvider Clock { get; init; } = TimeProvider.System;
+
     internal void Validate()
     {
         if (StatusPeriod <= TimeSpan.Zero)
@@ -33,6 +43,11 @@ public sealed record ActionServerOptions
         if (StatusRetention < TimeSpan.Zero)
         {
             throw new ArgumentException($"The status retention cannot be negative, not {StatusRetention}.", nameof(StatusRetention));
+        }
+
+        if (!Enum.IsDefined(typeof(GoalPolicy), Policy))
+        {
+            throw new ArgumentException($"Unknown goal policy {Policy}.", nameof(Policy));
         }
     }
 }

@@ -15,6 +15,11 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <c>false</c> and is logged) and changes nothing. The result, with the terminal status and the
 /// goal's id, is published at the terminal transition, exactly once.
 /// </summary>
+/// <remarks>
+/// Each transition is decided by the server's owner, in order with the goals, cancels and
+/// publications it handles; a method that says whether its transition took effect returns once
+/// the owner has decided (no lock is held meanwhile).
+/// </remarks>
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
@@ -24,22 +29,15 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     where TResult : Message, new()
 {
     private readonly ActionServer<TGoal, TFeedback, TResult> server;
-    private readonly GoalStateMachine<ActionStatus, GoalEvent> machine = new(GoalTransitions.Table, ActionStatus.PENDING);
+    private readonly ServerGoal<ActionStatus, GoalEvent> goal;
 
-    // Serializes each transition with what it publishes, so no feedback follows the result and
-    // a decision ("cancel requested yet?") cannot be overtaken between reading and acting.
-    private readonly object gate = new();
-    private readonly CancellationTokenSource canceled = new();
-    private readonly TaskCompletionSource<ActionStatus> completion = new(TaskCreationOptions.RunContinuationsAsynchronously);
-    private string text = "";
-    private int cancelRequested;
-
-    internal GoalContext(ActionServer<TGoal, TFeedback, TResult> server, string id, Time stamp, TGoal goal)
+    internal GoalContext(ActionServer<TGoal, TFeedback, TResult> server, ServerGoal<ActionStatus, GoalEvent> goal, Time stamp, TGoal message)
     {
         this.server = server;
-        Id = id;
+        this.goal = goal;
         Stamp = stamp;
-        Goal = goal;
+        Goal = message;
+        goal.Face = this;
     }
 
     /// <summary>The action's name.</summary>
@@ -52,34 +50,31 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     public TGoal Goal { get; }
 
     /// <summary>Where the goal stands; <see cref="ActionStatus.PENDING"/> until it is accepted or rejected.</summary>
-    public ActionStatus Status => machine.State;
+    public ActionStatus Status => goal.State;
 
     /// <summary>The text of the last transition, as the status array carries it.</summary>
-    public string StatusText
-    {
-        get
-        {
-            lock (gate)
-            {
-                return text;
-            }
-        }
-    }
+    public string StatusText => goal.Text;
 
     /// <summary>Fires when a client asks to cancel the goal, a newer goal preempts it, the server stops, or its connection to rosbridge is lost.</summary>
-    public CancellationToken CancellationToken => canceled.Token;
+    public CancellationToken CancellationToken => goal.Token;
 
     /// <summary>Whether a cancel has been asked for (the goal is, or was, preempting or recalling).</summary>
-    public bool IsCancelRequested => Volatile.Read(ref cancelRequested) == 1;
+    public bool IsCancelRequested => goal.IsCancelRequested;
 
     /// <summary>Completes with the terminal status once the goal has ended and its result was published.</summary>
-    public Task<ActionStatus> Completion => completion.Task;
+    public Task<ActionStatus> Completion => goal.Completion;
 
-    internal string Id { get; }
+    internal string Id => goal.Id;
 
     internal Time Stamp { get; }
 
-    /// <summary>Publishes feedback with the goal's id and current status; refused (and logged) unless the goal is active or preempting.</summary>
+    internal ServerGoal<ActionStatus, GoalEvent> Core => goal;
+
+    /// <summary>
+    /// Publishes feedback with the goal's id and current status, in order with the goal's
+    /// transitions, and returns once it has left; refused (and logged) unless the goal is active
+    /// or preempting then, so no feedback follows a result.
+    /// </summary>
     public bool PublishFeedback(TFeedback feedback)
     {
         if (feedback is null)
@@ -87,181 +82,78 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             throw new ArgumentNullException(nameof(feedback));
         }
 
-        ActionStatus status;
-        // In the server's publication order, so no status array read before it is published after it.
-        lock (server.PublicationGate)
-        lock (gate)
+        // A goal that does not take feedback now never will again: refused without asking the owner.
+        if (Status is ActionStatus.ACTIVE or ActionStatus.PREEMPTING
+            && server.Engine.FeedbackAsync(goal, feedback).GetAwaiter().GetResult())
         {
-            status = machine.State;
-            if (status is ActionStatus.ACTIVE or ActionStatus.PREEMPTING)
-            {
-                server.PublishFeedback(StatusOf(status), feedback);
-                return true;
-            }
+            return true;
         }
 
-        // Logged outside the gate: the log may be the user's delegate.
-        server.Log.Warn($"Feedback for goal {Id} of {ActionName} refused: the goal is {status}.");
+        server.Log.Warn($"Feedback for goal {Id} of {ActionName} refused: the goal is {Status}.");
         return false;
     }
 
     /// <summary>Takes the goal on: pending → active, or recalling → preempting (the cancel stands).</summary>
-    public bool SetAccepted(string text = "") => Fire(GoalEvent.Accept, text, null);
+    public bool SetAccepted(string text = "") => Apply(GoalEvent.Accept, null, text, out _);
 
     /// <summary>Refuses the goal before taking it on (pending or recalling → rejected).</summary>
-    public bool SetRejected(string text = "") => Fire(GoalEvent.Reject, text, null);
+    public bool SetRejected(string text = "") => Apply(GoalEvent.Reject, null, text, out _);
 
     /// <summary>Ends an active or preempting goal as succeeded with <paramref name="result"/>.</summary>
-    public bool SetSucceeded(TResult? result = null, string text = "") => Fire(GoalEvent.Succeed, text, result);
+    public bool SetSucceeded(TResult? result = null, string text = "") => Apply(GoalEvent.Succeed, result, text, out _);
 
     /// <summary>Ends an active or preempting goal as aborted; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
-    public bool SetAborted(TResult? result = null, string text = "") => Fire(GoalEvent.Abort, text, result);
+    public bool SetAborted(TResult? result = null, string text = "") => Apply(GoalEvent.Abort, result, text, out _);
 
     /// <summary>
     /// Ends the goal as canceled: recalled if it was never taken on, preempted if it was;
     /// <paramref name="result"/> (a partial result, if any) goes to the client.
     /// </summary>
-    public bool SetCanceled(TResult? result = null, string text = "") => Fire(GoalEvent.Canceled, text, result);
+    public bool SetCanceled(TResult? result = null, string text = "") => Apply(GoalEvent.Canceled, result, text, out _);
 
-    /// <summary>Applies <paramref name="trigger"/>; a refusal is logged unless <paramref name="quiet"/>.</summary>
-    internal bool Fire(GoalEvent trigger, string? newText, TResult? result, bool quiet = false) =>
-        Fire(trigger, newText, result, quiet, out _);
-
-    /// <summary>Applies <paramref name="trigger"/> and says which state it reached; a refusal is logged unless <paramref name="quiet"/>.</summary>
-    internal bool Fire(GoalEvent trigger, string? newText, TResult? result, bool quiet, out ActionStatus to)
+    /// <summary>
+    /// Applies <paramref name="trigger"/> if actionlib's state machine allows it from where the
+    /// goal stands when the server decides, and says the state it reached: what a caller needs to
+    /// react to its own transition (accepting a recalling goal reaches preempting, not active).
+    /// A refusal is logged and changes nothing; <paramref name="reached"/> is then where the goal stands.
+    /// </summary>
+    /// <param name="trigger">The transition.</param>
+    /// <param name="result">The result a terminal transition publishes; an empty one if <c>null</c>.</param>
+    /// <param name="text">The status text the transition sets; <c>null</c> keeps the last one.</param>
+    /// <param name="reached">The state after the transition.</param>
+    public bool Apply(GoalEvent trigger, TResult? result, string? text, out ActionStatus reached)
     {
-        bool applied;
-        ActionStatus from;
-        GoalStatus? ending;
-        lock (gate)
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = server.Engine.DecideAsync(goal, trigger, text, result).GetAwaiter().GetResult();
+        reached = decision.Reached;
+        if (!decision.Applied)
         {
-            applied = Apply(trigger, newText, out from, out to, out ending);
+            server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {decision.Reached}.");
         }
 
-        if (!applied)
-        {
-            if (!quiet)
-            {
-                server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {from}.");
-            }
-
-            return false;
-        }
-
-        AfterTransition(trigger, to, ending, result);
-        return true;
-    }
-
-    /// <summary>A cancel from outside (a client, a newer goal): pending → recalling, active → preempting. Ended goals ignore it.</summary>
-    internal bool RequestCancel(out ActionStatus to) => Fire(GoalEvent.CancelRequest, null, null, quiet: true, out to);
-
-    /// <summary>Takes on a goal whose handler is about to run, unless it was canceled while it waited: then it ends recalled.</summary>
-    internal bool Start() =>
-        FireDecided(state => state == ActionStatus.RECALLING ? (GoalEvent.Canceled, "canceled before it started") : (GoalEvent.Accept, ""), null, out GoalEvent trigger)
-        && trigger == GoalEvent.Accept;
-
-    /// <summary>Ends the handler's goal by its return: canceled with the partial result if a cancel came meanwhile, else succeeded.</summary>
-    internal void Finish(TResult result) =>
-        FireDecided(state => state == ActionStatus.PREEMPTING ? (GoalEvent.Canceled, "canceled") : (GoalEvent.Succeed, ""), result, out _);
-
-    /// <summary>Ends a goal that can no longer go on (the server stopping, the connection lost) in the nearest legal way.</summary>
-    internal void End(string reason)
-    {
-        // Counted as a cancel request, so a handler that stops by throwing on its token is not taken for a failure.
-        Volatile.Write(ref cancelRequested, 1);
-        ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
-
-        // A goal never taken on is rejected, one taken on is aborted; retried because a handler
-        // may take it on between the two attempts.
-        while (!GoalTransitions.IsTerminal(Status)
-            && !Fire(GoalEvent.Reject, reason, null, quiet: true)
-            && !Fire(GoalEvent.Abort, reason, null, quiet: true))
-        {
-        }
-    }
-
-    /// <summary>The goal's entry in the status array.</summary>
-    internal GoalStatus Snapshot()
-    {
-        lock (gate)
-        {
-            return StatusOf(machine.State);
-        }
+        return decision.Applied;
     }
 
     /// <summary>
-    /// Chooses the event from the current state and applies it under one hold of the gate, so a
-    /// cancel arriving meanwhile cannot slip between the look and the leap.
+    /// Moves the goal to <paramref name="status"/> by the one transition that leads there from
+    /// where it stands when the server decides; refused (and logged) if none does. Already there,
+    /// it changes nothing and returns <c>true</c>.
     /// </summary>
-    private bool FireDecided(Func<ActionStatus, (GoalEvent Trigger, string Text)> decide, TResult? result, out GoalEvent trigger)
+    /// <param name="status">The state to reach.</param>
+    /// <param name="result">The result a terminal transition publishes; an empty one if <c>null</c>.</param>
+    /// <param name="text">The status text the transition sets; <c>null</c> keeps the last one.</param>
+    public bool MoveTo(ActionStatus status, TResult? result = null, string? text = null)
     {
-        ActionStatus to;
-        bool applied;
-        GoalStatus? ending;
-        lock (gate)
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = server.Engine.DecideAsync(
+            goal,
+            from => from == status ? new ServerCore<ActionStatus, GoalEvent>.Step(Array.Empty<GoalEvent>(), null)
+                : GoalTransitions.TryFindEvent(from, status, out GoalEvent trigger) ? new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, text)
+                : null,
+            result).GetAwaiter().GetResult();
+        if (!decision.Applied)
         {
-            (trigger, string text) = decide(machine.State);
-            applied = Apply(trigger, text, out _, out to, out ending);
+            server.Log.Warn($"Goal {Id} of {ActionName}: no transition leads from {decision.Reached} to {status}; refused.");
         }
 
-        if (applied)
-        {
-            AfterTransition(trigger, to, ending, result);
-        }
-
-        return applied;
+        return decision.Applied;
     }
-
-    /// <summary>
-    /// The transition itself; the caller holds the gate. A terminal one gives the status its
-    /// result is to carry in <paramref name="ending"/> (else <c>null</c>).
-    /// </summary>
-    private bool Apply(GoalEvent trigger, string? newText, out ActionStatus from, out ActionStatus to, out GoalStatus? ending)
-    {
-        ending = null;
-        if (!machine.TryFire(trigger, out from, out to))
-        {
-            return false;
-        }
-
-        if (newText is not null)
-        {
-            text = newText;
-        }
-
-        if (trigger == GoalEvent.CancelRequest)
-        {
-            Volatile.Write(ref cancelRequested, 1);
-        }
-
-        if (GoalTransitions.IsTerminal(to))
-        {
-            ending = StatusOf(to);
-        }
-
-        return true;
-    }
-
-    /// <summary>
-    /// What follows a transition, outside the gate: the server publishes the result of a terminal
-    /// one and the status array, which reads every goal, so calling it while holding one goal's
-    /// gate could deadlock with another. Only one transition is terminal, so the result goes once;
-    /// no feedback can follow it, as feedback is refused from the terminal transition on.
-    /// </summary>
-    private void AfterTransition(GoalEvent trigger, ActionStatus to, GoalStatus? ending, TResult? result)
-    {
-        if (trigger == GoalEvent.CancelRequest)
-        {
-            // Not on the caller's thread: token callbacks are user code that may block.
-            ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
-        }
-
-        server.OnGoalChanged(this, to, ending, result);
-        if (GoalTransitions.IsTerminal(to))
-        {
-            completion.TrySetResult(to);
-        }
-    }
-
-    private GoalStatus StatusOf(ActionStatus status) => new() { goal_id = GoalId, status = (byte)status, text = text };
 }

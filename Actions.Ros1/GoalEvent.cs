@@ -2,9 +2,9 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 
 /// <summary>
 /// What can happen to an actionlib goal on the server, named after actionlib's
-/// <c>ServerGoalHandle</c> calls; <see cref="GoalTransitions"/> says where each leads.
+/// <c>ServerGoalHandle</c> calls; <see cref="GoalContext{TGoal, TFeedback, TResult}.Apply"/> applies one, as actionlib's state machine allows.
 /// </summary>
-internal enum GoalEvent
+public enum GoalEvent
 {
     /// <summary><c>setAccepted</c>: the server takes the goal on.</summary>
     Accept,

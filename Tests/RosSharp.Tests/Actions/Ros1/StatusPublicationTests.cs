@@ -10,6 +10,7 @@ using RosSharp.RosBridgeClient.Actions.Ros1;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.Tests.Support.Ros1;
+using Microsoft.Extensions.Time.Testing;
 using Xunit;
 using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
@@ -27,13 +28,11 @@ public class StatusPublicationTests(RelayFixture fixture) : IClassFixture<RelayF
     {
         string name = RelayFixture.UniqueActionName("coalesced");
         RosSocket serverSocket = await fixture.ConnectAsync();
-        var interval = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        // The periodic array once an hour: every array here is one published on change.
+        // The server's clock stands still until the test moves it: the coalescing interval lasts
+        // until then. The periodic array once an hour: every array here is one published on change.
+        var clock = new FakeTimeProvider();
         await using var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
-            serverSocket, name, goal => Task.FromResult(Result(goal.Goal.order)), ActionServerOptions.Default with { StatusPeriod = TimeSpan.FromHours(1) })
-        {
-            StatusDelay = _ => interval.Task,
-        };
+            serverSocket, name, goal => Task.FromResult(Result(goal.Goal.order)), ActionServerOptions.Default with { StatusPeriod = TimeSpan.FromHours(1), Clock = clock });
         server.Start();
         Recorder wire = Recorder.Start(await fixture.ConnectAsync(), name);
         ActionlibPeer peer = await ActionlibPeer.ConnectAsync(fixture, name);
@@ -56,7 +55,7 @@ public class StatusPublicationTests(RelayFixture fixture) : IClassFixture<RelayF
         // 100 transitions (accepted, succeeded) while the interval lasted: the first change's array
         // only (arrays before the burst list none of its goals).
         Assert.Equal(1, wire.ArraysListing("burst_"));
-        interval.TrySetResult(true);
+        clock.Advance(TimeSpan.FromMilliseconds(50));
         await Eventually.TrueAsync(() => wire.ArraysListing("burst_") == 2, "the folded array after the interval");
         GoalStatus[] last = wire.LastArray!;
         Assert.Equal(Goals, last.Count(s => s.goal_id.id.StartsWith("burst_", StringComparison.Ordinal) && s.status == GoalStatus.SUCCEEDED));
