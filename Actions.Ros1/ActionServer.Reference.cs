@@ -103,6 +103,10 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         {
             created.Start();
         }
+        else
+        {
+            created.StopAsync().GetAwaiter().GetResult();
+        }
     }
 
     /// <summary>Stops taking goals; a goal under way ends (aborted, or rejected if never accepted) and the topics are withdrawn. No hooks run.</summary>

@@ -1,5 +1,6 @@
 namespace RosSharp.RosBridgeClient.Actionlib;
 
+using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actions.Ros2;
 
@@ -40,11 +41,10 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     where TResult : Message, new()
     where TFeedback : Message, new()
 {
-    private readonly object gate = new();
     private ActionServer<TGoal, TFeedback, TResult>? engine;
 
     // The goal last handed over, which ROS#'s API calls current and shares in `action`.
-    private GoalContext<TGoal, TFeedback, TResult>? current;
+    private volatile GoalContext<TGoal, TFeedback, TResult>? current;
 
 #pragma warning disable CS8618 // ROS#'s subclasses assign these in their constructors.
     /// <summary>The action's name, for example <c>/fibonacci</c>.</summary>
@@ -61,46 +61,33 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
 #pragma warning restore CS8618
 
     /// <summary>The id of the goal last handed to <see cref="OnGoalReceived"/>, if any; it stays until the next one is.</summary>
-    public string? CurrentGoalId
-    {
-        get
-        {
-            lock (gate)
-            {
-                return current?.GoalId;
-            }
-        }
-    }
+    public string? CurrentGoalId => current?.GoalId;
 
     /// <summary>Advertises the action; goals arrive from then on.</summary>
     public void Initialize()
     {
-        lock (gate)
+        if (Volatile.Read(ref engine) is not null)
         {
-            if (engine is not null)
-            {
-                return;
-            }
-
-            var options = new ActionServerOptions { Policy = GoalPolicy.Queued, ActionType = Message.GetRosMessageName<TAction>() };
-            engine = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnGoalHandedOver, OnCancelRequested, options);
+            return;
         }
 
-        engine.Start();
+        var options = new ActionServerOptions { Policy = GoalPolicy.Queued, ActionType = Message.GetRosMessageName<TAction>(), Log = log };
+        var created = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnGoalHandedOver, OnCancelRequested, options);
+
+        // A second Initialize racing this one keeps the first server; the spare was never started.
+        if (Interlocked.CompareExchange(ref engine, created, null) is null)
+        {
+            created.Start();
+        }
+        else
+        {
+            created.StopAsync().GetAwaiter().GetResult();
+        }
     }
 
     /// <summary>Withdraws the action; goals still under way end as aborted.</summary>
-    public void Terminate()
-    {
-        ActionServer<TGoal, TFeedback, TResult>? stopping;
-        lock (gate)
-        {
-            stopping = engine;
-            engine = null;
-        }
-
-        stopping?.StopAsync().GetAwaiter().GetResult();
-    }
+    public void Terminate() =>
+        Interlocked.Exchange(ref engine, null)?.StopAsync().GetAwaiter().GetResult();
 
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/> (its end, once it ended), or <see cref="ActionStatus.STATUS_NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => Current()?.Status ?? ActionStatus.STATUS_NO_GOAL;
@@ -208,13 +195,7 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
     /// <summary>The goal was canceled and its result was sent.</summary>
     protected abstract void OnGoalCanceled();
 
-    private GoalContext<TGoal, TFeedback, TResult>? Current()
-    {
-        lock (gate)
-        {
-            return current;
-        }
-    }
+    private GoalContext<TGoal, TFeedback, TResult>? Current() => current;
 
     private bool Abort(GoalContext<TGoal, TFeedback, TResult> goal, string? reason) =>
         goal.Status == ActionStatus.STATUS_UNKNOWN
@@ -223,17 +204,23 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
 
     private bool Refuse(GoalContext<TGoal, TFeedback, TResult> goal, ActionStatus status)
     {
-        rosSocket.LogSink.Warn($"{actionName}: goal {goal.GoalId} cannot be moved from {goal.Status} to {status}.");
+        string line = $"{actionName}: goal {goal.GoalId} cannot be moved from {goal.Status} to {status}.";
+        if (log is null)
+        {
+            rosSocket.LogSink.Warn(line);
+        }
+        else
+        {
+            log(line);
+        }
+
         return false;
     }
 
     // On the engine's queue, when the goal's turn has come.
     private void OnGoalHandedOver(GoalContext<TGoal, TFeedback, TResult> goal)
     {
-        lock (gate)
-        {
-            current = goal;
-        }
+        current = goal;
 
         // Fresh envelopes keep the previous goal's feedback and result from leaking into this one.
         action.action_goal = new TActionGoal { id = goal.GoalId, action = actionName, args = goal.Goal };

@@ -1,8 +1,6 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using System;
-using System.Collections.Concurrent;
-using System.Collections.Generic;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Actions;
@@ -39,20 +37,8 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     where TResult : Message, new()
 {
     private readonly RosSocket socket;
-    private readonly ConcurrentDictionary<string, GoalContext<TGoal, TFeedback, TResult>> goals = new(StringComparer.Ordinal);
-    private readonly Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>>? execute;
-    private readonly Func<TGoal, string?>? validate;
-    private readonly Action<GoalContext<TGoal, TFeedback, TResult>>? onGoal;
-    private readonly Action<GoalContext<TGoal, TFeedback, TResult>, ActionStatus>? onCancelRequested;
-
-    // The hand-driven handlers' queue: one at a time, in order, off the socket's receive loop.
-    private readonly SerialQueue? handlers;
-
-    // Guards the queued policy's current goal and waiting line; never held while calling user code.
-    private readonly object gate = new();
-    private readonly LinkedList<GoalContext<TGoal, TFeedback, TResult>> waiting = new();
-    private GoalContext<TGoal, TFeedback, TResult>? current;
     private int started;
+    private int stopped;
 
     /// <summary>A server of <paramref name="actionName"/> that runs <paramref name="execute"/> for each accepted goal.</summary>
     /// <param name="socket">The connection to rosbridge.</param>
@@ -82,10 +68,8 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>> execute,
         ActionServerOptions? options,
         Func<TGoal, string?>? validate = null)
-        : this(socket, actionName, options)
+        : this(socket, actionName, options, Managed(execute ?? throw new ArgumentNullException(nameof(execute)), validate))
     {
-        this.execute = execute ?? throw new ArgumentNullException(nameof(execute));
-        this.validate = validate;
     }
 
     /// <summary>
@@ -109,14 +93,11 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         Action<GoalContext<TGoal, TFeedback, TResult>> onGoal,
         Action<GoalContext<TGoal, TFeedback, TResult>, ActionStatus>? onCancelRequested,
         ActionServerOptions? options = null)
-        : this(socket, actionName, options)
+        : this(socket, actionName, options, HandDriven(onGoal ?? throw new ArgumentNullException(nameof(onGoal)), onCancelRequested))
     {
-        this.onGoal = onGoal ?? throw new ArgumentNullException(nameof(onGoal));
-        this.onCancelRequested = onCancelRequested;
-        handlers = new SerialQueue(socket.LogSink, $"action server {actionName}");
     }
 
-    private ActionServer(RosSocket socket, string actionName, ActionServerOptions? options)
+    private ActionServer(RosSocket socket, string actionName, ActionServerOptions? options, ServerHandlers<ActionStatus, GoalEvent> handlers)
     {
         this.socket = socket ?? throw new ArgumentNullException(nameof(socket));
         if (string.IsNullOrWhiteSpace(actionName))
@@ -132,6 +113,16 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
         ActionName = actionName;
         ActionType = Options.ActionType ?? ActionTypeNames.BaseOf<TGoal>();
+        Log = Options.Log is { } log ? new LogSink(null, log) : socket.LogSink;
+        var wire = new ActionServerWire<TResult, TFeedback>(socket, actionName);
+        Engine = new ServerCore<ActionStatus, GoalEvent>(
+            actionName,
+            ActionServerDialect.Instance,
+            Options.Policy == GoalPolicy.Queued ? ServerPolicy.Queued : ServerPolicy.Concurrent,
+            handlers,
+            wire,
+            Log);
+        wire.Log = Engine.Log;
     }
 
     /// <summary>The action's name.</summary>
@@ -144,12 +135,17 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     public ActionServerOptions Options { get; }
 
     /// <summary>Goals received and not yet ended.</summary>
-    public int ActiveGoals => goals.Count;
+    public int ActiveGoals => Engine.ActiveGoals;
+
+    internal LogSink Log { get; }
+
+    /// <summary>The owner of this server's goals.</summary>
+    internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
 
     /// <summary>Advertises the action; goals arrive from then on.</summary>
     public void Start()
     {
-        if (Interlocked.Exchange(ref started, 1) == 0)
+        if (Volatile.Read(ref stopped) == 0 && Interlocked.Exchange(ref started, 1) == 0)
         {
             socket.ConnectionLost += OnConnectionLost;
             socket.AdvertiseAction<TGoal>(ActionName, ActionType, OnGoal, OnCancel);
@@ -167,216 +163,69 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     }
 
     /// <summary>Withdraws the action and ends every goal still under way (aborted, with the reason that the server stopped).</summary>
-    public Task StopAsync()
+    public async Task StopAsync()
     {
+        if (Interlocked.Exchange(ref stopped, 1) != 0)
+        {
+            await Engine.Completion.ConfigureAwait(false);
+            return;
+        }
+
         if (Interlocked.Exchange(ref started, 0) == 1)
         {
             socket.ConnectionLost -= OnConnectionLost;
             socket.UnadvertiseAction(ActionName);
         }
 
-        EndAll("the action server stopped");
-
-        return Task.CompletedTask;
+        await Engine.StopAsync("the action server stopped").ConfigureAwait(false);
     }
 
     /// <inheritdoc />
     public async ValueTask DisposeAsync() => await StopAsync().ConfigureAwait(false);
 
+    private static ServerHandlers<ActionStatus, GoalEvent> Managed(
+        Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>> execute,
+        Func<TGoal, string?>? validate) => new()
+        {
+            Execute = async goal => await execute(Face(goal)).ConfigureAwait(false),
+            Admit = validate is null ? null : goal => validate(Face(goal).Goal),
+            AdmitAtHandOver = true,
+        };
+
+    private static ServerHandlers<ActionStatus, GoalEvent> HandDriven(
+        Action<GoalContext<TGoal, TFeedback, TResult>> onGoal,
+        Action<GoalContext<TGoal, TFeedback, TResult>, ActionStatus>? onCancelRequested) => new()
+        {
+            HandOver = goal => onGoal(Face(goal)),
+            CancelRequested = onCancelRequested is null ? null : (goal, reached) => onCancelRequested(Face(goal), reached),
+        };
+
+    private static GoalContext<TGoal, TFeedback, TResult> Face(ServerGoal<ActionStatus, GoalEvent> goal) =>
+        (GoalContext<TGoal, TFeedback, TResult>)goal.Face!;
+
     private void OnGoal(ActionGoalReceived<TGoal> received)
     {
-        Action<GoalContext<TGoal, TFeedback, TResult>>? cancelHook = onCancelRequested is null
-            ? null
-            : goal => handlers!.Post(() => onCancelRequested(goal, ActionStatus.STATUS_CANCELING));
-        var context = new GoalContext<TGoal, TFeedback, TResult>(socket, ActionName, received.GoalId, received.Goal, cancelHook);
-        if (!goals.TryAdd(received.GoalId, context))
-        {
-            socket.LogSink.WarnRepeated("Ignored a goal whose id is already under way", $"Ignored goal {received.GoalId} of {ActionName}: a goal with that id is already under way.");
-            return;
-        }
-
-        _ = context.Completion.ContinueWith(
-            _ => OnEnded(context),
-            CancellationToken.None,
-            TaskContinuationOptions.ExecuteSynchronously,
-            TaskScheduler.Default);
-
-        if (Options.Policy == GoalPolicy.Queued)
-        {
-            lock (gate)
-            {
-                if (current is not null)
-                {
-                    waiting.AddLast(context);
-                    return;
-                }
-
-                current = context;
-            }
-        }
-
-        Hand(context);
+        var goal = new ServerGoal<ActionStatus, GoalEvent>(received.GoalId, 0, ActionServerDialect.Instance);
+        _ = new GoalContext<TGoal, TFeedback, TResult>(Engine, Log, goal, received.Goal);
+        Engine.Arrive(goal, () => Log.WarnRepeated("Ignored a goal whose id is already under way", $"Ignored goal {received.GoalId} of {ActionName}: a goal with that id is already under way."));
     }
 
-    private void OnEnded(GoalContext<TGoal, TFeedback, TResult> ended)
+    private void OnCancel(string goalId)
     {
-        goals.TryRemove(ended.GoalId, out GoalContext<TGoal, TFeedback, TResult>? _);
-        if (Options.Policy != GoalPolicy.Queued)
+        // An empty id would cancel every goal; the bridge always names one.
+        if (string.IsNullOrEmpty(goalId))
         {
+            Log.Debug($"Ignored a cancel without a goal id for {ActionName}.");
             return;
         }
 
-        GoalContext<TGoal, TFeedback, TResult>? next = null;
-        lock (gate)
-        {
-            if (!ReferenceEquals(current, ended))
-            {
-                return;
-            }
-
-            current = null;
-            while (waiting.Count > 0 && next is null)
-            {
-                GoalContext<TGoal, TFeedback, TResult> candidate = waiting.First!.Value;
-                waiting.RemoveFirst();
-                if (!candidate.Completion.IsCompleted)
-                {
-                    next = candidate;
-                }
-            }
-
-            current = next;
-        }
-
-        if (next is not null)
-        {
-            Hand(next);
-        }
+        Engine.Cancel(goalId, 0);
     }
-
-    /// <summary>Gives a goal to the user: the adapter's handler on the server's queue, or validation and the execute delegate.</summary>
-    private void Hand(GoalContext<TGoal, TFeedback, TResult> context)
-    {
-        if (onGoal is not null)
-        {
-            handlers!.Post(() =>
-            {
-                if (context.Completion.IsCompleted)
-                {
-                    return;
-                }
-
-                // Canceled before anyone saw it: it ends canceled, as one canceled while waiting does.
-                if (context.IsCancelRequested && context.Status == ActionStatus.STATUS_UNKNOWN)
-                {
-                    context.CancelBeforeStart();
-                    return;
-                }
-
-                onGoal(context);
-            });
-            return;
-        }
-
-        string? refusal;
-        try
-        {
-            refusal = validate?.Invoke(context.Goal);
-        }
-#pragma warning disable CA1031 // A validator that throws refuses the goal; the client must hear of it.
-        catch (Exception e)
-#pragma warning restore CA1031
-        {
-            refusal = "the goal could not be validated: " + e.Message;
-        }
-
-        if (refusal is not null)
-        {
-            context.SetRejected(refusal);
-            return;
-        }
-
-        context.SetExecuting();
-        _ = Task.Run(() => RunAsync(context));
-    }
-
-    private Task RunAsync(GoalContext<TGoal, TFeedback, TResult> context) =>
-        GoalExecution.RunAsync(
-            () => execute!(context),
-            () => context.IsCancelRequested,
-            result =>
-            {
-                if (context.Status == ActionStatus.STATUS_CANCELING)
-                {
-                    context.SetCanceled(result);
-                }
-                else if (context.Status == ActionStatus.STATUS_EXECUTING)
-                {
-                    context.SetSucceeded(result);
-                }
-            },
-            () =>
-            {
-                if (context.Status == ActionStatus.STATUS_CANCELING)
-                {
-                    context.SetCanceled();
-                }
-                else
-                {
-                    context.End("the goal was stopped");
-                }
-            },
-            e =>
-            {
-                socket.LogSink.Error($"Goal {context.GoalId} of {ActionName} failed.", e);
-                context.SetAborted(null, e.Message);
-            });
 
     /// <summary>
     /// The bridge aborts, at its clients, every goal of an advertiser whose connection broke, and
     /// will not take their results; so they end here too. The advertisement itself comes back
     /// with the connection, and new goals arrive as before.
     /// </summary>
-    private void OnConnectionLost(object? sender, RosConnectionException lost) => EndAll("the connection to rosbridge was lost");
-
-    private void EndAll(string reason)
-    {
-        // The waiting line goes first, so no goal is handed over while the others end.
-        lock (gate)
-        {
-            waiting.Clear();
-            current = null;
-        }
-
-        foreach (GoalContext<TGoal, TFeedback, TResult> goal in goals.Values)
-        {
-            goal.End(reason);
-        }
-    }
-
-    private void OnCancel(string goalId)
-    {
-        if (goals.TryGetValue(goalId, out GoalContext<TGoal, TFeedback, TResult>? context))
-        {
-            bool wasWaiting;
-            lock (gate)
-            {
-                wasWaiting = waiting.Remove(context);
-            }
-
-            // A goal still waiting for its turn was never the user's: it ends here, without a handler.
-            if (wasWaiting)
-            {
-                context.CancelBeforeStart();
-            }
-            else
-            {
-                context.RequestCancel();
-            }
-        }
-        else
-        {
-            socket.LogSink.Debug($"Ignored a cancel for goal {goalId} of {ActionName}, which is not under way.");
-        }
-    }
+    private void OnConnectionLost(object? sender, RosConnectionException lost) => Engine.ConnectionLost("the connection to rosbridge was lost");
 }

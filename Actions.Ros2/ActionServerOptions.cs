@@ -11,4 +11,11 @@ public sealed record ActionServerOptions
 
     /// <summary>The ROS 2 action type, <c>pkg/action/Foo</c>; derived from the goal's name unless set.</summary>
     public string? ActionType { get; init; }
+
+    /// <summary>
+    /// Where the server's own lines go (refused transitions and goals, failed handlers, results
+    /// that could not be sent), as ROS# takes a log (<c>Console.WriteLine</c>, <c>Debug.Log</c>);
+    /// the socket's log unless set.
+    /// </summary>
+    public Log? Log { get; init; }
 }

@@ -14,6 +14,10 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <c>false</c> and is logged) and changes nothing. The result is published at the terminal
 /// transition, exactly once.
 /// </summary>
+/// <remarks>
+/// Each transition is decided by the server's owner, in order with the goals, cancels and
+/// publications it handles; a method returns once the owner has decided (no lock is held meanwhile).
+/// </remarks>
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
@@ -22,66 +26,48 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     where TFeedback : Message
     where TResult : Message, new()
 {
-    private readonly RosSocket socket;
-    private readonly GoalStateMachine<ActionStatus, GoalEvent> machine = new(GoalTransitions.Table, ActionStatus.STATUS_UNKNOWN);
-    private readonly CancellationTokenSource canceled = new();
-    private readonly TaskCompletionSource<ActionStatus> completion = new(TaskCreationOptions.RunContinuationsAsynchronously);
-    private readonly Action<GoalContext<TGoal, TFeedback, TResult>>? onCancelRequested;
-    private int cancelPending;
+    private static readonly GoalEvent[] AcceptAndExecute = { GoalEvent.Accept, GoalEvent.Execute };
+    private static readonly GoalEvent[] Execute = { GoalEvent.Execute };
+    private readonly ServerCore<ActionStatus, GoalEvent> engine;
+    private readonly ServerGoal<ActionStatus, GoalEvent> goal;
+    private readonly LogSink log;
 
-    internal GoalContext(RosSocket socket, string actionName, string goalId, TGoal goal, Action<GoalContext<TGoal, TFeedback, TResult>>? onCancelRequested)
+    internal GoalContext(ServerCore<ActionStatus, GoalEvent> engine, LogSink log, ServerGoal<ActionStatus, GoalEvent> goal, TGoal message)
     {
-        this.socket = socket;
-        ActionName = actionName;
-        GoalId = goalId;
-        Goal = goal;
-        this.onCancelRequested = onCancelRequested;
+        this.engine = engine;
+        this.log = log;
+        this.goal = goal;
+        Goal = message;
+        goal.Face = this;
     }
 
     /// <summary>The action's name.</summary>
-    public string ActionName { get; }
+    public string ActionName => engine.Name;
 
     /// <summary>The goal's id (the bridge's, <c>action_goal:&lt;action&gt;:&lt;n&gt;</c>).</summary>
-    public string GoalId { get; }
+    public string GoalId => goal.Id;
 
     /// <summary>The goal.</summary>
     public TGoal Goal { get; }
 
     /// <summary>Where the goal stands; <see cref="ActionStatus.STATUS_UNKNOWN"/> until it is accepted or rejected.</summary>
-    public ActionStatus Status => machine.State;
+    public ActionStatus Status => goal.State;
 
     /// <summary>Fires when the client asks to cancel the goal, or the server stops.</summary>
-    public CancellationToken CancellationToken => canceled.Token;
+    public CancellationToken CancellationToken => goal.Token;
 
     /// <summary>Whether a cancel has been asked for.</summary>
-    public bool IsCancelRequested => canceled.IsCancellationRequested || Volatile.Read(ref cancelPending) == 1;
+    public bool IsCancelRequested => goal.IsCancelRequested;
 
     /// <summary>Completes with the terminal status once the goal has ended and its result was sent.</summary>
-    public Task<ActionStatus> Completion => completion.Task;
+    public Task<ActionStatus> Completion => goal.Completion;
 
     /// <summary>
     /// Accepts the goal and starts executing it (unknown → accepted → executing). A cancel that
     /// arrived before this is applied right after, so it is never lost.
     /// </summary>
-    public bool SetExecuting()
-    {
-        if (!Fire(GoalEvent.Accept) && Status != ActionStatus.STATUS_ACCEPTED)
-        {
-            return false;
-        }
-
-        if (!Fire(GoalEvent.Execute))
-        {
-            return false;
-        }
-
-        if (Interlocked.Exchange(ref cancelPending, 0) == 1)
-        {
-            RequestCancel();
-        }
-
-        return true;
-    }
+    public bool SetExecuting() =>
+        Decide(s => new ServerCore<ActionStatus, GoalEvent>.Step(s == ActionStatus.STATUS_UNKNOWN ? AcceptAndExecute : Execute, null), null);
 
     /// <summary>
     /// Refuses the goal before it is accepted. Through rosbridge that is aborting it: the ROS 2
@@ -90,34 +76,31 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     /// </summary>
     public bool SetRejected(string reason)
     {
-        if (!Fire(GoalEvent.Reject))
+        // Written before the result leaves, so whoever hears the end can read why; only a goal
+        // not yet accepted can be refused, and a drop meanwhile is logged as the refusal it prevents.
+        if (Status == ActionStatus.STATUS_UNKNOWN)
         {
-            return false;
+            log.Info($"Goal {GoalId} of {ActionName} refused: {reason ?? "no reason given"}");
         }
 
-        socket.LogSink.Info($"Goal {GoalId} of {ActionName} refused: {reason ?? "no reason given"}");
-        // As roslibjs's setFailed: result false and no values, which rosbridge turns into an abort.
-        Finish(ActionStatus.STATUS_ABORTED, null, succeeded: false);
-        return true;
+        return Decide(GoalEvent.Reject, null);
     }
 
-    /// <summary>Sends feedback; refused (and logged) unless the goal is executing or canceling.</summary>
+    /// <summary>Sends feedback, in order with the goal's transitions; refused (and logged) unless the goal is executing or canceling.</summary>
     public bool PublishFeedback(TFeedback feedback)
     {
-        ActionStatus status = Status;
-        if (status is not (ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING))
+        if (Status is ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING
+            && engine.FeedbackAsync(goal, feedback).GetAwaiter().GetResult())
         {
-            socket.LogSink.Warn($"Feedback for goal {GoalId} of {ActionName} refused: the goal is {status}.");
-            return false;
+            return true;
         }
 
-        socket.SendActionFeedback(ActionName, GoalId, feedback);
-        return true;
+        log.Warn($"Feedback for goal {GoalId} of {ActionName} refused: the goal is {Status}.");
+        return false;
     }
 
     /// <summary>Ends the goal as succeeded with <paramref name="result"/>.</summary>
-    public bool SetSucceeded(TResult result) =>
-        Fire(GoalEvent.Succeed) && Finish(ActionStatus.STATUS_SUCCEEDED, result ?? new TResult(), succeeded: true);
+    public bool SetSucceeded(TResult result) => Decide(GoalEvent.Succeed, result ?? new TResult());
 
     /// <summary>
     /// Ends the goal as aborted (status 6). <paramref name="result"/>, a partial result, reaches
@@ -126,105 +109,29 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     /// </summary>
     public bool SetAborted(TResult? result = null, string? reason = null)
     {
-        if (!Fire(GoalEvent.Abort))
+        // Before the result leaves, as for a refusal.
+        if (reason is not null && Status is (ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING))
         {
-            return false;
+            log.Info($"Goal {GoalId} of {ActionName} aborted: {reason}");
         }
 
-        if (reason is not null)
-        {
-            socket.LogSink.Info($"Goal {GoalId} of {ActionName} aborted: {reason}");
-        }
-
-        // rosbridge (action_result.py) aborts a goal answered result:false and drops its values; a
-        // partial result travels only as result:true with status 6, which it also ends aborted.
-        return result is null
-            ? Finish(ActionStatus.STATUS_ABORTED, null, succeeded: false)
-            : Finish(ActionStatus.STATUS_ABORTED, result, succeeded: true);
+        return Decide(GoalEvent.Abort, result);
     }
 
     /// <summary>Ends a canceling goal as canceled; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
-    public bool SetCanceled(TResult? result = null) =>
-        Fire(GoalEvent.Canceled) && Finish(ActionStatus.STATUS_CANCELED, result ?? new TResult(), succeeded: true);
+    public bool SetCanceled(TResult? result = null) => Decide(GoalEvent.Canceled, result ?? new TResult());
 
-    /// <summary>A client's cancel: executing or accepted goals move to canceling; one not yet accepted keeps it for later.</summary>
-    internal void RequestCancel()
+    private bool Decide(GoalEvent trigger, TResult? result) =>
+        Decide(_ => new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, null), result);
+
+    private bool Decide(Func<ActionStatus, ServerCore<ActionStatus, GoalEvent>.Step?> choose, TResult? result)
     {
-        if (Status == ActionStatus.STATUS_UNKNOWN)
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = engine.DecideAsync(goal, choose, result).GetAwaiter().GetResult();
+        if (!decision.Applied)
         {
-            Volatile.Write(ref cancelPending, 1);
-            return;
+            log.Warn($"Goal {GoalId} of {ActionName}: {decision.Trigger} refused in state {decision.Reached}.");
         }
 
-        if (!Fire(GoalEvent.CancelRequest))
-        {
-            return;
-        }
-
-        // Not on the caller's thread: token callbacks are user code that may block.
-        ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
-        onCancelRequested?.Invoke(this);
-    }
-
-    /// <summary>Ends, as canceled, a goal whose cancel came before anyone started it.</summary>
-    internal bool CancelBeforeStart() =>
-        Fire(GoalEvent.Accept) && Fire(GoalEvent.CancelRequest) && SetCanceled();
-
-    /// <summary>Ends a goal that can no longer go on (server stopping, connection lost) in the nearest legal way.</summary>
-    internal void End(string reason)
-    {
-        Volatile.Write(ref cancelPending, 1);
-        EndInState(reason);
-
-        // Only now, with the goal ended, does the handler's token fire: a handler that returns on
-        // it can no longer race the end we chose here.
-        ThreadPool.QueueUserWorkItem(static s => ((CancellationTokenSource)s!).Cancel(), canceled);
-    }
-
-    private void EndInState(string reason)
-    {
-        switch (Status)
-        {
-            case ActionStatus.STATUS_UNKNOWN:
-                SetRejected(reason);
-                break;
-            case ActionStatus.STATUS_ACCEPTED:
-                // Accepted but not executing: the only way out is through canceling.
-                if (Fire(GoalEvent.CancelRequest))
-                {
-                    SetCanceled();
-                }
-
-                break;
-            case ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING:
-                SetAborted(null, reason);
-                break;
-        }
-    }
-
-    private bool Fire(GoalEvent trigger)
-    {
-        if (machine.TryFire(trigger, out ActionStatus from, out _))
-        {
-            return true;
-        }
-
-        socket.LogSink.Warn($"Goal {GoalId} of {ActionName}: {trigger} refused in state {from}.");
-        return false;
-    }
-
-    private bool Finish(ActionStatus status, object? values, bool succeeded)
-    {
-        try
-        {
-            socket.SendActionResult(ActionName, GoalId, values, (int)status, succeeded);
-        }
-        catch (RosConnectionException e)
-        {
-            socket.LogSink.Warn($"The result of goal {GoalId} of {ActionName} could not be sent: {e.Message}");
-        }
-
-        completion.TrySetResult(status);
-        return true;
+        return decision.Applied;
     }
 }

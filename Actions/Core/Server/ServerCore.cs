@@ -277,6 +277,12 @@ internal sealed class ServerCore<TState, TEvent>
                 refusal = "the goal could not be validated: " + e.Message;
             }
 
+            // Written before the rejection is published, so whoever hears the end can read why.
+            if (refusal is not null)
+            {
+                log.Info($"Rejected goal {goal.Id} of {Name}: {refusal}");
+            }
+
             loop.Post(new Admitted(goal, refusal, atHandOver));
         });
     }
@@ -290,7 +296,6 @@ internal sealed class ServerCore<TState, TEvent>
 
         if (refusal is not null)
         {
-            Log(l => l.Info($"Rejected goal {goal.Id} of {Name}: {refusal}"));
             Apply(goal, new[] { dialect.Reject }, refusal, null, notify: false);
             return;
         }
