@@ -67,7 +67,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>> execute,
         ActionServerOptions? options = null,
         Func<TGoal, string?>? validate = null)
-        : this(socket, actionName, options, Managed(execute ?? throw new ArgumentNullException(nameof(execute)), validate))
+        : this(socket, actionName, options, ServerHandlers<ActionStatus, GoalEvent>.Managed(execute ?? throw new ArgumentNullException(nameof(execute)), validate is null ? null : (GoalContext<TGoal, TFeedback, TResult> goal) => validate(goal.Goal), admitAtHandOver: false))
     {
     }
 
@@ -92,7 +92,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
         Action<GoalContext<TGoal, TFeedback, TResult>> onGoal,
         Action<GoalContext<TGoal, TFeedback, TResult>, ActionStatus>? onCancelRequested,
         ActionServerOptions? options = null)
-        : this(socket, actionName, options, HandDriven(onGoal ?? throw new ArgumentNullException(nameof(onGoal)), onCancelRequested))
+        : this(socket, actionName, options, ServerHandlers<ActionStatus, GoalEvent>.HandDriven(onGoal ?? throw new ArgumentNullException(nameof(onGoal)), onCancelRequested))
     {
     }
 
@@ -197,25 +197,6 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     /// <summary>Publishes the status array now: every goal tracked, with its id, stamp, status and text.</summary>
     public void PublishStatus() => Engine.PublishStatus();
-
-    private static ServerHandlers<ActionStatus, GoalEvent> Managed(
-        Func<GoalContext<TGoal, TFeedback, TResult>, Task<TResult>> execute,
-        Func<TGoal, string?>? validate) => new()
-        {
-            Execute = async goal => await execute(Face(goal)).ConfigureAwait(false),
-            Admit = validate is null ? null : goal => validate(Face(goal).Goal),
-        };
-
-    private static ServerHandlers<ActionStatus, GoalEvent> HandDriven(
-        Action<GoalContext<TGoal, TFeedback, TResult>> onGoal,
-        Action<GoalContext<TGoal, TFeedback, TResult>, ActionStatus>? onCancelRequested) => new()
-        {
-            HandOver = goal => onGoal(Face(goal)),
-            CancelRequested = onCancelRequested is null ? null : (goal, reached) => onCancelRequested(Face(goal), reached),
-        };
-
-    private static GoalContext<TGoal, TFeedback, TResult> Face(ServerGoal<ActionStatus, GoalEvent> goal) =>
-        (GoalContext<TGoal, TFeedback, TResult>)goal.Face!;
 
     private void OnGoal(WireGoal<TGoal> message)
     {

@@ -504,8 +504,14 @@ internal sealed class ServerCore<TState, TEvent>
             return Apply(goal, new[] { dialect.CancelRequest }, null, null, notify);
         }
 
-        goal.CancelPending = true;
-        goal.MarkCancelRequested();
+        // Only a goal not yet taken on can have no edge for a cancel and still need one later
+        // (ROS 2 before the accept); one already canceling has its cancel.
+        if (EqualityComparer<TState>.Default.Equals(state, dialect.Initial))
+        {
+            goal.CancelPending = true;
+            goal.MarkCancelRequested();
+        }
+
         return new Decision(false, state, state, dialect.CancelRequest);
     }
 

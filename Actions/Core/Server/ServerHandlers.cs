@@ -27,4 +27,27 @@ internal sealed class ServerHandlers<TState, TEvent>
 
     /// <summary>Whether <see cref="Admit"/> runs when the goal's turn comes (ROS 2) rather than as it arrives, before the policy (ROS 1).</summary>
     public bool AdmitAtHandOver { get; init; }
+
+    /// <summary>Handlers for execute delegates written against a dialect's face (its <c>GoalContext</c>, the goal's <see cref="ServerGoal{TState, TEvent}.Face"/>).</summary>
+    public static ServerHandlers<TState, TEvent> Managed<TFace, TResult>(
+        Func<TFace, Task<TResult>> execute,
+        Func<TFace, string?>? admit,
+        bool admitAtHandOver)
+        where TFace : class => new()
+        {
+            Execute = async goal => await execute(FaceOf<TFace>(goal)).ConfigureAwait(false),
+            Admit = admit is null ? null : goal => admit(FaceOf<TFace>(goal)),
+            AdmitAtHandOver = admitAtHandOver,
+        };
+
+    /// <summary>Handlers for a hand-driven face: hooks written against a dialect's <c>GoalContext</c>.</summary>
+    public static ServerHandlers<TState, TEvent> HandDriven<TFace>(Action<TFace> onGoal, Action<TFace, TState>? onCancelRequested)
+        where TFace : class => new()
+        {
+            HandOver = goal => onGoal(FaceOf<TFace>(goal)),
+            CancelRequested = onCancelRequested is null ? null : (goal, reached) => onCancelRequested(FaceOf<TFace>(goal), reached),
+        };
+
+    private static TFace FaceOf<TFace>(ServerGoal<TState, TEvent> goal)
+        where TFace : class => (TFace)goal.Face!;
 }
