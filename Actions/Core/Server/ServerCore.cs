@@ -206,7 +206,9 @@ internal sealed class ServerCore<TState, TEvent>
             case StartTimers:
                 if (dialect.PublishesStatus && !stopped && periodic is null)
                 {
-                    periodic = time.CreateTimer(static s => ((ServerCore<TState, TEvent>)s!).loop.Post(new Tick()), this, TimeSpan.Zero, StatusPeriod);
+                    // The first array at once, here, so it is in order with what follows the start.
+                    periodic = time.CreateTimer(static s => ((ServerCore<TState, TEvent>)s!).loop.Post(new Tick()), this, StatusPeriod, StatusPeriod);
+                    PublishStatusArray();
                 }
 
                 break;
