@@ -132,6 +132,10 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     internal LogSink Log { get; }
 
+    /// <summary>A copy of <paramref name="feedback"/> as it is now (through the socket's serializer), for the owner to publish later.</summary>
+    internal TFeedback Snapshot(TFeedback feedback) =>
+        socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
+
     /// <summary>The owner of this server's goals.</summary>
     internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
 

@@ -72,8 +72,9 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
 
     /// <summary>
     /// Publishes feedback with the goal's id and current status, in order with the goal's
-    /// transitions, and returns once it has left; refused (and logged) unless the goal is active
-    /// or preempting then, so no feedback follows a result.
+    /// transitions; refused (and logged) unless the goal is active or preempting. The feedback is
+    /// copied as it is now, so the caller may reuse it at once; feedback the goal's end overtakes is
+    /// not published, so none follows a result.
     /// </summary>
     public bool PublishFeedback(TFeedback feedback)
     {
@@ -82,9 +83,10 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
             throw new ArgumentNullException(nameof(feedback));
         }
 
-        // A goal that does not take feedback now never will again: refused without asking the owner.
+        // Not waited for: a burst of handlers each waiting for the owner would hold the thread pool's
+        // threads the owner needs to answer them.
         if (Status is ActionStatus.ACTIVE or ActionStatus.PREEMPTING
-            && server.Engine.FeedbackAsync(goal, feedback).GetAwaiter().GetResult())
+            && server.Engine.Feedback(goal, server.Snapshot(feedback)))
         {
             return true;
         }

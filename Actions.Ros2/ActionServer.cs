@@ -139,6 +139,10 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
 
     internal LogSink Log { get; }
 
+    /// <summary>A copy of <paramref name="feedback"/> as it is now (through the socket's serializer), for the owner to send later.</summary>
+    internal TFeedback Snapshot(TFeedback feedback) =>
+        socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
+
     /// <summary>The owner of this server's goals.</summary>
     internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
 
@@ -186,7 +190,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     private void OnGoal(ActionGoalReceived<TGoal> received)
     {
         var goal = new ServerGoal<ActionStatus, GoalEvent>(received.GoalId, 0, ActionServerDialect.Instance);
-        _ = new GoalContext<TGoal, TFeedback, TResult>(Engine, Log, goal, received.Goal);
+        _ = new GoalContext<TGoal, TFeedback, TResult>(Engine, Log, goal, received.Goal, Snapshot);
         Engine.Arrive(goal, () => Log.WarnRepeated("Ignored a goal whose id is already under way", $"Ignored goal {received.GoalId} of {ActionName}: a goal with that id is already under way."));
     }
 

@@ -31,9 +31,11 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     private readonly ServerCore<ActionStatus, GoalEvent> engine;
     private readonly ServerGoal<ActionStatus, GoalEvent> goal;
     private readonly LogSink log;
+    private readonly Func<TFeedback, TFeedback> snapshot;
 
-    internal GoalContext(ServerCore<ActionStatus, GoalEvent> engine, LogSink log, ServerGoal<ActionStatus, GoalEvent> goal, TGoal message)
+    internal GoalContext(ServerCore<ActionStatus, GoalEvent> engine, LogSink log, ServerGoal<ActionStatus, GoalEvent> goal, TGoal message, Func<TFeedback, TFeedback> snapshot)
     {
+        this.snapshot = snapshot;
         this.engine = engine;
         this.log = log;
         this.goal = goal;
@@ -86,11 +88,17 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
         return Decide(GoalEvent.Reject, null);
     }
 
-    /// <summary>Sends feedback, in order with the goal's transitions; refused (and logged) unless the goal is executing or canceling.</summary>
+    /// <summary>
+    /// Sends feedback, in order with the goal's transitions; refused (and logged) unless the goal is
+    /// executing or canceling. The feedback is copied as it is now, so the caller may reuse it at
+    /// once; feedback the goal's end overtakes is not sent, so none follows a result.
+    /// </summary>
     public bool PublishFeedback(TFeedback feedback)
     {
+        // Not waited for: a burst of handlers each waiting for the owner would hold the thread pool's
+        // threads the owner needs to answer them.
         if (Status is ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING
-            && engine.FeedbackAsync(goal, feedback).GetAwaiter().GetResult())
+            && engine.Feedback(goal, snapshot(feedback)))
         {
             return true;
         }

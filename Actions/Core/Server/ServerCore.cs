@@ -128,14 +128,10 @@ internal sealed class ServerCore<TState, TEvent>
 
     /// <summary>
     /// Feedback of a goal: published, in order with the goal's transitions, if the goal takes
-    /// feedback when the loop gets to it; the task says whether it was. The caller waits for it
-    /// before reusing <paramref name="feedback"/>, which is serialized on the loop.
+    /// feedback when the loop gets to it (so none follows a result); <c>false</c> once the server
+    /// has stopped. <paramref name="feedback"/> must not change after: it is serialized on the loop.
     /// </summary>
-    public Task<bool> FeedbackAsync(ServerGoal<TState, TEvent> goal, object feedback)
-    {
-        var reply = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
-        return loop.Post(new FeedbackArrived(goal, feedback, reply)) ? reply.Task : Task.FromResult(false);
-    }
+    public bool Feedback(ServerGoal<TState, TEvent> goal, object feedback) => loop.Post(new FeedbackArrived(goal, feedback));
 
     /// <summary>Publishes the status array now.</summary>
     public void PublishStatus() => loop.Post(new StatusNow());
@@ -183,13 +179,11 @@ internal sealed class ServerCore<TState, TEvent>
                 break;
             case FeedbackArrived f:
                 TState state = f.Goal.State;
-                bool takes = dialect.TakesFeedback(state);
-                if (takes)
+                if (dialect.TakesFeedback(state))
                 {
                     wire.PublishFeedback(f.Goal, state, f.Feedback);
                 }
 
-                f.Reply.TrySetResult(takes);
                 break;
             case Tick:
                 OnTick();
@@ -823,7 +817,7 @@ internal sealed class ServerCore<TState, TEvent>
 
     private sealed record CancelHanded(ServerGoal<TState, TEvent> Goal, TaskCompletionSource<Decision> Reply) : Event;
 
-    private sealed record FeedbackArrived(ServerGoal<TState, TEvent> Goal, object Feedback, TaskCompletionSource<bool> Reply) : Event;
+    private sealed record FeedbackArrived(ServerGoal<TState, TEvent> Goal, object Feedback) : Event;
 
     private sealed record Tick : Event;
 
