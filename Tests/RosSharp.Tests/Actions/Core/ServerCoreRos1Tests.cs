@@ -257,6 +257,34 @@ public sealed class ServerCoreRos1Tests
         Assert.DoesNotContain(server.Wire.Arrays.Last().Goals, g => g.Id.StartsWith("g", StringComparison.Ordinal));
     }
 
+    [Fact]
+    public async Task Feedback_carries_the_state_it_leaves_in_and_none_follows_the_result()
+    {
+        await using var server = new Harness(ActionServerDialect.Instance);
+        ServerGoal<ActionStatus, GoalEvent> goal = await server.ArriveAsync("fed");
+        Assert.True(server.Core.Feedback(goal, "while pending"));
+        await server.DecideAsync(goal, GoalEvent.Accept);
+        server.Core.Feedback(goal, "while active");
+        await server.DecideAsync(goal, GoalEvent.CancelRequest);
+        server.Core.Feedback(goal, "while preempting");
+        await server.IdleAsync();
+
+        // Posted just before the end: published before the result; posted after it: dropped, as is
+        // the feedback of a goal not yet taken on.
+        server.Core.Feedback(goal, "overtaken");
+        Task<ServerCore<ActionStatus, GoalEvent>.Decision> end = server.Core.DecideAsync(goal, GoalEvent.Canceled, "", null);
+        server.Core.Feedback(goal, "after the end");
+        await end.WaitAsync(Harness.Timeout);
+        await server.IdleAsync();
+
+        Harness.Publication[] feedback = server.Wire.Published.Where(p => p.Kind == "feedback").ToArray();
+        Assert.Equal(new object?[] { "while active", "while preempting", "overtaken" }, feedback.Select(f => f.Payload));
+        Assert.Equal(new[] { ActionStatus.ACTIVE, ActionStatus.PREEMPTING, ActionStatus.PREEMPTING }, feedback.Select(f => f.StateOf("fed")));
+        Harness.Publication[] all = server.Wire.Published.ToArray();
+        int result = Array.FindIndex(all, p => p.Kind == "result");
+        Assert.DoesNotContain(all.Skip(result), p => p.Kind == "feedback");
+    }
+
     private static Task WhenFiredAsync(CancellationToken token)
     {
         var fired = new TaskCompletionSource(TaskCreationOptions.RunContinuationsAsynchronously);
