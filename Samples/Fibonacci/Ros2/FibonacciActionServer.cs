@@ -51,8 +51,10 @@ public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActi
         }
         else
         {
-            SetAborted(refusal);
+            // Logged first: once SetAborted has run, the result may already be on its way to the
+            // client, and a reader of both should see the reason before the answer.
             log("Fibonacci Action Server: " + refusal);
+            SetAborted(refusal);
         }
     }
 
