@@ -3,6 +3,7 @@ namespace RosSharp.Bridge;
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using System.Text.Json;
 using RosSharp.Bridge.Types;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
@@ -200,28 +201,49 @@ internal sealed class ActionRouter
         return true;
     }
 
-    public void Feedback(BridgeConnection client, string action, string id, RawJson values)
+    /// <summary>
+    /// An advertiser's <c>action_feedback</c>, <paramref name="values"/> as parsed in its frame:
+    /// checked, completed and written straight into the frame its sender gets
+    /// (<see cref="ActionFeedbackFrame"/>), outside the router's lock (it is the bulk of an
+    /// action's traffic, and other connections' goals and results must not wait on it). One
+    /// connection's operations are handled in order, so its feedback still reaches the sender
+    /// before the result it sends after it.
+    /// </summary>
+    public void Feedback(BridgeConnection client, string action, string id, JsonElement values)
     {
+        BridgeConnection? sender;
+        string senderId;
+        ActionTypes? known;
         lock (gate)
         {
             Goal goal = RunningAt(client, action, id, "action_feedback");
-            if (goal.Types is { } known)
-            {
-                try
-                {
-                    values = known.Feedback.Conform(values);
-                }
-                catch (ConformanceException e)
-                {
-                    throw new OperationRefusedException($"action_feedback: {e.Message}; the feedback was not passed on.");
-                }
-            }
+            sender = goal.FeedbackWanted ? goal.Sender : null;
+            senderId = goal.SenderId ?? "";
+            known = goal.Types;
+        }
 
-            if (goal.FeedbackWanted && goal.Sender is { } sender)
+        byte[] frame;
+        if (known is not null)
+        {
+            try
             {
-                sender.SendFeedback(goal.Action, new ActionFeedbackMessage { id = goal.SenderId ?? "", action = goal.Action, values = values });
+                frame = known.Feedback.ConformFrame(values, (v, write) => ActionFeedbackFrame.Write(senderId, action, v, write));
+            }
+            catch (ConformanceException e)
+            {
+                throw new OperationRefusedException($"action_feedback: {e.Message}; the feedback was not passed on.");
             }
         }
+        else if (sender is null)
+        {
+            return;
+        }
+        else
+        {
+            frame = ActionFeedbackFrame.Write(senderId, action, values, RelayedFrame.AsReceived);
+        }
+
+        sender?.SendFeedback(action, frame);
     }
 
     /// <summary>

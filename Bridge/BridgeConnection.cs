@@ -215,8 +215,11 @@ internal sealed class BridgeConnection
     }
 
     /// <summary>Serializes and queues one ROS 2 action feedback message of <paramref name="action"/>, which may be dropped as topic traffic is (see <see cref="SendDroppable(byte[], SendQueue.Lane)"/>).</summary>
-    public bool SendFeedback<T>(string action, T envelope) =>
-        SendDroppable(serializer.Serialize(envelope), feedbackLanes.GetOrAdd(action, static _ => new SendQueue.Lane(FeedbackQueueLength)));
+    public bool SendFeedback<T>(string action, T envelope) => SendFeedback(action, serializer.Serialize(envelope));
+
+    /// <summary>Queues one ROS 2 action feedback frame of <paramref name="action"/>, already written (see <see cref="SendFeedback{T}(string, T)"/>).</summary>
+    public bool SendFeedback(string action, byte[] utf8Json) =>
+        SendDroppable(utf8Json, feedbackLanes.GetOrAdd(action, static _ => new SendQueue.Lane(FeedbackQueueLength)));
 
     /// <summary>
     /// Queues one serialized message of <paramref name="lane"/> (a subscription) that may be

@@ -227,7 +227,7 @@ internal sealed class OperationDispatcher
                 actions.Cancel(client, fields.RequireString("action"), fields.RequireString("id"));
                 break;
             case "action_feedback":
-                actions.Feedback(client, fields.RequireString("action"), fields.RequireString("id"), fields.RequireJson("values"));
+                actions.Feedback(client, fields.RequireString("action"), fields.RequireString("id"), fields.RequireElement("values"));
                 break;
             case "action_result":
                 string ended = fields.RequireString("action");

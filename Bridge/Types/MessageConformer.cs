@@ -40,14 +40,23 @@ internal sealed class MessageConformer
     /// once and never turned into text (see <see cref="PublishFrame"/>).
     /// </summary>
     /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
-    public byte[] ConformPublish(string topic, JsonElement message)
+    public byte[] ConformPublish(string topic, JsonElement message) =>
+        ConformFrame(message, (msg, write) => PublishFrame.Write(topic, msg, write));
+
+    /// <summary>
+    /// A frame to relay with <paramref name="message"/> in it, checked and completed as
+    /// <see cref="Conform"/> does: <paramref name="frame"/> writes the frame around the writer it
+    /// is given, which writes the message under one of the type's definitions.
+    /// </summary>
+    /// <exception cref="ConformanceException">It does not fit the type; the text names the field.</exception>
+    public byte[] ConformFrame(JsonElement message, System.Func<JsonElement, System.Action<Utf8JsonWriter, JsonElement>, byte[]> frame)
     {
         ConformanceException? first = null;
         foreach (MessageShape shape in candidates)
         {
             try
             {
-                return PublishFrame.Write(topic, message, (writer, msg) => ShapeWriter.WriteTo(writer, shape, msg));
+                return frame(message, (writer, msg) => ShapeWriter.WriteTo(writer, shape, msg));
             }
             catch (ConformanceException e)
             {

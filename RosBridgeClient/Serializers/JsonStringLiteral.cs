@@ -39,6 +39,9 @@ internal static class JsonStringLiteral
         return literal.Append(value, copied, value.Length - copied).Append('"').ToString();
     }
 
+    /// <summary>Whether the literal of <paramref name="value"/> is the value between quotes, nothing escaped (most ids and names): writers can then skip the literal's text.</summary>
+    public static bool IsPlain(string value) => FirstToRewrite(value, 0) < 0;
+
     /// <summary>Appends the JSON form of the character at <paramref name="index"/>; returns how many characters it took.</summary>
     private static int Rewrite(string value, int index, StringBuilder literal)
     {
