@@ -61,6 +61,20 @@ internal sealed class OperationDispatcher
             return;
         }
 
+        try
+        {
+            Dispatch(client, message);
+        }
+        finally
+        {
+            // Every operation is carried out by now, and nothing keeps an element of its frame (it
+            // is over the read loop's buffer): the document's pooled metadata can go back.
+            (message as RosSharp.RosBridgeClient.Serializers.SystemTextJson.MicrosoftIncomingMessage)?.Release();
+        }
+    }
+
+    private void Dispatch(BridgeConnection client, IncomingMessage message)
+    {
         string? id = message.Id;
         string op = message.Op ?? "";
         if (MustAuthenticate(client))

@@ -84,7 +84,7 @@ public sealed class MicrosoftSerializer : ISerializer
             throw new RosSerializationException($"The message is JSON {document.RootElement.ValueKind}, not an object.");
         }
 
-        return new MicrosoftIncomingMessage(document.RootElement);
+        return new MicrosoftIncomingMessage(document.RootElement, document);
     }
 
     /// <inheritdoc />

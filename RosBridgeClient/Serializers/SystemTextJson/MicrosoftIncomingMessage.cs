@@ -5,11 +5,21 @@ using System.Text.Json;
 internal sealed class MicrosoftIncomingMessage : IncomingMessage
 {
     private readonly JsonElement root;
+    private readonly JsonDocument? document;
 
-    public MicrosoftIncomingMessage(JsonElement root)
+    public MicrosoftIncomingMessage(JsonElement root, JsonDocument? document = null)
     {
         this.root = root;
+        this.document = document;
     }
+
+    /// <summary>
+    /// Gives the parsed document's pooled buffers back, for a reader that is done with the message
+    /// and every element of it (the bridge, once a frame is dispatched): an undisposed document's
+    /// rented metadata is never returned, so every parse rented a fresh one. Nothing of the message
+    /// may be read afterwards.
+    /// </summary>
+    internal void Release() => document?.Dispose();
 
     public override FieldKind KindOf(string field) =>
         root.TryGetProperty(field, out JsonElement value) ? MicrosoftPayload.KindOf(value) : FieldKind.Missing;
