@@ -172,14 +172,17 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver, IServe
         }
 
         // websocket-sharp connects synchronously; keep that off the caller's thread.
-        Task connect = Task.Run(socket.Connect, CancellationToken.None);
+        WebSocket opening = socket;
+        Task connect = Task.Run(opening.Connect, CancellationToken.None);
         connecting = connect;
         Task finished = await Task.WhenAny(connect, Task.Delay(Timeout.Infinite, cancellationToken)).ConfigureAwait(false);
         if (finished != connect)
         {
             // Connect cannot be interrupted and holds websocket-sharp's state lock, so Close or
-            // Dispose now would block until it ends (up to 90 s against a silent server).
-            _ = connect.ContinueWith(_ => ((IDisposable)socket).Dispose(), CancellationToken.None, TaskContinuationOptions.None, TaskScheduler.Default);
+            // Dispose now would block until it ends (up to 90 s against a silent server). It
+            // disposes the socket it was opening, not the field: by the time it ends, a later
+            // ConnectAsync may have put a live connection there.
+            _ = connect.ContinueWith(_ => ((IDisposable)opening).Dispose(), CancellationToken.None, TaskContinuationOptions.None, TaskScheduler.Default);
             cancellationToken.ThrowIfCancellationRequested();
         }
 

@@ -19,13 +19,17 @@ public sealed class SilentTcpServer : IDisposable
 {
     private readonly TcpListener listener = new(IPAddress.Loopback, 0);
     private readonly List<TcpClient> accepted = new();
+    private readonly List<Task> ended = new();
     private readonly bool answerHandshake;
+    private readonly Task firstHandshakeAfter;
 
     /// <summary>Starts listening at a port the OS picks.</summary>
     /// <param name="answerHandshake">Whether each connection gets its WebSocket handshake answered before the silence.</param>
-    public SilentTcpServer(bool answerHandshake = false)
+    /// <param name="firstHandshakeAfter">With <paramref name="answerHandshake"/>: the first connection's handshake is answered only once this completes, the later ones at once.</param>
+    public SilentTcpServer(bool answerHandshake = false, Task? firstHandshakeAfter = null)
     {
         this.answerHandshake = answerHandshake;
+        this.firstHandshakeAfter = firstHandshakeAfter ?? Task.CompletedTask;
         listener.Start();
         _ = AcceptLoopAsync();
     }
@@ -39,6 +43,15 @@ public sealed class SilentTcpServer : IDisposable
             {
                 return accepted.Count;
             }
+        }
+    }
+
+    /// <summary>Completes when the client ends the answered connection accepted <paramref name="index"/>th (from 0).</summary>
+    public Task EndOf(int index)
+    {
+        lock (accepted)
+        {
+            return ended[index];
         }
     }
 
@@ -75,11 +88,10 @@ public sealed class SilentTcpServer : IDisposable
                 lock (accepted)
                 {
                     accepted.Add(client);
-                }
-
-                if (answerHandshake)
-                {
-                    _ = AnswerThenIgnoreAsync(client.GetStream());
+                    if (answerHandshake)
+                    {
+                        ended.Add(AnswerThenIgnoreAsync(client.GetStream(), accepted.Count == 1 ? firstHandshakeAfter : Task.CompletedTask));
+                    }
                 }
             }
         }
@@ -90,10 +102,11 @@ public sealed class SilentTcpServer : IDisposable
     }
 
     /// <summary>Answers the HTTP upgrade with 101 (RFC 6455 §4.2.2), then reads and drops everything.</summary>
-    private static async Task AnswerThenIgnoreAsync(NetworkStream stream)
+    private static async Task AnswerThenIgnoreAsync(NetworkStream stream, Task answerAfter)
     {
         try
         {
+            await answerAfter.ConfigureAwait(false);
             var request = new StringBuilder();
             byte[] buffer = new byte[4096];
             while (!request.ToString().Contains("\r\n\r\n", StringComparison.Ordinal))
