@@ -79,8 +79,15 @@ internal sealed class ConnectionRunner
     /// <summary>Completes the close handshake the server began, so it need not wait out its own timeout.</summary>
     public async Task AnswerServerCloseAsync(SocketConnection connection)
     {
-        // The writer stops when the connection breaks; only then may the close frame be sent.
-        await connection.Writer.ConfigureAwait(false);
+        // The writer stops when the connection breaks; only then may the close frame be sent. A
+        // writer stuck in a send the transport cannot interrupt (websocket-sharp's) must not hold
+        // this reader, and with it the reconnect, forever: past the grace the close goes unanswered.
+        if (!await WithinCloseGraceAsync(connection.Writer).ConfigureAwait(false))
+        {
+            log.Debug($"The send under way to {Uri} did not end within {ConnectionSupervisor.CloseGrace.TotalSeconds:0.###} s; the server's close goes unanswered.");
+            return;
+        }
+
         using var wait = new CancellationTokenSource(ConnectionSupervisor.CloseGrace);
         try
         {
@@ -130,16 +137,20 @@ internal sealed class ConnectionRunner
     }
 
     /// <summary>Awaits <paramref name="task"/> for at most the close's grace.</summary>
-    private static async Task WithinCloseGraceAsync(Task task)
+    /// <returns>Whether it ended in time.</returns>
+    private static async Task<bool> WithinCloseGraceAsync(Task task)
     {
         using var wait = new CancellationTokenSource(ConnectionSupervisor.CloseGrace);
         try
         {
             await Waits.WaitAsync(task, wait.Token).ConfigureAwait(false);
+            return true;
         }
-        catch (OperationCanceledException)
+        catch (OperationCanceledException) when (wait.IsCancellationRequested)
         {
             // Not in time: go on without it.
+            Waits.Observe(task);
+            return false;
         }
     }
 

@@ -15,6 +15,12 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <summary>How long a close waits, at least, for the queue to drain and the server to answer.</summary>
     public static readonly TimeSpan CloseGrace = TimeSpan.FromSeconds(2);
 
+    /// <summary>
+    /// How long a reconnect waits, at most, for the lost connection's loops: its reader answers the
+    /// server's close within two graces (the writer's end, then the close frame), plus a margin.
+    /// </summary>
+    private static readonly TimeSpan LoopsEndBound = CloseGrace * 3;
+
     private readonly IProtocol protocol;
     private readonly RosSocketOptions options;
     private readonly LogSink log;
@@ -352,16 +358,33 @@ internal sealed class ConnectionSupervisor : IDisposable
     private async Task ReconnectAsync(SocketConnection broken, RosConnectionException lost)
     {
         // The transport serves one connection at a time: the old one's loops must be done with it.
-        try
+        // They end within the grace of answering the server's close; a loop stuck in a call the
+        // transport cannot interrupt must not silence the reconnect, so past that it goes on, saying so.
+        Task ended = LoopsEndedAsync(broken, readerOnly: false);
+        using (var bound = CancellationTokenSource.CreateLinkedTokenSource(Lifetime))
         {
-            await Waits.WaitAsync(LoopsEndedAsync(broken, readerOnly: false), Lifetime).ConfigureAwait(false);
-        }
-        catch (OperationCanceledException)
-        {
-            return;
+            bound.CancelAfter(LoopsEndBound);
+            try
+            {
+                await Waits.WaitAsync(ended, bound.Token).ConfigureAwait(false);
+            }
+            catch (OperationCanceledException) when (Lifetime.IsCancellationRequested)
+            {
+                return;
+            }
+            catch (OperationCanceledException)
+            {
+                Waits.Observe(ended);
+                log.Warn($"The lost connection to {Uri} did not stop within {LoopsEndBound.TotalSeconds:0.###} s; reconnecting without waiting for it.");
+            }
         }
 
-        broken.Dispose();
+        if (ended.IsCompleted)
+        {
+            // A loop still running may yet look at its token; its source is then left to the collector.
+            broken.Dispose();
+        }
+
         ReconnectOptions policy = options.Reconnect;
         string cause = lost.Cause;
         int attempt = 0;

@@ -78,6 +78,34 @@ public class RosSocketReconnectTests : LoopbackSocketTest
     }
 
     [Fact]
+    public async Task A_send_stuck_past_its_token_when_the_server_closes_delays_the_reconnect_by_a_bound_and_a_warning_not_forever()
+    {
+        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
+        var gated = new GatedProtocol(TestTransports.Create("net", bridge.Uri)) { HeldSendsIgnoreCancellation = true };
+        var lines = new System.Collections.Concurrent.ConcurrentQueue<string>();
+        RosSocketOptions options = TestTransports.Options("microsoft", null) with { Reconnect = Fast, Log = RecordTo(lines) };
+        await using var socket = new RosSocket(gated, options);
+        await socket.ConnectAsync().WaitAsync(Bound);
+        string publication = socket.Advertise<Std.String>(UniqueName.For("/chatter"));
+        await bridge.WaitForOpAsync("advertise");
+        try
+        {
+            // The writer is now in a send that no token ends, as in websocket-sharp's blocking send.
+            gated.Hold();
+            socket.Publish(publication, new Std.String { data = "stuck" });
+            await Poll.UntilAsync(() => gated.Sends == 2, "the publish to be in its send");
+            await bridge.CloseConnectionsAsync();
+
+            await Poll.UntilAsync(() => bridge.Connections.Count == 2 && socket.State == RosSocketState.Connected, "the socket to reconnect", TimeSpan.FromSeconds(20));
+            Assert.Contains(lines, l => l.Contains("did not stop within 6 s; reconnecting without waiting for it", StringComparison.Ordinal));
+        }
+        finally
+        {
+            gated.Release();
+        }
+    }
+
+    [Fact]
     public async Task Publishing_while_reconnecting_in_refuse_mode_throws_RosConnectionException()
     {
         LoopbackBridge bridge = await LoopbackBridge.StartAsync();

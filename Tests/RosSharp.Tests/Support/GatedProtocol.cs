@@ -35,6 +35,12 @@ public sealed class GatedProtocol : IProtocol
     /// <summary>From now on, sends wait until <see cref="Release"/>.</summary>
     public void Hold() => Interlocked.Exchange(ref open, NewOpen());
 
+    /// <summary>
+    /// Whether a held send ignores its token and waits for <see cref="Release"/> regardless, as
+    /// websocket-sharp's blocking send does; otherwise a canceled token ends it.
+    /// </summary>
+    public bool HeldSendsIgnoreCancellation { get; set; }
+
     /// <summary>Lets held and later sends through.</summary>
     public void Release() => Volatile.Read(ref open).TrySetResult(true);
 
@@ -45,7 +51,8 @@ public sealed class GatedProtocol : IProtocol
     public async Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken)
     {
         Interlocked.Increment(ref sends);
-        await Volatile.Read(ref open).Task.WaitAsync(cancellationToken).ConfigureAwait(false);
+        Task gate = Volatile.Read(ref open).Task;
+        await (HeldSendsIgnoreCancellation ? gate : gate.WaitAsync(cancellationToken)).ConfigureAwait(false);
         await inner.SendAsync(utf8Text, cancellationToken).ConfigureAwait(false);
     }
 
