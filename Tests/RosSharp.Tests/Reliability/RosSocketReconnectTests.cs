@@ -73,7 +73,9 @@ public class RosSocketReconnectTests : LoopbackSocketTest
         Assert.Equal("still subscribed", await received.Task.WaitAsync(Bound));
         lock (states)
         {
-            Assert.Equal(new[] { RosSocketState.Reconnecting, RosSocketState.Connected }, states.Take(2).ToArray());
+            // Events are raised on the socket's event loop, so the first connect's Connected may
+            // still reach the handler subscribed after it: what counts is what follows the drop.
+            Assert.Equal(new[] { RosSocketState.Reconnecting, RosSocketState.Connected }, states.SkipWhile(s => s == RosSocketState.Connected).Take(2).ToArray());
         }
     }
 
