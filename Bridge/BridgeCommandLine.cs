@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 
-/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--send-queue-bytes N] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c> and the connection limits (see <see cref="Usage"/>).</summary>
+/// <summary>The console program's options: <c>[--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N] [--send-queue-bytes N] [--send-queue-wait S] [--auth-secret S] [--cert FILE [--cert-password P]] [--no-rosapi] [--help]</c> and the connection limits (see <see cref="Usage"/>).</summary>
 internal sealed record BridgeCommandLine
 {
     /// <summary>The environment variable that gives the rosauth secret when <c>--auth-secret</c> does not (keeps it out of process listings).</summary>
@@ -15,7 +15,7 @@ internal sealed record BridgeCommandLine
 
     public const string Usage = """
         Usage: RosSharp.Bridge [--host ADDRESS] [--port N] [--max-clients N] [--fragment-size N]
-                               [--send-queue-bytes N]
+                               [--send-queue-bytes N] [--send-queue-wait S]
                                [--auth-secret SECRET] [--cert FILE.pfx [--cert-password PASSWORD]]
                                [--no-rosapi] [connection limits]
 
@@ -32,6 +32,11 @@ internal sealed record BridgeCommandLine
                            client before they are dropped, each subscription keeping
                            its newest (its queue_length); the client gets a 'status'
                            warning with the count (default 67108864, 64 MiB)
+          --send-queue-wait S  Seconds to stop reading a client's next message while
+                           what its last one queued for others holds a send queue past
+                           half of --send-queue-bytes, so TCP slows a fast publisher to
+                           its subscribers' pace; a queue that does not come down in time
+                           is not waited for again until it has (default 1; 0: never)
           --auth-secret S  Require rosauth 'auth' first, checked with secret S
                            (or set ROSSHARP_BRIDGE_AUTH_SECRET)
           --cert FILE      Serve wss:// with this PKCS#12 (.pfx) certificate
@@ -67,6 +72,7 @@ internal sealed record BridgeCommandLine
         ["--max-clients"] = (options, value) => Number(value, 1, int.MaxValue) is { } max ? options with { MaxClients = max } : null,
         ["--fragment-size"] = (options, value) => Number(value, 1, int.MaxValue) is { } size ? options with { FragmentSize = size } : null,
         ["--send-queue-bytes"] = (options, value) => long.TryParse(value, NumberStyles.None, CultureInfo.InvariantCulture, out long bytes) && bytes >= 1 ? options with { MaxSendQueueBytes = bytes } : null,
+        ["--send-queue-wait"] = (options, value) => (value == "0" ? TimeSpan.Zero : Seconds(value)) is { } time ? options with { SendQueueWait = time } : null,
         ["--auth-secret"] = (options, value) => options with { AuthenticationSecret = value },
         ["--cert"] = (options, value) => options with { CertificatePath = value },
         ["--cert-password"] = (options, value) => options with { CertificatePassword = value },
@@ -147,6 +153,7 @@ internal sealed record BridgeCommandLine
             if (options is null)
             {
                 error = name == "--port" ? $"--port takes a number from 0 to 65535, not '{value}'"
+                    : name == "--send-queue-wait" ? $"--send-queue-wait takes 0 or a number of seconds from 0.001 to {MaxSeconds}, not '{value}'"
                     : TimeOptions.Contains(name) ? $"{name} takes a number of seconds from 0.001 to {MaxSeconds}, not '{value}'"
                     : $"{name} takes a positive number, not '{value}'";
                 return null;

@@ -2,6 +2,7 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
+using System.Collections.Generic;
 using System.Globalization;
 using System.Collections.Concurrent;
 using System.Net.WebSockets;
@@ -49,6 +50,16 @@ internal sealed class BridgeConnection
     private readonly TimeSpan authenticationTimeout;
     private readonly TimeSpan? idleTimeout;
     private readonly long maxSendQueueBytes;
+    private readonly TimeSpan sendQueueWait;
+
+    // The connection whose message is being dispatched on this thread: dispatch is synchronous,
+    // so whatever it queues for others (a publish, a call, a goal) is queued by that sender.
+    [ThreadStatic]
+    private static BridgeConnection? dispatching;
+
+    // The clients whose send queues passed their high-water mark with what this client's last
+    // message queued for them; touched only by this client's read loop.
+    private readonly List<BridgeConnection> backedUpReceivers = new();
     private readonly ConcurrentDictionary<string, SendQueue.Lane> feedbackLanes = new(StringComparer.Ordinal);
 
     // Drops are told to the client and the log at most once per RepeatedWarningInterval; a drop
@@ -103,6 +114,7 @@ internal sealed class BridgeConnection
         maxMessageSize = options.MaxMessageSize;
         outgoing = new SendQueue(options.MaxSendQueueBytes);
         maxSendQueueBytes = options.MaxSendQueueBytes;
+        sendQueueWait = options.SendQueueWait;
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
         fragmentSize = options.FragmentSize ?? 0;
         repeats = new RepeatLimiter(options.RepeatedWarningInterval);
@@ -233,6 +245,8 @@ internal sealed class BridgeConnection
             Dropped();
         }
 
+        PaceSender();
+
         return outcome is SendOutcome.Queued or SendOutcome.QueuedAfterDropping;
     }
 
@@ -253,6 +267,7 @@ internal sealed class BridgeConnection
             Close(WebSocketCloseStatus.PolicyViolation, "too slow: the send queue is full", abortNow: true);
         }
 
+        PaceSender();
         return outcome == SendOutcome.Queued;
     }
 
@@ -336,6 +351,58 @@ internal sealed class BridgeConnection
         }
 
         logger.LogInformation("Client {Number} ({Remote}) disconnected: {Reason}.", Number, Remote, reason);
+    }
+
+    // Called after queuing for this client: when that took its queue past the high-water mark,
+    // the client whose message is being dispatched waits for room before it reads its next one.
+    private void PaceSender()
+    {
+        if (dispatching is { } sender && sender.sendQueueWait > TimeSpan.Zero && !sender.backedUpReceivers.Contains(this) && outgoing.NeedsRoom)
+        {
+            sender.backedUpReceivers.Add(this);
+        }
+    }
+
+    /// <summary>
+    /// Backpressure: after a message of this client took others' send queues past their
+    /// high-water mark, its read loop waits — reading nothing more, so TCP slows the client's
+    /// sending — until their writers have taken them back down, for at most
+    /// <see cref="RosBridgeServerOptions.SendQueueWait"/>. It waits for all of them at once, so a
+    /// stalled one does not use up the time of one that reads. A queue that does not come down
+    /// in time is given up on (see <see cref="SendQueue"/>): what comes for it meanwhile is
+    /// dropped by its subscriptions' <c>queue_length</c> as before, and nobody waits for it
+    /// again until it has come down.
+    /// </summary>
+    private async ValueTask WaitForReceiversAsync()
+    {
+        try
+        {
+            if (backedUpReceivers.Count == 1)
+            {
+                await WaitForRoomAsync(backedUpReceivers[0]).ConfigureAwait(false);
+                return;
+            }
+
+            var waits = new Task[backedUpReceivers.Count];
+            for (int i = 0; i < waits.Length; i++)
+            {
+                waits[i] = WaitForRoomAsync(backedUpReceivers[i]).AsTask();
+            }
+
+            await Task.WhenAll(waits).ConfigureAwait(false);
+        }
+        finally
+        {
+            backedUpReceivers.Clear();
+        }
+    }
+
+    private async ValueTask WaitForRoomAsync(BridgeConnection receiver)
+    {
+        if (!await receiver.outgoing.WaitForRoomAsync(sendQueueWait, clock, abort.Token).ConfigureAwait(false))
+        {
+            logger.LogDebug("Client {Number}: stopped waiting for client {Receiver}'s send queue after {Wait}; it is not keeping up.", Number, receiver.Number, sendQueueWait);
+        }
     }
 
     private void Dropped()
@@ -468,7 +535,20 @@ internal sealed class BridgeConnection
             {
                 // Binary frames are read as JSON text too: rosbridge clients send JSON either way.
                 // Dispatch is synchronous and keeps no reference to the buffer, which is reused below.
-                dispatcher.Dispatch(this, message.WrittenMemory);
+                dispatching = this;
+                try
+                {
+                    dispatcher.Dispatch(this, message.WrittenMemory);
+                }
+                finally
+                {
+                    dispatching = null;
+                }
+            }
+
+            if (backedUpReceivers.Count > 0)
+            {
+                await WaitForReceiversAsync().ConfigureAwait(false);
             }
 
             length = 0;

@@ -128,6 +128,10 @@ public sealed class RosBridgeServer : IAsyncDisposable
         }
 
         RequirePositive(options.AuthenticationTimeout, nameof(options.AuthenticationTimeout));
+        if (options.SendQueueWait < TimeSpan.Zero || options.SendQueueWait.TotalMilliseconds > int.MaxValue)
+        {
+            throw new ArgumentException($"SendQueueWait is {options.SendQueueWait}; it must be zero (never wait) or positive and at most {TimeSpan.FromMilliseconds(int.MaxValue)}.", nameof(options));
+        }
         RequirePositive(options.RequestHeadersTimeout, nameof(options.RequestHeadersTimeout));
         RequirePositive(options.KeepAliveTimeout, nameof(options.KeepAliveTimeout));
         if (options.IdleTimeout is { } idle)

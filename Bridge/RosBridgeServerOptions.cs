@@ -113,6 +113,20 @@ public sealed record RosBridgeServerOptions
     public long MaxSendQueueBytes { get; init; } = 64L * 1024 * 1024;
 
     /// <summary>
+    /// How long, at most, the bridge stops reading a client's next message while what that
+    /// client's last message queued for others (a publish for its subscribers, a call, a goal)
+    /// holds a send queue past half of <see cref="MaxSendQueueBytes"/> (1 s unless set; zero
+    /// never waits). This is backpressure: a plain loop of publish calls is slowed by TCP to the
+    /// pace its subscribers read at, instead of outrunning them into drops; a subscriber that
+    /// does not bring its queue down in time is not waited for again until it has (what comes
+    /// for it meanwhile is dropped as <see cref="MaxSendQueueBytes"/> says), so a stalled client
+    /// delays each sender once by this much, not for good. 1 s is some 100 times what a client
+    /// reading as fast as it can needs to take one 1.4 MB image off a half-full queue, yet short
+    /// enough that a stall costs a publisher one second.
+    /// </summary>
+    public TimeSpan SendQueueWait { get; init; } = TimeSpan.FromSeconds(1);
+
+    /// <summary>
     /// The shared secret of the rosauth scheme. When set, every client must send a valid
     /// <c>auth</c> operation first; one that sends anything else first, a wrong MAC, or an
     /// expired <c>end</c> is disconnected and nothing it sent is relayed. An <c>auth</c> is good
@@ -185,7 +199,7 @@ public sealed record RosBridgeServerOptions
     private bool PrintMembers(System.Text.StringBuilder builder)
     {
         builder.Append(CultureInfo.InvariantCulture, $"Host = {Host}, Port = {Port}, MaxMessageSize = {MaxMessageSize}, FragmentSize = {FragmentSize}, MaxClients = {MaxClients}, ");
-        builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueBytes = {MaxSendQueueBytes}, ");
+        builder.Append(CultureInfo.InvariantCulture, $"MaxSendQueueBytes = {MaxSendQueueBytes}, SendQueueWait = {SendQueueWait}, ");
         builder.Append(CultureInfo.InvariantCulture, $"MaxPendingAuthentications = {MaxPendingAuthentications}, AuthenticationTimeout = {AuthenticationTimeout}, IdleTimeout = {(IdleTimeout is { } idle ? idle.ToString() : "off")}, ");
         builder.Append(CultureInfo.InvariantCulture, $"MaxConnectionsPerAddress = {MaxConnectionsPerAddress}, MaxHttpConnections = {MaxHttpConnections}, RequestHeadersTimeout = {RequestHeadersTimeout}, KeepAliveTimeout = {KeepAliveTimeout}, ");
         builder.Append(CultureInfo.InvariantCulture, $"Authentication = {(AuthenticationSecret is null ? "off" : "on")}, TLS = {(Certificate is null && CertificatePath is null ? "off" : "on")}, Rosapi = {(Rosapi ? "on" : "off")}");

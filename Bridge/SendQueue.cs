@@ -1,5 +1,6 @@
 namespace RosSharp.Bridge;
 
+using System;
 using System.Collections.Generic;
 using System.Threading;
 using System.Threading.Channels;
@@ -30,6 +31,14 @@ using System.Threading.Tasks;
 /// dropped itself. A message larger than the whole bound is still sent when no other droppable
 /// message waits, so a big one is not lost to its own size.
 /// </para>
+/// <para>
+/// Before it comes to that, the sender is asked to wait: past the <em>high-water mark</em> (half
+/// the bound) <see cref="NeedsRoom"/> is <c>true</c> and <see cref="WaitForRoomAsync"/> waits
+/// until the writer has taken the queue back down to it. A wait that times out marks the queue
+/// <em>unpaced</em> — no sender waits for it again until its writer has brought it down to the
+/// mark — so a client that has stopped reading costs each sender one bounded wait, not one per
+/// message.
+/// </para>
 /// </remarks>
 internal sealed class SendQueue
 {
@@ -46,6 +55,9 @@ internal sealed class SendQueue
     // Rung after every change; capacity 1 is enough because the reader looks at both queues after each ring.
     private readonly Channel<bool> doorbell = Channel.CreateBounded<bool>(new BoundedChannelOptions(1) { FullMode = BoundedChannelFullMode.DropWrite, SingleReader = true });
     private readonly long maxBytes;
+    private readonly long highWater;
+    private TaskCompletionSource? room;
+    private bool unpaced;
     private long droppableBytes;
     private int droppableCount;
     private int holes;
@@ -58,6 +70,7 @@ internal sealed class SendQueue
     public SendQueue(long maxBytes)
     {
         this.maxBytes = maxBytes;
+        highWater = maxBytes / 2;
     }
 
     /// <summary>How many droppable messages were dropped so far to keep within the bound.</summary>
@@ -84,6 +97,62 @@ internal sealed class SendQueue
             {
                 return droppableBytes + keptBytes;
             }
+        }
+    }
+
+    /// <summary>
+    /// Whether a sender should wait (<see cref="WaitForRoomAsync"/>) before it queues more: the
+    /// queue is past its high-water mark, its writer has not been given up on, and it is open.
+    /// </summary>
+    public bool NeedsRoom
+    {
+        get
+        {
+            lock (gate)
+            {
+                return PastHighWater && !unpaced && !completed;
+            }
+        }
+    }
+
+    private bool PastHighWater => droppableBytes + keptBytes > highWater;
+
+    /// <summary>
+    /// Waits until the writer has taken the queue down to its high-water mark, the queue is
+    /// completed, or <paramref name="timeout"/> passes; <c>false</c> on the timeout, after which
+    /// the queue is unpaced (see <see cref="SendQueue"/>). A zero timeout gives up at once.
+    /// </summary>
+    public async ValueTask<bool> WaitForRoomAsync(TimeSpan timeout, TimeProvider clock, CancellationToken cancellationToken)
+    {
+        Task waited;
+        lock (gate)
+        {
+            if (!PastHighWater || unpaced || completed)
+            {
+                return true;
+            }
+
+            room ??= new TaskCompletionSource(TaskCreationOptions.RunContinuationsAsynchronously);
+            waited = room.Task;
+        }
+
+        try
+        {
+            await waited.WaitAsync(timeout, clock, cancellationToken).ConfigureAwait(false);
+            return true;
+        }
+        catch (TimeoutException)
+        {
+            lock (gate)
+            {
+                if (PastHighWater && !completed)
+                {
+                    unpaced = true;
+                    return false;
+                }
+            }
+
+            return true; // the room came as the time ran out
         }
     }
 
@@ -178,6 +247,7 @@ internal sealed class SendQueue
             {
                 message = kept.Dequeue().Bytes!;
                 keptBytes -= message.Length;
+                Taken();
                 return true;
             }
 
@@ -195,6 +265,7 @@ internal sealed class SendQueue
                     backedUp = false;
                 }
 
+                Taken();
                 return true;
             }
 
@@ -228,12 +299,33 @@ internal sealed class SendQueue
     /// <summary>Accepts no more messages; those already queued are still handed out.</summary>
     public void Complete()
     {
+        TaskCompletionSource? waiting;
         lock (gate)
         {
             completed = true;
+            waiting = room;
+            room = null;
         }
 
+        waiting?.TrySetResult();
         doorbell.Writer.TryWrite(true);
+    }
+
+    // Under the lock, after the writer took a message: back at the mark, waiting senders go on
+    // and an unpaced queue is paced again.
+    private void Taken()
+    {
+        if (PastHighWater)
+        {
+            return;
+        }
+
+        unpaced = false;
+        if (room is { } waiting)
+        {
+            room = null;
+            waiting.TrySetResult(); // continuations run asynchronously, not under this lock
+        }
     }
 
     // The lane with the most bytes waiting, counting the new message into its own lane's.

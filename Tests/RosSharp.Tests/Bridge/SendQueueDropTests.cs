@@ -113,6 +113,62 @@ public class SendQueueDropTests
         Assert.Contains(log.Warnings, line => line.Contains("Client 2 ") && line.Contains("is not keeping up"));
     }
 
+    [Fact(Timeout = 240_000)]
+    public async Task A_stalled_subscriber_holds_a_publisher_back_once_for_the_bounded_wait_then_drops_while_a_reading_subscriber_loses_nothing()
+    {
+        // The wait is long enough that the reading subscriber, however loaded the machine, always
+        // comes down in time; the stalled one is waited for once, then given up on: were it waited
+        // for on every message, the flood below (thousands of messages) would not end in time.
+        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions
+        {
+            Port = 0,
+            MaxSendQueueBytes = 256 * 1024,
+            SendQueueWait = TimeSpan.FromSeconds(5),
+            RepeatedWarningInterval = TimeSpan.FromMilliseconds(200),
+        });
+        string topic = Names.Unique("/half_stalled");
+        await using RawClient stalled = await RawClient.ConnectAsync(bridge.Uri);
+        await stalled.SendAsync(new { op = "set_level", level = "warning" });
+        await stalled.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String" });
+        Assert.Empty(await stalled.CaughtUpAsync());
+        await using RawClient reading = await RawClient.ConnectAsync(bridge.Uri);
+        await reading.SendAsync(new { op = "subscribe", topic, type = "std_msgs/String" });
+        Assert.Empty(await reading.CaughtUpAsync());
+        await using RawClient publisher = await RawClient.ConnectAsync(bridge.Uri);
+        await publisher.SendAsync(new { op = "advertise", topic, type = "std_msgs/String" });
+        Assert.Empty(await publisher.CaughtUpAsync());
+
+        var read = new List<int>();
+        var last = new TaskCompletionSource<int>(TaskCreationOptions.RunContinuationsAsynchronously);
+        Task readingAll = Task.Run(async () =>
+        {
+            while (!last.Task.IsCompleted || read.LastOrDefault(-1) != last.Task.Result)
+            {
+                JsonElement message = await reading.ExpectAsync("publish", Long);
+                string data = message.GetProperty("msg").Str("data")!;
+                read.Add(int.Parse(data[..data.IndexOf(':')]));
+            }
+        });
+
+        int published = await FloodUntilDroppingAsync(bridge, publisher, topic, 0, new[] { 0 }, 200);
+        last.SetResult(published - 1);
+        await Wait.ForAsync(readingAll, "the reading subscriber's messages", Long);
+
+        // The publisher's connection still works; the reader got everything, in order.
+        Assert.Empty(await publisher.CaughtUpAsync());
+        Assert.Equal(Enumerable.Range(0, published), read);
+        IReadOnlyList<RosBridgeConnectionStatistics> stats = bridge.GetConnectionStatistics();
+        Assert.Equal(0, stats[1].DroppedMessages);
+        long dropped = stats[0].DroppedMessages;
+        Assert.True(dropped >= 200);
+
+        // The stalled one lost messages by the old rules, counted and told.
+        (List<int> received, long told) = await ReadAllAsync(stalled, published, dropped);
+        Assert.Equal(published, received.Count + dropped);
+        Assert.Equal(received.OrderBy(n => n), received);
+        Assert.Equal(dropped, told);
+    }
+
     [Fact]
     public async Task Service_replies_and_action_results_reach_a_client_whose_topic_queue_is_full_and_so_does_its_newest_feedback()
     {
