@@ -17,7 +17,8 @@ using RosSharp.RosBridgeClient.Serializers;
 /// <summary>
 /// One client of the bridge: a read loop that hands each message to the dispatcher, and a single
 /// writer loop that drains this client's send queue. Other clients only ever enqueue here, so a
-/// slow or stalled socket delays nobody but its own client.
+/// slow or stalled socket delays its own client and, for a bounded time, those whose messages
+/// fill its queue (backpressure, see <see cref="RosBridgeServerOptions.SendQueueWait"/>).
 /// </summary>
 internal sealed class BridgeConnection
 {
@@ -549,6 +550,9 @@ internal sealed class BridgeConnection
             if (backedUpReceivers.Count > 0)
             {
                 await WaitForReceiversAsync().ConfigureAwait(false);
+
+                // Time the bridge spent not reading is not the client's silence (IdleTimeout).
+                Volatile.Write(ref lastReceived, clock.GetTimestamp());
             }
 
             length = 0;

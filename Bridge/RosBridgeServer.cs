@@ -32,7 +32,8 @@ using RosSharp.RosBridgeClient.Serializers;
 /// cancelled at their advertiser, a departing advertiser's goals and a departing provider's calls
 /// end at once with a reason, and ids are scoped per connection (see <see cref="ActionRouter"/>,
 /// <see cref="ServiceRouter"/>). Each client is served by its own read loop and writer loop, so a
-/// slow client delays only itself.
+/// slow client delays only itself and, for at most <see cref="RosBridgeServerOptions.SendQueueWait"/>,
+/// those sending to it.
 /// </remarks>
 /// <example>
 /// <code>

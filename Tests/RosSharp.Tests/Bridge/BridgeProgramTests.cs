@@ -113,6 +113,26 @@ public class BridgeProgramTests
         Assert.Contains("--send-queue-bytes takes a positive number", noQueue);
     }
 
+    [Fact]
+    public async Task The_send_queue_wait_is_read_in_seconds_zero_turns_it_off_and_a_negative_one_is_refused_by_the_bridge()
+    {
+        (int exit, string help, _) = await RunToEndAsync("--help");
+        BridgeCommandLine? longer = BridgeCommandLine.Parse(new[] { "--send-queue-wait", "2.5" }, out string? error);
+        BridgeCommandLine? off = BridgeCommandLine.Parse(new[] { "--send-queue-wait=0" }, out _);
+
+        Assert.Equal(0, exit);
+        Assert.Contains("--send-queue-wait S", help);
+        Assert.Null(error);
+        Assert.Equal(TimeSpan.FromSeconds(2.5), longer!.Options.SendQueueWait);
+        Assert.Equal(TimeSpan.Zero, off!.Options.SendQueueWait);
+        Assert.Equal(TimeSpan.FromSeconds(1), RosBridgeServerOptions.Default.SendQueueWait);
+        Assert.Contains("SendQueueWait = 00:00:02.5000000", longer.Options.ToString());
+        Assert.Null(BridgeCommandLine.Parse(new[] { "--send-queue-wait", "soon" }, out string? notSeconds));
+        Assert.Equal("--send-queue-wait takes 0 or a number of seconds from 0.001 to 2147483, not 'soon'", notSeconds);
+        ArgumentException refused = await Assert.ThrowsAsync<ArgumentException>(() => RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0, SendQueueWait = TimeSpan.FromSeconds(-1) }));
+        Assert.Contains("SendQueueWait is -00:00:01; it must be zero (never wait) or positive", refused.Message);
+    }
+
     private static string[] CommandLine(string[] args) =>
         new[] { Path.Combine(AppContext.BaseDirectory, "RosSharp.Bridge.dll") }.Concat(args).ToArray();
 
