@@ -367,7 +367,7 @@ internal sealed class BridgeConnection
     /// <summary>
     /// Backpressure: after a message of this client took others' send queues past their
     /// high-water mark, its read loop waits — reading nothing more, so TCP slows the client's
-    /// sending — until their writers have taken them back down, for at most
+    /// sending — until their writers have taken them down to their low-water mark, for at most
     /// <see cref="RosBridgeServerOptions.SendQueueWait"/>. It waits for all of them at once, so a
     /// stalled one does not use up the time of one that reads. A queue that does not come down
     /// in time is given up on (see <see cref="SendQueue"/>): what comes for it meanwhile is

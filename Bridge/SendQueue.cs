@@ -34,10 +34,11 @@ using System.Threading.Tasks;
 /// <para>
 /// Before it comes to that, the sender is asked to wait: past the <em>high-water mark</em> (half
 /// the bound) <see cref="NeedsRoom"/> is <c>true</c> and <see cref="WaitForRoomAsync"/> waits
-/// until the writer has taken the queue back down to it. A wait that times out marks the queue
-/// <em>unpaced</em> — no sender waits for it again until its writer has brought it down to the
-/// mark — so a client that has stopped reading costs each sender one bounded wait, not one per
-/// message.
+/// until the writer has taken the queue down to the <em>low-water mark</em> (a quarter of the
+/// bound), so a sender goes on with room for many messages rather than waking for each one. A
+/// wait that times out marks the queue <em>unpaced</em> — no sender waits for it again until its
+/// writer has brought it down to the low-water mark — so a client that has stopped reading costs
+/// each sender one bounded wait, not one per message.
 /// </para>
 /// </remarks>
 internal sealed class SendQueue
@@ -56,6 +57,7 @@ internal sealed class SendQueue
     private readonly Channel<bool> doorbell = Channel.CreateBounded<bool>(new BoundedChannelOptions(1) { FullMode = BoundedChannelFullMode.DropWrite, SingleReader = true });
     private readonly long maxBytes;
     private readonly long highWater;
+    private readonly long lowWater;
     private TaskCompletionSource? room;
     private bool unpaced;
     private long droppableBytes;
@@ -71,6 +73,7 @@ internal sealed class SendQueue
     {
         this.maxBytes = maxBytes;
         highWater = maxBytes / 2;
+        lowWater = maxBytes / 4;
     }
 
     /// <summary>How many droppable messages were dropped so far to keep within the bound.</summary>
@@ -118,7 +121,7 @@ internal sealed class SendQueue
     private bool PastHighWater => droppableBytes + keptBytes > highWater;
 
     /// <summary>
-    /// Waits until the writer has taken the queue down to its high-water mark, the queue is
+    /// Waits, when the queue is past its high-water mark, until the writer has taken it down to its low-water mark, the queue is
     /// completed, or <paramref name="timeout"/> passes; <c>false</c> on the timeout, after which
     /// the queue is unpaced (see <see cref="SendQueue"/>). A zero timeout gives up at once.
     /// </summary>
@@ -145,7 +148,8 @@ internal sealed class SendQueue
         {
             lock (gate)
             {
-                if (PastHighWater && !completed)
+                // Not down at the low-water mark in time, where the wait would have ended: given up.
+                if (droppableBytes + keptBytes > lowWater && !completed)
                 {
                     unpaced = true;
                     return false;
@@ -311,11 +315,11 @@ internal sealed class SendQueue
         doorbell.Writer.TryWrite(true);
     }
 
-    // Under the lock, after the writer took a message: back at the mark, waiting senders go on
-    // and an unpaced queue is paced again.
+    // Under the lock, after the writer took a message: down at the low-water mark, waiting
+    // senders go on and an unpaced queue is paced again.
     private void Taken()
     {
-        if (PastHighWater)
+        if (droppableBytes + keptBytes > lowWater)
         {
             return;
         }

@@ -18,6 +18,7 @@ public class BackpressureTests
 {
     private const long QueueBytes = 1024 * 1024;
     private const long HighWater = QueueBytes / 2;
+    private const long LowWater = QueueBytes / 4;
     private static readonly TimeSpan Long = TimeSpan.FromSeconds(90);
 
     [Fact(Timeout = 180_000)]
@@ -47,14 +48,15 @@ public class BackpressureTests
             }
         });
 
-        // The subscriber takes a few messages only once its queue at the bridge is past the mark
-        // (or the loop has published everything): it is slower than the publisher throughout.
+        // The subscriber takes a few messages only while its queue at the bridge holds more than a
+        // quarter of the bound, where a held publisher is released (or once the loop has published
+        // everything): it is slower than the publisher throughout.
         var received = new List<int>(Total);
         int turnsAtTheMark = 0;
         long mostQueued = 0;
         while (received.Count < Total)
         {
-            await Wait.UntilAsync(() => Queued() > HighWater || publishing.IsCompleted, "the subscriber's queue is past its high-water mark", Long);
+            await Wait.UntilAsync(() => Queued() > LowWater || publishing.IsCompleted, "the subscriber's queue is past its low-water mark", Long);
             turnsAtTheMark += publishing.IsCompleted ? 0 : 1;
             Assert.Equal(0, Subscriber().DroppedMessages); // without backpressure, this is where it fails
             for (int i = 0; i < ReadsPerTurn && received.Count < Total; i++)
@@ -69,9 +71,9 @@ public class BackpressureTests
         Assert.Equal(Enumerable.Range(0, Total), received);
         Assert.All(bridge.GetConnectionStatistics(), c => Assert.Equal(0, c.DroppedMessages));
 
-        // Paced: the queue sat at the mark turn after turn while the loop still had messages to
-        // publish, and never grew past it by more than the one message that took it there.
-        Assert.True(turnsAtTheMark >= 20, $"the queue was past its mark in only {turnsAtTheMark} turns");
+        // Paced: the queue stayed full turn after turn while the loop still had messages to publish,
+        // and never grew past its high-water mark by more than the one message that took it there.
+        Assert.True(turnsAtTheMark >= 20, $"the queue was past its low-water mark in only {turnsAtTheMark} turns");
         Assert.InRange(mostQueued, HighWater, HighWater + payload.Length + 1024);
         Assert.Empty(await subscriber.CaughtUpAsync());
 

@@ -14,7 +14,7 @@ public class SendQueuePacingTests
     private static readonly TimeSpan Bound = TimeSpan.FromSeconds(1);
 
     [Fact(Timeout = 10_000)]
-    public async Task A_sender_waits_past_the_high_water_mark_and_goes_on_once_the_writer_has_taken_the_queue_back_down()
+    public async Task A_sender_waits_past_the_high_water_mark_and_goes_on_once_the_writer_has_taken_the_queue_down_to_the_low_water_mark()
     {
         var clock = new FakeTimeProvider();
         var queue = new SendQueue(maxBytes: 100);
@@ -28,14 +28,16 @@ public class SendQueuePacingTests
         Task<bool> waiting = queue.WaitForRoomAsync(Bound, clock, CancellationToken.None).AsTask();
         Assert.False(waiting.IsCompleted);
 
-        Assert.True(queue.TryDequeue(out _)); // 30 left: back under the mark
+        Assert.True(queue.TryDequeue(out _)); // 30 left: under the high-water mark, above the low (25)
+        Assert.False(waiting.IsCompleted);
+        Assert.True(queue.TryDequeue(out _)); // 10 left: the sender goes on with room for more than one
         Assert.True(await waiting.WaitAsync(TimeSpan.FromSeconds(5)));
         Assert.False(queue.NeedsRoom);
         Assert.Equal(0, queue.Dropped);
     }
 
     [Fact(Timeout = 10_000)]
-    public async Task A_wait_that_times_out_gives_the_writer_up_until_it_has_taken_the_queue_down_to_the_mark()
+    public async Task A_wait_that_times_out_gives_the_writer_up_until_it_has_taken_the_queue_down_to_the_low_water_mark()
     {
         var clock = new FakeTimeProvider();
         var queue = new SendQueue(maxBytes: 100);
@@ -54,11 +56,19 @@ public class SendQueuePacingTests
         // Given up on: nobody is asked to wait, and a wait returns at once, until it comes down.
         Assert.False(queue.NeedsRoom);
         Assert.True(await queue.WaitForRoomAsync(Bound, clock, CancellationToken.None));
-        queue.TryDequeue(out _);
-        queue.TryDequeue(out _); // 60 left: still past the mark
+        for (int n = 0; n < 5; n++)
+        {
+            queue.TryDequeue(out _);
+        }
+
+        queue.EnqueueDroppable(new byte[30], lane); // 60 again, but it has not been down to 25 yet
         Assert.False(queue.NeedsRoom);
-        queue.TryDequeue(out _); // 50: at the mark, paced again
-        queue.EnqueueDroppable(new byte[10], lane);
+        for (int n = 0; n < 4; n++)
+        {
+            queue.TryDequeue(out _); // empty: paced again
+        }
+
+        queue.EnqueueDroppable(new byte[60], lane);
         Assert.True(queue.NeedsRoom);
     }
 
