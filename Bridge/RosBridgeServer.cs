@@ -32,7 +32,8 @@ using RosSharp.RosBridgeClient.Serializers;
 /// cancelled at their advertiser, a departing advertiser's goals and a departing provider's calls
 /// end at once with a reason, and ids are scoped per connection (see <see cref="ActionRouter"/>,
 /// <see cref="ServiceRouter"/>). Each client is served by its own read loop and writer loop, so a
-/// slow client delays only itself.
+/// slow client delays only itself and, for at most <see cref="RosBridgeServerOptions.SendQueueWait"/>,
+/// those sending to it.
 /// </remarks>
 /// <example>
 /// <code>
@@ -128,6 +129,10 @@ public sealed class RosBridgeServer : IAsyncDisposable
         }
 
         RequirePositive(options.AuthenticationTimeout, nameof(options.AuthenticationTimeout));
+        if (options.SendQueueWait < TimeSpan.Zero || options.SendQueueWait.TotalMilliseconds > int.MaxValue)
+        {
+            throw new ArgumentException($"SendQueueWait is {options.SendQueueWait}; it must be zero (never wait) or positive and at most {TimeSpan.FromMilliseconds(int.MaxValue)}.", nameof(options));
+        }
         RequirePositive(options.RequestHeadersTimeout, nameof(options.RequestHeadersTimeout));
         RequirePositive(options.KeepAliveTimeout, nameof(options.KeepAliveTimeout));
         if (options.IdleTimeout is { } idle)
