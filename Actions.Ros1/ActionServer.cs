@@ -136,14 +136,25 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     internal TFeedback Snapshot(TFeedback feedback) =>
         socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
 
+    // A stopped server's owner loop has ended: a Start then would advertise topics nobody serves.
+    private void ThrowIfStopped()
+    {
+        if (Volatile.Read(ref stopped) == 1)
+        {
+            throw new ObjectDisposedException(GetType().Name, $"The action server of {ActionName} was stopped; create a new one to serve the action again.");
+        }
+    }
+
     /// <summary>The owner of this server's goals.</summary>
     internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
 
     /// <summary>Advertises the status, feedback and result topics and subscribes to goals and cancels; goals arrive from then on.</summary>
     /// <exception cref="RosConnectionException">The socket is closed.</exception>
+    /// <exception cref="ObjectDisposedException">The server was stopped; its owner loop has ended, so a new server must take over.</exception>
     public void Start()
     {
-        if (Volatile.Read(ref stopped) == 1 || Interlocked.Exchange(ref started, 1) != 0)
+        ThrowIfStopped();
+        if (Interlocked.Exchange(ref started, 1) != 0)
         {
             return;
         }

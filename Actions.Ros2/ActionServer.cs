@@ -147,9 +147,16 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
 
     /// <summary>Advertises the action; goals arrive from then on.</summary>
+    /// <exception cref="ObjectDisposedException">The server was stopped; its owner loop has ended, so a new server must take over.</exception>
     public void Start()
     {
-        if (Volatile.Read(ref stopped) == 0 && Interlocked.Exchange(ref started, 1) == 0)
+        if (Volatile.Read(ref stopped) == 1)
+        {
+            // A stopped server's owner loop has ended: a Start then would advertise an action nobody serves.
+            throw new ObjectDisposedException(GetType().Name, $"The action server of {ActionName} was stopped; create a new one to serve the action again.");
+        }
+
+        if (Interlocked.Exchange(ref started, 1) == 0)
         {
             socket.ConnectionLost += OnConnectionLost;
             socket.AdvertiseAction<TGoal>(ActionName, ActionType, OnGoal, OnCancel);

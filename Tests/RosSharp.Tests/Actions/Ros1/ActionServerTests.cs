@@ -397,6 +397,16 @@ public class ActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixtur
     }
 
     [Fact]
+    public async Task Starting_a_stopped_server_is_refused_with_a_clear_error()
+    {
+        var (server, _, _) = await fixture.StartAsync("restart", _ => Task.FromResult(new FibonacciResult()));
+        await server.StopAsync();
+
+        var refused = Assert.Throws<ObjectDisposedException>(server.Start);
+        Assert.Contains("was stopped; create a new one", refused.Message, StringComparison.Ordinal);
+    }
+
+    [Fact]
     public async Task Canceling_goals_at_and_before_a_time_from_the_client_spares_later_ones()
     {
         var (_, client) = await StartAsync(WaitForCancelAsync);

@@ -22,6 +22,21 @@ public class GoalPolicyTests
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
 
     [Fact]
+    public async Task Starting_a_stopped_server_is_refused_with_a_clear_error()
+    {
+        await using var session = await BridgeSession.StartAsync();
+        RosSocket socket = session.Own(await session.ConnectAsync());
+        var server = new ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult>(
+            socket, BridgeSession.UniqueName("restart"), _ => Task.FromResult(new FibonacciResult()));
+        await server.StartAsync();
+        await server.StopAsync();
+
+        var refused = Assert.Throws<ObjectDisposedException>(server.Start);
+        Assert.Contains("was stopped; create a new one", refused.Message, StringComparison.Ordinal);
+        await Assert.ThrowsAsync<ObjectDisposedException>(() => server.StartAsync());
+    }
+
+    [Fact]
     public async Task Queued_goals_run_one_at_a_time_in_the_order_they_arrived()
     {
         await using var session = await BridgeSession.StartAsync();
