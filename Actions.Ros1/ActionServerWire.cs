@@ -64,6 +64,10 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
             $"the result of goal {goal.Id}",
             exempt: true);
 
+    // Never waits for room: this runs on the server's loop, and a wait there (up to the
+    // socket's PublishWaitWhenFull) would hold every goal's cancel and result behind one feedback.
+    // When the queue is full, the oldest queued publishes make room, counted and warned as for any
+    // plain publish; actionlib's own feedback publisher drops from its queue the same way.
     public void PublishFeedback(ServerGoal<ActionStatus, GoalEvent> goal, ActionStatus status, object feedback) =>
         TryPublish(
             feedbackPublication,
@@ -83,7 +87,7 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
             .ToArray();
 
         // Never waits for room: the next array supersedes this one.
-        TryPublish(statusPublication, new GoalStatusArray { header = NextHeader(), status_list = list }, "the status", wait: TimeSpan.Zero);
+        TryPublish(statusPublication, new GoalStatusArray { header = NextHeader(), status_list = list }, "the status");
     }
 
     private static GoalStatus StatusOf(ServerGoal<ActionStatus, GoalEvent> goal, ActionStatus status) => new()
@@ -95,7 +99,12 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
 
     private Header NextHeader() => new() { seq = ++seq, stamp = ActionServerDialect.Now(time) };
 
-    private void TryPublish(string? publication, Message message, string what, bool exempt = false, TimeSpan? wait = null)
+    /// <summary>
+    /// Publishes from the core's loop, which must never wait: a result goes out exempt from the
+    /// socket's publish bound; anything else takes room from the oldest queued publishes when the
+    /// queue is full (counted in <see cref="RosSocket.DroppedPublishes"/> and warned).
+    /// </summary>
+    private void TryPublish(string? publication, Message message, string what, bool exempt = false)
     {
         if (publication is null)
         {
@@ -108,13 +117,9 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
             {
                 _ = socket.PublishExempt(publication, message, track: false);
             }
-            else if (wait is { } longest)
-            {
-                socket.PublishWaitingAtMost(publication, message, longest);
-            }
             else
             {
-                socket.Publish(publication, message);
+                socket.PublishWaitingAtMost(publication, message, TimeSpan.Zero);
             }
         }
         catch (RosConnectionException e)

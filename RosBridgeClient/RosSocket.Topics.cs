@@ -63,8 +63,8 @@ public sealed partial class RosSocket
     public void Publish(string id, Message message) => PublishWaitingAtMost(id, message, options.PublishWaitWhenFull);
 
     /// <summary>
-    /// <see cref="Publish(string, Message)"/> with its own longest wait for room: actionlib's status
-    /// array, stale by the next one, is published with none, so its timer never blocks.
+    /// <see cref="Publish(string, Message)"/> with its own longest wait for room: an action server
+    /// publishes actionlib's status arrays and feedback with none, so its loop never blocks.
     /// </summary>
     internal void PublishWaitingAtMost(string id, Message message, TimeSpan wait)
     {

@@ -6,9 +6,13 @@ using System.Linq;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actionlib;
+using RosSharp.RosBridgeClient.Actions.Ros1;
+using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.Tests.Bridge;
 using RosSharp.Tests.Support;
+using RosSharp.Tests.Support.Ros1;
 using Xunit;
 using Xunit.Abstractions;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
@@ -145,6 +149,45 @@ public class PublishBackpressureTests : LoopbackSocketTest
         await Poll.UntilAsync(() => held.Bridge.CountOf("publish") == total, $"all {total} publishes to arrive", Bound);
         Assert.Equal(0, socket.DroppedPublishes);
         Assert.Equal(Enumerable.Range(0, total).ToHashSet(), held.Bridge.ReceivedOps("publish").Select(Number).ToHashSet());
+    }
+
+    [Fact]
+    public async Task A_ROS1_servers_feedback_on_a_full_queue_never_holds_its_loop_and_its_result_still_goes_out()
+    {
+        // A minute of PublishWaitWhenFull: a feedback that waited for room on the server's loop
+        // would hold the goal's end far past the test's bound.
+        await using HeldSession held = await HeldSession.StartAsync(Output, o => o with { PublishWaitWhenFull = TimeSpan.FromSeconds(60) });
+        string action = UniqueName.For("/held_feedback");
+        var context = new TaskCompletionSource<GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult>>(TaskCreationOptions.RunContinuationsAsynchronously);
+        // Larger than a test publish, so it cannot fit in what room the full queue has left.
+        int[] sequence = Enumerable.Range(0, 2 * Size / 5).ToArray();
+        await using ActionServer<FibonacciGoal, FibonacciFeedback, FibonacciResult> server = FibonacciActions.Server(held.Socket, action, goal =>
+        {
+            context.TrySetResult(goal);
+            goal.PublishFeedback(FibonacciActions.Feedback(sequence));
+            return Task.FromResult(FibonacciActions.Result(0, 1, 1));
+        });
+        await held.Bridge.WaitForOpAsync("subscribe", m => m.GetProperty("topic").GetString() == action + "/goal");
+        long droppedWhenFull = await held.FillWithPlainPublishesAsync();
+
+        await held.Bridge.SendAsync(LoopbackBridge.ToJson(new
+        {
+            op = "publish",
+            topic = action + "/goal",
+            msg = new { header = new { seq = 0, stamp = new { secs = 0, nsecs = 0 }, frame_id = "" }, goal_id = new { stamp = new { secs = 0, nsecs = 0 }, id = "held-goal" }, goal = new { order = 2 } },
+        }));
+        GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult> goal = await context.Task.WaitAsync(Bound);
+
+        // Still held: the goal ends on the loop without anything having been written.
+        Assert.Equal(ActionStatus.SUCCEEDED, await goal.Completion.WaitAsync(Bound));
+        Assert.True(held.Socket.DroppedPublishes > droppedWhenFull, "the feedback took its room from the oldest queued publish");
+
+        held.Gated.Release();
+        JsonElement result = await held.Bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == action + "/result", Bound);
+        JsonElement feedback = await held.Bridge.WaitForOpAsync("publish", m => m.GetProperty("topic").GetString() == action + "/feedback", Bound);
+        Assert.Equal("held-goal", result.GetProperty("msg").GetProperty("status").GetProperty("goal_id").GetProperty("id").GetString());
+        Assert.Equal(new[] { 0, 1, 1 }, result.GetProperty("msg").GetProperty("result").GetProperty("sequence").EnumerateArray().Select(e => e.GetInt32()));
+        Assert.Equal(sequence, feedback.GetProperty("msg").GetProperty("feedback").GetProperty("sequence").EnumerateArray().Select(e => e.GetInt32()));
     }
 
     [Fact]
@@ -285,6 +328,17 @@ public class PublishBackpressureTests : LoopbackSocketTest
             }
 
             throw new InvalidOperationException("10,000 publishes never filled the queue.");
+        }
+
+        /// <summary>Holds the transport, then queues droppable plain publishes, never waiting, until the first is dropped: the queue is full of them. Returns the count dropped so far.</summary>
+        public async Task<long> FillWithPlainPublishesAsync()
+        {
+            int sendsBefore = Gated.Sends;
+            Gated.Hold();
+            await Socket.PublishAsync(Publication, Text(Next++));
+            await Poll.UntilAsync(() => Gated.Sends > sendsBefore, "the writer to be held in a send");
+            await PublishUntilAsync(() => Socket.PublishWaitingAtMost(Publication, Text(Next++), TimeSpan.Zero), () => Socket.DroppedPublishes > 0, "the queue to fill");
+            return Socket.DroppedPublishes;
         }
 
         public async ValueTask DisposeAsync()
