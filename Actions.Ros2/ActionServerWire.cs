@@ -56,6 +56,10 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
         {
             Log(l => l.Debug($"Feedback of goal {goal.Id} of {actionName} could not be sent: {e.Message}"));
         }
+        catch (RosSendQueueFullException e)
+        {
+            Log(l => l.Warn($"Feedback of goal {goal.Id} of {actionName} could not be sent: {e.Message}"));
+        }
     }
 
     public void PublishStatus(IReadOnlyList<ServerGoal<ActionStatus, GoalEvent>> goals, IReadOnlyList<RememberedCancel> remembered)

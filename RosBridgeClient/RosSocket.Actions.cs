@@ -123,9 +123,17 @@ public sealed partial class RosSocket
         }
     }
 
-    /// <summary>Sends feedback for a goal of an advertised action (<c>action_feedback</c>).</summary>
+    /// <summary>
+    /// Sends feedback for a goal of an advertised action (<c>action_feedback</c>). Feedback is
+    /// superseded by the next, so it counts against <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>
+    /// as a plain publish that never waits: when the queue is full, the oldest plain publishes and
+    /// feedback make room, counted in <see cref="DroppedPublishes"/> and warned. An action server's
+    /// loop sends it, and must not stall behind a slow connection.
+    /// </summary>
+    /// <exception cref="RosConnectionException">The socket is closed, or reconnecting with <see cref="PublishWhileReconnecting.Refuse"/>.</exception>
+    /// <exception cref="RosSendQueueFullException">Reconnecting, with <see cref="ReconnectOptions.MaxQueuedPublishes"/> publishes queued already.</exception>
     public void SendActionFeedback<TFeedback>(string action, string goalId, TFeedback feedback) =>
-        _ = Send(new ActionFeedbackMessage { id = goalId, action = action, values = feedback }, track: false);
+        AddDroppable(Counted(new ActionFeedbackMessage { id = goalId, action = action, values = feedback }, out long size), size, TimeSpan.Zero);
 
     /// <summary>
     /// Ends a goal of an advertised action (<c>action_result</c>). rosbridge type-checks

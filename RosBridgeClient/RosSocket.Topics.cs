@@ -66,9 +66,12 @@ public sealed partial class RosSocket
     /// <see cref="Publish(string, Message)"/> with its own longest wait for room: an action server
     /// publishes actionlib's status arrays and feedback with none, so its loop never blocks.
     /// </summary>
-    internal void PublishWaitingAtMost(string id, Message message, TimeSpan wait)
+    internal void PublishWaitingAtMost(string id, Message message, TimeSpan wait) =>
+        AddDroppable(Publication(id, message, out long size), size, wait);
+
+    /// <summary>Queues <paramref name="item"/> as a plain publish: it waits at most <paramref name="wait"/> for room, then the oldest plain publishes make room, counted and warned.</summary>
+    private void AddDroppable(Outgoing item, long size, TimeSpan wait)
     {
-        Outgoing item = Publication(id, message, out long size);
         QueueAdd added = outgoing.AddPublish(item, size, QueueLimitNow(), wait, out int dropped);
         Check(added, item);
         if (dropped > 0)
@@ -133,15 +136,21 @@ public sealed partial class RosSocket
         // The advertisement id is this socket's handle; on the wire each message gets its own
         // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
         var publication = new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message };
+        return Counted(publication, out size, sent, wanted);
+    }
+
+    /// <summary>An envelope that counts against <see cref="RosSocketOptions.MaxQueuedPublishBytes"/>, in a pooled buffer where the serializer allows.</summary>
+    private Outgoing Counted(object envelope, out long size, TaskCompletionSource<bool>? sent = null, Func<bool>? wanted = null)
+    {
         if (pooledPublishes)
         {
-            (byte[] rented, int length) = serializer is NewtonsoftSerializer ? NewtonsoftSerializer.SerializePooled(publication) : MicrosoftSerializer.SerializePooled(publication);
+            (byte[] rented, int length) = serializer is NewtonsoftSerializer ? NewtonsoftSerializer.SerializePooled(envelope) : MicrosoftSerializer.SerializePooled(envelope);
             // What the queue holds is the whole rented array, so that is what counts against its bound.
             size = rented.Length;
             return new Outgoing(rented, sent, wanted, length);
         }
 
-        byte[] bytes = serializer.Serialize(publication);
+        byte[] bytes = serializer.Serialize(envelope);
         size = bytes.Length;
         return new Outgoing(bytes, sent, wanted);
     }

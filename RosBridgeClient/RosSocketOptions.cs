@@ -65,7 +65,8 @@ public sealed record RosSocketOptions
     /// take them; 16 MiB unless set. A publish counts the buffer that holds its JSON (with the
     /// built-in transports and serializer, a pooled one, up to twice its length). When the queue is
     /// full, <see cref="RosSocket.PublishAsync"/> waits for room and <see cref="RosSocket.Publish"/>
-    /// waits at most <see cref="PublishWaitWhenFull"/>, then drops the oldest plain publishes.
+    /// waits at most <see cref="PublishWaitWhenFull"/>, then drops the oldest plain publishes; action
+    /// feedback (<see cref="RosSocket.SendActionFeedback"/>) counts too and never waits.
     /// Nothing else counts against it or is ever dropped: advertisements, subscriptions, service
     /// calls and responses, actions' goals, cancels and results, and auth always go out, in order
     /// with the publishes. One publish larger than this still goes out, alone in the queue.

@@ -191,6 +191,26 @@ public class PublishBackpressureTests : LoopbackSocketTest
     }
 
     [Fact]
+    public async Task ROS2_action_feedback_on_a_full_queue_takes_room_from_the_oldest_publishes_at_once_and_the_result_follows_it()
+    {
+        await using HeldSession held = await HeldSession.StartAsync(Output, o => o with { PublishWaitWhenFull = TimeSpan.FromSeconds(60) });
+        string action = UniqueName.For("/held_action");
+        const string GoalId = "action_goal:held:1";
+        long droppedWhenFull = await held.FillWithPlainPublishesAsync();
+
+        // Returns at once; were feedback exempt from the bound, it would queue past it.
+        held.Socket.SendActionFeedback(action, GoalId, Text(-1));
+        held.Socket.SendActionResult(action, GoalId, new Std.String { data = "done" }, 4, true);
+
+        Assert.True(held.Socket.DroppedPublishes > droppedWhenFull, "the feedback took its room from the oldest queued publish");
+        Assert.InRange(held.Socket.QueuedPublishBytes, 0, QueueBound);
+        held.Gated.Release();
+        await held.Bridge.WaitForOpAsync("action_result", m => m.GetProperty("id").GetString() == GoalId, Bound);
+        string[] ops = held.Bridge.ReceivedMessages().Select(m => m.GetProperty("op").GetString()!).Where(op => op.StartsWith("action_", StringComparison.Ordinal)).ToArray();
+        Assert.Equal(new[] { "action_feedback", "action_result" }, ops);
+    }
+
+    [Fact]
     public async Task While_reconnecting_plain_publishes_past_the_bound_drop_the_oldest_and_the_newest_follow_the_restored_advertisement()
     {
         const int Count = 20;
