@@ -14,7 +14,7 @@ using RosSharp.Benchmarks.Leak;
 using RosSharp.Benchmarks.Micro;
 
 /// <summary>
-/// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file]</c>: the
+/// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file] [--rossharp-source dir]</c>: the
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
 /// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
 /// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
@@ -35,7 +35,10 @@ public static class Program
                 BenchmarkRunner.Run(new[] { typeof(SerializerBenchmarks), typeof(LargeMessageBenchmarks) }, config, args.Skip(1).ToArray());
                 return 0;
             case "e2e":
-                return await EndToEndAsync(quick, OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "latest.md"));
+                return await EndToEndAsync(
+                    quick,
+                    OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "latest.md"),
+                    OptionValue(args, "--rossharp-source") ?? Environment.GetEnvironmentVariable(RosSharpPeer.SourceVariable));
             case "compression":
                 // One row alone, printed, not written to results/latest.md.
                 var clock = Stopwatch.StartNew();
@@ -62,16 +65,16 @@ public static class Program
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] [--rossharp-source dir] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick]");
                 return 2;
         }
     }
 
-    private static async Task<int> EndToEndAsync(bool quick, string output)
+    private static async Task<int> EndToEndAsync(bool quick, string output, string? rosSharpSource)
     {
         var clock = Stopwatch.StartNew();
-        ResultTable table = await EndToEndRun.RunAsync(quick ? Workload.Quick : Workload.Full);
-        string markdown = table.ToMarkdown("dotnet run -c Release --project Benchmarks -- e2e" + (quick ? " --quick" : ""), clock.Elapsed);
+        ResultTable table = await EndToEndRun.RunAsync(quick ? Workload.Quick : Workload.Full, rosSharpSource);
+        string markdown = table.ToMarkdown("dotnet run -c Release --project Benchmarks -- e2e" + (quick ? " --quick" : "") + (rosSharpSource is null ? "" : " --rossharp-source " + rosSharpSource), clock.Elapsed);
         Console.WriteLine(markdown);
         Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(output))!);
         await File.WriteAllTextAsync(output, markdown);

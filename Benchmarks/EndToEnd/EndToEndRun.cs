@@ -11,13 +11,15 @@ public static class EndToEndRun
 {
     private const double MB = 1024 * 1024;
 
-    public static async Task<ResultTable> RunAsync(Workload work)
+    /// <param name="rosSharpSource">Where ROS#'s source is, to measure it as a peer (see <see cref="RosSharpPeer.PrepareAsync"/>); without it its rows say why not.</param>
+    public static async Task<ResultTable> RunAsync(Workload work, string? rosSharpSource = null)
     {
         var table = new ResultTable();
         ISerializer[] serializers = { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance };
         var rates = new Dictionary<string, (double Small, double Large)>();
 
         string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
+        (RosSharpPeer? rossharp, string? rossharpMissing) = await RosSharpPeer.PrepareAsync(rosSharpSource);
         var runs = new List<(string, Func<Task<LoopResult>>)>();
         foreach (bool small in new[] { true, false })
         {
@@ -27,6 +29,11 @@ public static class EndToEndRun
             if (roslibjsMissing is null)
             {
                 runs.Add(("roslibjs " + size, () => RoslibjsThroughput.RunAsync(small ? BenchTopic.Strings : BenchTopic.Images, bytes, warmup, count)));
+            }
+
+            if (rossharp is not null)
+            {
+                runs.Add(("ROS# " + size, () => rossharp.RunAsync(small ? BenchTopic.Strings : BenchTopic.Images, bytes, warmup, count)));
             }
 
             foreach (ISerializer serializer in serializers)
@@ -45,14 +52,15 @@ public static class EndToEndRun
         Dictionary<string, LoopResult> medians = await PublishLoop.MediansAsync(runs);
         LoopResult relaySmall = medians["relay small"], relayLarge = medians["relay large"];
         LoopResult? jsSmall = medians.GetValueOrDefault("roslibjs small"), jsLarge = medians.GetValueOrDefault("roslibjs large");
+        LoopResult? rsSmall = medians.GetValueOrDefault("ROS# small"), rsLarge = medians.GetValueOrDefault("ROS# large");
         table.Add(LossRow("relay limit, 64 B text frames", PerSecond(relaySmall.PerSecond), relaySmall, 1, null));
         table.Add(LossRow("relay limit, 1 MB frames", MBps(relayLarge.PerSecond), relayLarge, 1, null));
         foreach (ISerializer serializer in serializers)
         {
             LoopResult small = medians[serializer.Name + " small"];
             LoopResult large = medians[serializer.Name + " large"];
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small.PerSecond), small, relaySmall, jsSmall, small: true));
-            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large.PerSecond), large, relayLarge, jsLarge, small: false));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small.PerSecond), small, relaySmall, jsSmall, rsSmall, small: true));
+            table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large.PerSecond), large, relayLarge, jsLarge, rsLarge, small: false));
             rates[serializer.Name] = (small.PerSecond, large.PerSecond);
         }
 
@@ -82,6 +90,9 @@ public static class EndToEndRun
             table.Add(LossRow("roslibjs 2.1.0, 64 B std_msgs/String", PerSecond(jsSmall.PerSecond), jsSmall, jsSmall.PerSecond / relaySmall.PerSecond, 1));
             table.Add(LossRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", MBps(jsLarge.PerSecond), jsLarge, jsLarge.PerSecond / relayLarge.PerSecond, 1));
         }
+
+        AddRosSharpRow(table, rossharp, rossharpMissing, BenchTopic.Strings, rsSmall, relaySmall, jsSmall, work.SmallCount);
+        AddRosSharpRow(table, rossharp, rossharpMissing, BenchTopic.Images, rsLarge, relayLarge, jsLarge, work.LargeCount);
 
         Progress("ROS 2 actions");
         await using (FibonacciSession ros2 = await FibonacciSession.Ros2Async(MicrosoftSerializer.Instance))
@@ -177,14 +188,46 @@ public static class EndToEndRun
         return table;
     }
 
-    /// <summary>A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs, at 1 MiB ≥ 0.5× and ≥ 2×; 0 lost in every row.</summary>
-    private static ResultRow ThroughputRow(string name, string rate, LoopResult result, LoopResult relay, LoopResult? js, bool small)
+    /// <summary>
+    /// A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs
+    /// (and ROS#, where it was measured), at 1 MiB ≥ 0.5× and ≥ 2×; 0 lost in every row.
+    /// </summary>
+    private static ResultRow ThroughputRow(string name, string rate, LoopResult result, LoopResult relay, LoopResult? js, LoopResult? rs, bool small)
     {
-        (double vsRelay, double vsJs) = small ? (0.8, 1.5) : (0.5, 2.0);
+        (double vsRelay, double vsPeers) = small ? (0.8, 1.5) : (0.5, 2.0);
         double toRelay = result.PerSecond / relay.PerSecond;
         double? toJs = js is null ? null : result.PerSecond / js.PerSecond;
-        bool met = toRelay >= vsRelay && (toJs is null || toJs >= vsJs) && result.Lost == 0 && relay.Lost == 0 && (js is null || js.Lost == 0);
-        return new ResultRow(name, Invariant($"{rate}; {result.Counts()}"), toRelay, toJs, Invariant($"≥ {vsRelay:0.0}× relay, ≥ {vsJs:0.0}× roslibjs, 0 lost"), met);
+        double? toRs = rs is null ? null : result.PerSecond / rs.PerSecond;
+        bool met = toRelay >= vsRelay && (toJs is null || toJs >= vsPeers) && (toRs is null || toRs >= vsPeers)
+            && result.Lost == 0 && relay.Lost == 0 && (js is null || js.Lost == 0) && (rs is null || rs.Lost == 0);
+        string peers = rs is null ? "roslibjs" : "roslibjs and ROS#";
+        return new ResultRow(name, Invariant($"{rate}; {result.Counts()}"), toRelay, toJs, Invariant($"≥ {vsRelay:0.0}× relay, ≥ {vsPeers:0.0}× {peers}, 0 lost"), met, toRs);
+    }
+
+    /// <summary>
+    /// ROS#'s row of <paramref name="topic"/>, a baseline (ratio 1 in its own column), with what its
+    /// runs said of themselves: how soon its loop of <c>Publish</c> calls returned against how long
+    /// the <paramref name="count"/> measured messages took to arrive, and its peak working set then;
+    /// or, not measured, why not.
+    /// </summary>
+    private static void AddRosSharpRow(ResultTable table, RosSharpPeer? peer, string? whyNot, BenchTopic topic, LoopResult? rs, LoopResult relay, LoopResult? js, int count)
+    {
+        bool small = topic == BenchTopic.Strings;
+        string what = small ? "64 B std_msgs/String" : "1 MB sensor_msgs/Image";
+        if (peer is null || rs is null)
+        {
+            table.Add(new ResultRow("ROS#, " + what, whyNot ?? "not measured"));
+            return;
+        }
+
+        (double loop, long peak) = peer.Said(topic);
+        string rate = small ? PerSecond(rs.PerSecond) : MBps(rs.PerSecond);
+        table.Add(new ResultRow(
+            $"{peer.Label}, {what}",
+            Invariant($"{rate}; {rs.Counts()}; its loop of Publish calls, warm-up included, returned in {loop / 1000:0.00} s (median), the {count} measured messages took {count / rs.PerSecond:0.00} s to arrive; peak working set {peak / MB:0} MB"),
+            rs.PerSecond / relay.PerSecond,
+            js is null ? null : rs.PerSecond / js.PerSecond,
+            VsRosSharp: 1));
     }
 
     /// <summary>A baseline or diagnostic row: its rate, its counts, no target.</summary>

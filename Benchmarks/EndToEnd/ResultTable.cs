@@ -9,7 +9,7 @@ using System.Runtime.InteropServices;
 using System.Text;
 
 /// <summary>One line of the table: a measurement, its ratios to the baselines of the same run, and its target.</summary>
-public sealed record ResultRow(string Name, string Value, double? VsRelay = null, double? VsRoslibjs = null, string Target = "", bool? Met = null);
+public sealed record ResultRow(string Name, string Value, double? VsRelay = null, double? VsRoslibjs = null, string Target = "", bool? Met = null, double? VsRosSharp = null);
 
 /// <summary>The markdown table the e2e command prints and writes, with the machine it ran on.</summary>
 public sealed class ResultTable
@@ -42,12 +42,15 @@ public sealed class ResultTable
         text.AppendLine(CultureInfo.InvariantCulture, $"Command: `{command}` (took {took.TotalSeconds:0} s)  ");
         text.AppendLine(CultureInfo.InvariantCulture, $"Correctness: {(CorrectnessPassed ? "passed" : "FAILED")}");
         text.AppendLine();
-        text.AppendLine("| benchmark | result | vs relay limit | vs roslibjs | target | met |");
-        text.AppendLine("|---|---|---|---|---|---|");
+        // The ROS# column only where ROS# was measured as a peer (e2e --rossharp-source).
+        bool rosSharp = rows.Any(r => r.VsRosSharp is not null);
+        text.AppendLine(rosSharp ? "| benchmark | result | vs relay limit | vs roslibjs | vs ROS# | target | met |" : "| benchmark | result | vs relay limit | vs roslibjs | target | met |");
+        text.AppendLine(rosSharp ? "|---|---|---|---|---|---|---|" : "|---|---|---|---|---|---|");
         foreach (ResultRow row in rows)
         {
             string met = row.Met switch { true => "yes", false => "**no**", null => "" };
-            text.AppendLine(CultureInfo.InvariantCulture, $"| {row.Name} | {row.Value} | {Ratio(row.VsRelay)} | {Ratio(row.VsRoslibjs)} | {row.Target} | {met} |");
+            string vsRosSharp = rosSharp ? $" {Ratio(row.VsRosSharp)} |" : "";
+            text.AppendLine(CultureInfo.InvariantCulture, $"| {row.Name} | {row.Value} | {Ratio(row.VsRelay)} | {Ratio(row.VsRoslibjs)} |{vsRosSharp} {row.Target} | {met} |");
         }
 
         return text.ToString();
