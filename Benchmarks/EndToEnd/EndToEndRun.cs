@@ -62,6 +62,10 @@ public static class EndToEndRun
             table.Add(ThroughputRow($"ours ({serializer.Name}), 64 B std_msgs/String", PerSecond(small.PerSecond), small, relaySmall, jsSmall, rsSmall, small: true));
             table.Add(ThroughputRow($"ours ({serializer.Name}), 1 MB sensor_msgs/Image", MBps(large.PerSecond), large, relayLarge, jsLarge, rsLarge, small: false));
             rates[serializer.Name] = (small.PerSecond, large.PerSecond);
+            if (rossharp is not null && rsSmall is not null && rsLarge is not null)
+            {
+                table.Add(VersusRosSharpRow($"ours ({serializer.Name}) vs {rossharp.Label} (64 B / 1 MB)", (small, rsSmall), (large, rsLarge)));
+            }
         }
 
         // Issue 15: the Newtonsoft serializer at ≥ 0.5× System.Text.Json's rate, through the same bridge.
@@ -202,6 +206,18 @@ public static class EndToEndRun
             && result.Lost == 0 && relay.Lost == 0 && (js is null || js.Lost == 0) && (rs is null || rs.Lost == 0);
         string peers = rs is null ? "roslibjs" : "roslibjs and ROS#";
         return new ResultRow(name, Invariant($"{rate}; {result.Counts()}"), toRelay, toJs, Invariant($"≥ {vsRelay:0.0}× relay, ≥ {vsPeers:0.0}× {peers}, 0 lost"), met, toRs);
+    }
+
+    /// <summary>Issue 15's targets against ROS# alone, measured in the same rounds: ≥ 1.5× at 64 B, ≥ 2× at 1 MiB, 0 lost on both sides.</summary>
+    private static ResultRow VersusRosSharpRow(string name, (LoopResult Ours, LoopResult Rs) small, (LoopResult Ours, LoopResult Rs) large)
+    {
+        double toSmall = small.Ours.PerSecond / small.Rs.PerSecond, toLarge = large.Ours.PerSecond / large.Rs.PerSecond;
+        long lost = small.Ours.Lost + small.Rs.Lost + large.Ours.Lost + large.Rs.Lost;
+        return new ResultRow(
+            name,
+            Invariant($"{toSmall:0.00}× / {toLarge:0.00}×; lost {lost}"),
+            Target: "≥ 1.5× / ≥ 2.0×, 0 lost",
+            Met: toSmall >= 1.5 && toLarge >= 2.0 && lost == 0);
     }
 
     /// <summary>
