@@ -242,8 +242,15 @@ internal sealed class OutgoingQueue<T>
     }
 
     /// <summary>Takes the oldest item not dropped; after completion too, to drain what was left.</summary>
-    public bool TryTake(out T item)
+    public bool TryTake(out T item) => TryTake(out item, out _);
+
+    /// <summary>
+    /// <see cref="TryTake(out T)"/>, saying also whether more is queued behind the item taken (a
+    /// dropped entry not yet skipped may count as more: the writer then only flushes a little later).
+    /// </summary>
+    public bool TryTake(out T item, out bool more)
     {
+        more = false;
         lock (gate)
         {
             SkipDropped();
@@ -275,6 +282,7 @@ internal sealed class OutgoingQueue<T>
             }
 
             item = entry.Item;
+            more = entries.Count > 0;
             return true;
         }
     }

@@ -19,6 +19,7 @@ internal sealed class OutgoingWriter
     private readonly int? fragmentSize;
     private readonly OutgoingQueue<Outgoing> outgoing;
     private readonly Announcements announcements;
+    private readonly IBatchingSender? batching;
 
     public OutgoingWriter(IProtocol protocol, ISerializer serializer, int? fragmentSize, OutgoingQueue<Outgoing> outgoing, Announcements announcements)
     {
@@ -27,6 +28,7 @@ internal sealed class OutgoingWriter
         this.fragmentSize = fragmentSize;
         this.outgoing = outgoing;
         this.announcements = announcements;
+        batching = protocol as IBatchingSender;
     }
 
     /// <summary>
@@ -44,13 +46,15 @@ internal sealed class OutgoingWriter
             // goals find their advertisements and subscriptions in place on the new bridge.
             foreach (byte[] announcement in announcements.InOrder())
             {
-                await SendWholeOrInFragmentsAsync(announcement, token).ConfigureAwait(false);
+                await SendWholeOrInFragmentsAsync(announcement, more: true, token).ConfigureAwait(false);
             }
+
+            await FlushAsync(token).ConfigureAwait(false);
         }
 
         while (await outgoing.WaitToTakeAsync(token).ConfigureAwait(false))
         {
-            while (outgoing.TryTake(out Outgoing item))
+            while (outgoing.TryTake(out Outgoing item, out bool more))
             {
                 try
                 {
@@ -60,8 +64,14 @@ internal sealed class OutgoingWriter
                         continue;
                     }
 
-                    await SendWholeOrInFragmentsAsync(item.Json, token).ConfigureAwait(false);
-                    item.Sent?.TrySetResult(true);
+                    // What is queued behind this one lets the transport write them together.
+                    await SendWholeOrInFragmentsAsync(item.Json, more, token).ConfigureAwait(false);
+                    if (item.Sent is { } sent)
+                    {
+                        // Sent means written to the connection, so a held message first goes out.
+                        await FlushAsync(token).ConfigureAwait(false);
+                        sent.TrySetResult(true);
+                    }
                 }
                 catch (Exception e)
                 {
@@ -70,12 +80,21 @@ internal sealed class OutgoingWriter
                 }
                 finally
                 {
-                    // The transport is done with the bytes once its send has completed, whichever way.
+                    // The transport is done with the bytes once its send has completed, whichever
+                    // way: a held message was copied.
                     item.Release();
                 }
             }
+
+            // Nothing left to keep company with: what is held goes out before the writer waits.
+            await FlushAsync(token).ConfigureAwait(false);
         }
     }
+
+    private Task FlushAsync(CancellationToken token) => batching?.FlushAsync(token) ?? Task.CompletedTask;
+
+    private Task SendAsync(ReadOnlyMemory<byte> json, bool more, CancellationToken token) =>
+        batching is null ? protocol.SendAsync(json, token) : batching.SendAsync(json, more, token);
 
     /// <summary>
     /// Writes one message, as <c>fragment</c> operations when its JSON text is longer than
@@ -83,11 +102,11 @@ internal sealed class OutgoingWriter
     /// series in arrival order and keys it by id across all its clients, so the slices go out in
     /// order, back to back on this one writer, under an id no other socket uses.
     /// </summary>
-    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, CancellationToken token)
+    private async Task SendWholeOrInFragmentsAsync(ReadOnlyMemory<byte> json, bool more, CancellationToken token)
     {
         if (fragmentSize is not int size || FragmentSlicer.SliceIfLonger(json.Span, size) is not { } slices)
         {
-            await protocol.SendAsync(json, token).ConfigureAwait(false);
+            await SendAsync(json, more, token).ConfigureAwait(false);
             return;
         }
 

@@ -2,6 +2,10 @@ namespace RosSharp.RosBridgeClient.Protocols;
 
 using System;
 using System.Buffers;
+#if NET7_0_OR_GREATER
+using System.Net.Http;
+using System.Net.Sockets;
+#endif
 using System.Net.Security;
 using System.Net.WebSockets;
 using System.Threading;
@@ -14,10 +18,14 @@ using RosSharp.RosBridgeClient.Internal;
 /// <see cref="RosSocketOptions.MaxMessageSize"/> bytes is read to its end and thrown away as it
 /// arrives, never assembled, with a warning that names its size; the connection goes on.
 /// </remarks>
-public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerCloseReport
+public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerCloseReport, IBatchingSender
 {
     private const int ReceiveChunk = 64 * 1024;
     private ClientWebSocket socket = new();
+#if NET7_0_OR_GREATER
+    private HttpMessageInvoker? invoker;
+    private CoalescingStream? connection;
+#endif
 
     // One reader at a time (IProtocol's contract), so one buffer serves every receive.
     private readonly byte[] buffer = new byte[ReceiveChunk];
@@ -74,14 +82,20 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
         lastCloseStatus = 0;
         lastCloseReason = null;
 
-        if (RemoteCertificateValidationCallback is not null)
-        {
-            socket.Options.RemoteCertificateValidationCallback = RemoteCertificateValidationCallback;
-        }
-
         try
         {
+#if NET7_0_OR_GREATER
+            invoker?.Dispose();
+            invoker = new HttpMessageInvoker(NewHandler());
+            await socket.ConnectAsync(Uri, invoker, cancellationToken).ConfigureAwait(false);
+#else
+            if (RemoteCertificateValidationCallback is not null)
+            {
+                socket.Options.RemoteCertificateValidationCallback = RemoteCertificateValidationCallback;
+            }
+
             await socket.ConnectAsync(Uri, cancellationToken).ConfigureAwait(false);
+#endif
         }
         catch (WebSocketException e)
         {
@@ -90,8 +104,84 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
     }
 
     /// <inheritdoc />
-    public async Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken)
+    public Task SendAsync(ReadOnlyMemory<byte> utf8Text, CancellationToken cancellationToken) =>
+        SendAsync(utf8Text, more: false, cancellationToken);
+
+    /// <inheritdoc />
+    Task IBatchingSender.SendAsync(ReadOnlyMemory<byte> utf8Text, bool more, CancellationToken cancellationToken) =>
+        SendAsync(utf8Text, more, cancellationToken);
+
+    /// <inheritdoc />
+    async Task IBatchingSender.FlushAsync(CancellationToken cancellationToken)
     {
+#if NET7_0_OR_GREATER
+        if (connection is { } held)
+        {
+            try
+            {
+                await held.FlushPendingAsync(cancellationToken).ConfigureAwait(false);
+            }
+            catch (System.IO.IOException e)
+            {
+                throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
+            }
+        }
+#else
+        await Task.CompletedTask.ConfigureAwait(false);
+#endif
+    }
+
+#if NET7_0_OR_GREATER
+    /// <summary>How many writes the current connection made to its socket (tests see the batching in it).</summary>
+    internal int ConnectionWrites => connection?.InnerWrites ?? 0;
+
+    /// <summary>
+    /// The HTTP handler of one connection: it hands <see cref="ClientWebSocket"/> the TCP stream
+    /// wrapped in a <see cref="CoalescingStream"/>, below TLS, and takes the certificate check.
+    /// </summary>
+    private SocketsHttpHandler NewHandler()
+    {
+        var handler = new SocketsHttpHandler
+        {
+            UseCookies = false,
+            AllowAutoRedirect = false,
+            PooledConnectionLifetime = TimeSpan.Zero,
+            ConnectCallback = async (context, token) =>
+            {
+                var tcp = new Socket(SocketType.Stream, ProtocolType.Tcp) { NoDelay = true };
+                try
+                {
+                    await tcp.ConnectAsync(context.DnsEndPoint, token).ConfigureAwait(false);
+                }
+                catch
+                {
+                    tcp.Dispose();
+                    throw;
+                }
+
+                var stream = new CoalescingStream(new NetworkStream(tcp, ownsSocket: true));
+                connection = stream;
+                return stream;
+            },
+        };
+        if (RemoteCertificateValidationCallback is not null)
+        {
+            handler.SslOptions.RemoteCertificateValidationCallback = RemoteCertificateValidationCallback;
+        }
+
+        return handler;
+    }
+#endif
+
+    private async Task SendAsync(ReadOnlyMemory<byte> utf8Text, bool more, CancellationToken cancellationToken)
+    {
+#if NET7_0_OR_GREATER
+        // Only small messages wait for company; a large one is its own batch.
+        if (connection is { } stream)
+        {
+            stream.Holding = more && utf8Text.Length < CoalescingStream.Capacity / 2;
+        }
+#endif
         try
         {
 #if NET5_0_OR_GREATER
@@ -107,6 +197,15 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
         {
             throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
         }
+#if NET7_0_OR_GREATER
+        finally
+        {
+            if (connection is { } written)
+            {
+                written.Holding = false;
+            }
+        }
+#endif
     }
 
     /// <inheritdoc />
@@ -242,6 +341,9 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
     public ValueTask DisposeAsync()
     {
         socket.Dispose();
+#if NET7_0_OR_GREATER
+        invoker?.Dispose();
+#endif
         return default;
     }
 }
