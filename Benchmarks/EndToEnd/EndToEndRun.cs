@@ -27,6 +27,8 @@ public static class EndToEndRun
             if (roslibjsMissing is null)
             {
                 runs.Add(("roslibjs " + size, () => RoslibjsThroughput.RunAsync(small ? BenchTopic.Strings : BenchTopic.Images, bytes, warmup, count)));
+                // roslibjs's own publisher ceiling: the same loop through the raw forwarder, without the bridge.
+                runs.Add(("roslibjs only " + size, () => RoslibjsThroughput.RunAsync(small ? BenchTopic.Strings : BenchTopic.Images, bytes, warmup, count, clientOnly: true)));
             }
 
             foreach (ISerializer serializer in serializers)
@@ -81,6 +83,9 @@ public static class EndToEndRun
         {
             table.Add(LossRow("roslibjs 2.1.0, 64 B std_msgs/String", PerSecond(jsSmall.PerSecond), jsSmall, jsSmall.PerSecond / relaySmall.PerSecond, 1));
             table.Add(LossRow("roslibjs 2.1.0, 1 MB sensor_msgs/Image", MBps(jsLarge.PerSecond), jsLarge, jsLarge.PerSecond / relayLarge.PerSecond, 1));
+            LoopResult jsOnlySmall = medians["roslibjs only small"], jsOnlyLarge = medians["roslibjs only large"];
+            table.Add(LossRow("diagnostic: roslibjs 2.1.0's publisher through the raw forwarder, no bridge, 64 B", PerSecond(jsOnlySmall.PerSecond), jsOnlySmall, jsOnlySmall.PerSecond / relaySmall.PerSecond, jsOnlySmall.PerSecond / jsSmall.PerSecond));
+            table.Add(LossRow("diagnostic: roslibjs 2.1.0's publisher through the raw forwarder, no bridge, 1 MB", MBps(jsOnlyLarge.PerSecond), jsOnlyLarge, jsOnlyLarge.PerSecond / relayLarge.PerSecond, jsOnlyLarge.PerSecond / jsLarge.PerSecond));
         }
 
         Progress("ROS 2 actions");

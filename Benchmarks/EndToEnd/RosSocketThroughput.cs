@@ -15,8 +15,9 @@ using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 /// <summary>A <see cref="RosSocket"/> publisher's plain <c>Publish</c> loop → our bridge → a <see cref="CountingSubscriber"/>.</summary>
 public static class RosSocketThroughput
 {
-    // Through the bridge or the forwarder, our publishes (and only they) carry this.
-    private const string PublishMark = "\"op\":\"publish\"";
+    // Through the bridge or the forwarder, publishes (and not the advertise before them) carry
+    // this, ours and roslibjs's alike (compact JSON, op first).
+    internal const string PublishMark = "\"op\":\"publish\"";
 
     /// <summary>A <c>std_msgs/String</c> whose data is <paramref name="bytes"/> characters.</summary>
     public static Task<LoopResult> StringsAsync(ISerializer serializer, int bytes, int warmup, int count, bool clientOnly = false) =>
@@ -79,7 +80,7 @@ public static class RosSocketThroughput
     public static long DroppedBy(RosBridgeServer bridge) => bridge.GetConnectionStatistics().Sum(c => c.DroppedMessages);
 
     /// <summary>What a user writes: <c>Publish</c> in a loop, which waits only when the socket's outgoing queue is full.</summary>
-    private static Func<int, Task<int>> PlainLoop(RosSocket publisher, string id, Message message) => total =>
+    internal static Func<int, Task<int>> PlainLoop(RosSocket publisher, string id, Message message) => total =>
     {
         for (int i = 0; i < total; i++)
         {

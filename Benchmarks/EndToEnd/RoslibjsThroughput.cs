@@ -11,7 +11,8 @@ using RosSharp.Bridge;
 /// <summary>roslibjs 2.1.0's publish loop (Benchmarks/roslibjs/pubsub.mjs) through our bridge, to a <see cref="CountingSubscriber"/>.</summary>
 public static class RoslibjsThroughput
 {
-    private static readonly string Folder = Path.Combine(RepositoryPaths.Benchmarks, "roslibjs");
+    /// <summary>Where pubsub.mjs and its packages are.</summary>
+    internal static readonly string Folder = Path.Combine(RepositoryPaths.Benchmarks, "roslibjs");
 
     /// <summary>Why roslibjs cannot run here, or null when it can (installing its packages with <c>npm ci</c> if needed).</summary>
     public static async Task<string?> PrepareAsync()
@@ -32,44 +33,46 @@ public static class RoslibjsThroughput
     }
 
     /// <summary>One run of <paramref name="topic"/>'s messages of <paramref name="bytes"/>.</summary>
-    public static async Task<LoopResult> RunAsync(BenchTopic topic, int bytes, int warmup, int count)
+    /// <param name="clientOnly">
+    /// Through the <see cref="FrameForwarder"/> instead of our bridge: roslibjs's own publishing
+    /// ceiling on this machine, without any bridge's parse and checks.
+    /// </param>
+    public static async Task<LoopResult> RunAsync(BenchTopic topic, int bytes, int warmup, int count, bool clientOnly = false)
     {
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
-        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(new Uri(bridge.Uri, "/sub"), CountingSubscriber.Subscribe(topic.Name, topic.Type));
-        await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
+        await using RosBridgeServer? bridge = clientOnly ? null : await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        await using FrameForwarder? forwarder = clientOnly ? await FrameForwarder.StartAsync() : null;
+        Uri uri = bridge?.Uri ?? forwarder!.Uri;
+        // Through the forwarder the subscriber also sees roslibjs's advertise: count its publishes only.
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(
+            new Uri(uri, "/sub"), clientOnly ? null : CountingSubscriber.Subscribe(topic.Name, topic.Type), clientOnly ? RosSocketThroughput.PublishMark : null);
+        if (bridge is not null)
+        {
+            await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
+        }
+
         string kind = topic == BenchTopic.Images ? "image" : "string";
-        Process? node = null;
+        RoslibjsPublisher? node = null;
         try
         {
             LoopResult result = await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
             {
-                node = Start("node", Folder, "pubsub.mjs", new Uri(bridge.Uri, "/pub").ToString(), topic.Name, kind, Invariant(bytes), Invariant(total));
-                // Its one line comes once every publish call has returned; what it says it sent is what is counted.
-                string? line = await node.StandardOutput.ReadLineAsync().WaitAsync(Workload.Timeout);
-                if (line is null)
-                {
-                    throw new InvalidOperationException("roslibjs run failed: " + await node.StandardError.ReadToEndAsync());
-                }
-
-                using JsonDocument said = JsonDocument.Parse(line);
-                return said.RootElement.GetProperty("sent").GetInt32();
+                // What it says it sent, once every publish call has returned, is what is counted.
+                (node, int sent) = await RoslibjsPublisher.PublishAsync(new Uri(uri, "/pub"), topic.Name, kind, bytes, total);
+                return sent;
             });
-            return result with { DroppedByBridge = RosSocketThroughput.DroppedBy(bridge) };
+            return result with { DroppedByBridge = bridge is null ? 0 : RosSocketThroughput.DroppedBy(bridge) };
         }
         finally
         {
             if (node is not null)
             {
-                node.Kill(entireProcessTree: true);
-                await node.WaitForExitAsync();
-                node.Dispose();
+                await node.DisposeAsync();
             }
         }
     }
 
-    private static string Invariant(int value) => value.ToString(CultureInfo.InvariantCulture);
-
-    private static Process Start(string program, string directory, params string[] args)
+    /// <summary>Starts <paramref name="program"/> in <paramref name="directory"/> with its output read by the caller.</summary>
+    internal static Process Start(string program, string directory, params string[] args)
     {
         var start = new ProcessStartInfo(program)
         {
