@@ -18,6 +18,7 @@ using RosSharp.Benchmarks.Micro;
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
 /// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
 /// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// <c>real-bridge [--uri ws://…] [--quick] [--both-serializers] [--output file]</c>: throughput through a real rosbridge (never in CI), to results/real-ros1.md.
 /// </summary>
 public static class Program
 {
@@ -59,10 +60,17 @@ public static class Program
                 ResultTable goalRows = await EndToEndRun.ConcurrentGoalsOnlyAsync(quick ? Workload.Quick : Workload.Full, dialect);
                 Console.WriteLine(goalRows.ToMarkdown($"dotnet run -c Release --project Benchmarks -- goals --dialect {dialect}" + (quick ? " --quick" : ""), goalsClock.Elapsed));
                 return goalRows.CorrectnessPassed ? 0 : 1;
+            case RealBridgeRun.Mode:
+                // Against a real rosbridge given by URI, never in CI; written to results/real-ros1.md, not latest.md.
+                return await RealBridgeAsync(
+                    new Uri(OptionValue(args, "--uri") ?? "ws://127.0.0.1:9090"),
+                    quick,
+                    args.Contains("--both-serializers"),
+                    OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "real-ros1.md"));
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick] | real-bridge [--uri ws://127.0.0.1:9090] [--quick] [--both-serializers] [--output file]");
                 return 2;
         }
     }
@@ -77,6 +85,20 @@ public static class Program
         await File.WriteAllTextAsync(output, markdown);
         Console.Error.WriteLine("Wrote " + output);
         return table.CorrectnessPassed ? 0 : 1;
+    }
+
+    private static async Task<int> RealBridgeAsync(Uri uri, bool quick, bool bothSerializers, string output)
+    {
+        string command = $"dotnet run -c Release --project Benchmarks -- {RealBridgeRun.Mode} --uri {uri}" + (quick ? " --quick" : "") + (bothSerializers ? " --both-serializers" : "");
+        string loadBefore = RealBridgeRun.LoadAverage();
+        var clock = Stopwatch.StartNew();
+        ResultTable table = await RealBridgeRun.RunAsync(uri, (quick ? RealBridgeWorkload.Quick : RealBridgeWorkload.Default) with { BothSerializers = bothSerializers });
+        string markdown = RealBridgeRun.ToMarkdown(table, command, clock.Elapsed, uri, loadBefore, RealBridgeRun.LoadAverage());
+        Console.WriteLine(markdown);
+        Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(output))!);
+        await File.WriteAllTextAsync(output, markdown);
+        Console.Error.WriteLine("Wrote " + output);
+        return 0;
     }
 
     private static string? OptionValue(string[] args, string name)

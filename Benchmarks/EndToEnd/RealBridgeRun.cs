@@ -1,0 +1,263 @@
+namespace RosSharp.Benchmarks.EndToEnd;
+
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Linq;
+using System.Net.WebSockets;
+using System.Text;
+using System.Threading;
+using System.Threading.Tasks;
+using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Serializers;
+using Ros1Image = RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
+using Ros1String = RosSharp.RosBridgeClient.MessageTypes.Std.String;
+
+/// <summary>
+/// <c>Benchmarks real-bridge --uri ws://…</c>: throughput through a real ROS 1 rosbridge_server
+/// (never in CI: it needs a running ROS). Every loop is a plain loop of publish calls, counted by a
+/// subscriber on its own connection, on a topic of its own; the rows are medians of interleaved
+/// rounds, so the ratios within one run hold on a shared machine.
+/// </summary>
+/// <remarks>
+/// Where the real bridge can lose messages, so that loss shows up as lost and is not hidden: every
+/// subscribe says <c>throttle_rate</c> 0 and <c>queue_length</c> 0 (the bridge's defaults: no
+/// throttling and no dropping queue between its ROS subscriber and the WebSocket; a slow
+/// WebSocket then holds its ROS subscriber, and through TCP its ROS publisher), and every
+/// advertise <c>queue_size</c> 100 (roslibjs's and the bridge's default): the rospy publisher's
+/// queue, which drops its oldest messages when the subscriber side falls behind. The bridge's
+/// incoming queue per connection is unbounded, so a publisher is never held back.
+/// </remarks>
+public static class RealBridgeRun
+{
+    /// <summary>The mode's name on the command line.</summary>
+    public const string Mode = "real-bridge";
+
+    private const double MB = 1024 * 1024;
+    private const int QueueSize = 100;
+    private const int SmallBytes = Workload.SmallBytes;
+    private const uint Width = 1024;
+    private const uint Height = Workload.LargeBytes / Width;
+
+    // Every publish the real bridge sends carries this in its first bytes: "op": "publish" in its
+    // JSON (with or without the space), the CBOR text string in its cbor frames. Its status
+    // messages do not, so an error is not counted as a message.
+    private const string PublishedMark = "publish";
+
+    /// <summary>The rows against the bridge at <paramref name="uri"/>.</summary>
+    public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work)
+    {
+        string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
+        ISerializer[] serializers = work.BothSerializers ? new ISerializer[] { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance } : new ISerializer[] { MicrosoftSerializer.Instance };
+        var runs = new List<(string, Func<Task<LoopResult>>)>();
+        foreach (string compression in new[] { "none", "cbor" })
+        {
+            foreach (ISerializer serializer in serializers)
+            {
+                runs.Add(($"socket {serializer.Name} {compression}", () => OursToSocketAsync(uri, serializer, compression, work)));
+            }
+
+            runs.Add(($"frames {compression}", () => FramesToCounterAsync(uri, compression, work)));
+        }
+
+        foreach (bool small in new[] { true, false })
+        {
+            string size = small ? "small" : "large";
+            runs.Add(("ours " + size, () => OursToCounterAsync(uri, small, work)));
+            if (roslibjsMissing is null)
+            {
+                runs.Add(("roslibjs " + size, () => RoslibjsToCounterAsync(uri, small, work)));
+            }
+        }
+
+        Dictionary<string, LoopResult> medians = await PublishLoop.MediansAsync(runs, work.Rounds);
+        var table = new ResultTable();
+        foreach (ISerializer serializer in serializers)
+        {
+            table.Add(CborRow(
+                $"real bridge: ours (microsoft), 1 MB sensor_msgs/Image, plain Publish loop to a RosSocket subscriber ({serializer.Name}) decoding cbor vs JSON (medians of {work.Rounds})",
+                medians[$"socket {serializer.Name} cbor"],
+                medians[$"socket {serializer.Name} none"]));
+        }
+
+        table.Add(CborRow(
+            $"real bridge: diagnostic, ready-made 1 MB sensor_msgs/Image JSON text frames (no client serializing) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
+            medians["frames cbor"],
+            medians["frames none"]));
+
+        foreach (bool small in new[] { true, false })
+        {
+            string size = small ? "small" : "large";
+            string what = small ? "64 B std_msgs/String" : "1 MB sensor_msgs/Image";
+            LoopResult ours = medians["ours " + size];
+            LoopResult? js = medians.GetValueOrDefault("roslibjs " + size);
+            table.Add(new ResultRow($"real bridge: ours (microsoft), {what}, plain Publish loop to a counting subscriber (JSON)", Rate(ours, small), VsRoslibjs: js is null ? null : ours.PerSecond / js.PerSecond));
+            table.Add(js is null
+                ? new ResultRow($"real bridge: roslibjs 2.1.0, {what}", roslibjsMissing!)
+                : new ResultRow($"real bridge: roslibjs 2.1.0, {what}, plain publish loop to a counting subscriber (JSON)", Rate(js, small), VsRoslibjs: 1));
+        }
+
+        return table;
+    }
+
+    /// <summary>The markdown of <paramref name="table"/> with the bridge and the load averages before and after (the machine is shared).</summary>
+    public static string ToMarkdown(ResultTable table, string command, TimeSpan took, Uri uri, string loadBefore, string loadAfter)
+    {
+        string markdown = table.ToMarkdown(command, took);
+        int at = markdown.IndexOf("\n\n", StringComparison.Ordinal);
+        string lines = $"  \nBridge: {uri} (a real ROS 1 rosbridge_server)  \nLoad average (1/5/15 min): {loadBefore} before, {loadAfter} after";
+        return markdown.Insert(at, lines);
+    }
+
+    /// <summary>The 1, 5 and 15 minute load averages, or <c>unknown</c>.</summary>
+    public static string LoadAverage() =>
+        System.IO.File.Exists("/proc/loadavg") ? string.Join(" ", System.IO.File.ReadAllText("/proc/loadavg").Split(' ').Take(3)) : "unknown";
+
+    /// <summary>Our publisher's plain loop of 1 MiB images to a <see cref="RosSocket"/> subscriber that decodes every message, asking for <paramref name="compression"/>.</summary>
+    private static async Task<LoopResult> OursToSocketAsync(Uri uri, ISerializer serializer, string compression, RealBridgeWorkload work)
+    {
+        BenchTopic topic = Images();
+        await using RosSocket subscriber = await RosSocketThroughput.ConnectAsync(uri, serializer);
+        var probed = new TaskCompletionSource(TaskCreationOptions.RunContinuationsAsynchronously);
+        ArrivalCounter? counter = null;
+        subscriber.Subscribe<Ros1Image>(
+            topic.Name,
+            image =>
+            {
+                if (image.encoding == CountingSubscriber.ProbeMark)
+                {
+                    probed.TrySetResult();
+                }
+                else
+                {
+                    Volatile.Read(ref counter)?.Arrive();
+                }
+            },
+            throttle_rate: 0,
+            queue_length: 0,
+            compression: compression);
+        return await PublishAsync(uri, topic, probed.Task, next => Volatile.Write(ref counter, next), work.LargeWarmup, work.LargeCount, Image());
+    }
+
+    /// <summary>Our publisher's plain loop to a <see cref="CountingSubscriber"/> (JSON).</summary>
+    private static async Task<LoopResult> OursToCounterAsync(Uri uri, bool small, RealBridgeWorkload work)
+    {
+        BenchTopic topic = small ? Strings() : Images();
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(uri, Subscribe(topic, "none"), PublishedMark);
+        Message message = small ? new Ros1String { data = new string('x', SmallBytes) } : Image();
+        (int warmup, int count) = small ? (work.SmallWarmup, work.SmallCount) : (work.LargeWarmup, work.LargeCount);
+        return await PublishAsync(uri, topic, subscriber.Probed, subscriber.CountWith, warmup, count, message);
+    }
+
+    /// <summary>
+    /// The bridge's own ceiling, whoever publishes: the same publish, serialized once, sent as a
+    /// text frame in a plain loop from a raw WebSocket, to a <see cref="CountingSubscriber"/> asking
+    /// for <paramref name="compression"/>.
+    /// </summary>
+    private static async Task<LoopResult> FramesToCounterAsync(Uri uri, string compression, RealBridgeWorkload work)
+    {
+        BenchTopic topic = Images();
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(uri, Subscribe(topic, compression), PublishedMark);
+        using ClientWebSocket probe = await SubscriptionProbe.OpenUntilAsync(uri, subscriber.Probed, topic.Name, topic.Type, topic.Probe);
+        using var sender = new ClientWebSocket();
+        await sender.ConnectAsync(uri, CancellationToken.None);
+        await SendTextAsync(sender, $"{{\"op\":\"advertise\",\"topic\":\"{topic.Name}\",\"type\":\"{topic.Type}\",\"queue_size\":{QueueSize}}}");
+        byte[] frame = Encoding.UTF8.GetBytes(
+            $"{{\"op\":\"publish\",\"topic\":\"{topic.Name}\",\"msg\":{{\"header\":{{\"seq\":0,\"stamp\":{{\"secs\":0,\"nsecs\":0}},\"frame_id\":\"\"}},"
+            + $"\"height\":{Height},\"width\":{Width},\"encoding\":\"mono8\",\"is_bigendian\":0,\"step\":{Width},\"data\":\"{Convert.ToBase64String(Image().data)}\"}}}}");
+        LoopResult result = await PublishLoop.RunAsync(subscriber.CountWith, work.LargeWarmup, work.LargeCount, async total =>
+        {
+            for (int i = 0; i < total; i++)
+            {
+                await sender.SendAsync(frame, WebSocketMessageType.Text, true, CancellationToken.None);
+            }
+
+            return total;
+        });
+        sender.Abort();
+        probe.Abort();
+        return result;
+    }
+
+    /// <summary>roslibjs's plain loop (ROS 1 types) to a <see cref="CountingSubscriber"/> (JSON); it advertises with <c>queue_size</c> 100 itself.</summary>
+    private static async Task<LoopResult> RoslibjsToCounterAsync(Uri uri, bool small, RealBridgeWorkload work)
+    {
+        BenchTopic topic = small ? Strings() : Images();
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(uri, Subscribe(topic, "none"), PublishedMark);
+        using ClientWebSocket probe = await SubscriptionProbe.OpenUntilAsync(uri, subscriber.Probed, topic.Name, topic.Type, topic.Probe);
+        (int warmup, int count) = small ? (work.SmallWarmup, work.SmallCount) : (work.LargeWarmup, work.LargeCount);
+        RoslibjsPublisher? node = null;
+        try
+        {
+            return await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
+            {
+                (node, int sent) = await RoslibjsPublisher.PublishAsync(uri, topic.Name, small ? "string" : "image", small ? SmallBytes : Workload.LargeBytes, total, "ros1");
+                return sent;
+            });
+        }
+        finally
+        {
+            probe.Abort();
+            if (node is not null)
+            {
+                await node.DisposeAsync();
+            }
+        }
+    }
+
+    /// <summary>
+    /// Probes <paramref name="topic"/> until the subscriber has a probe (the bridge's ROS
+    /// subscription is connected to its ROS publisher), then runs our publisher's plain loop of
+    /// <paramref name="message"/>; the probe's connection stays open until the loop is counted.
+    /// </summary>
+    private static async Task<LoopResult> PublishAsync(Uri uri, BenchTopic topic, Task probed, Action<ArrivalCounter> count, int warmup, int measured, Message message)
+    {
+        using ClientWebSocket probe = await SubscriptionProbe.OpenUntilAsync(uri, probed, topic.Name, topic.Type, topic.Probe);
+        await using RosSocket publisher = await RosSocketThroughput.ConnectAsync(uri, MicrosoftSerializer.Instance);
+        string id = publisher.Advertise(topic.Name, topic.Type, queueSize: QueueSize);
+        LoopResult result = await PublishLoop.RunAsync(count, warmup, measured, RosSocketThroughput.PlainLoop(publisher, id, message));
+        probe.Abort();
+        return result with { DroppedByClient = publisher.DroppedPublishes };
+    }
+
+    private static ResultRow CborRow(string name, LoopResult cbor, LoopResult json) => new(
+        name,
+        Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor.PerSecond / json.PerSecond:0.00}×; cbor {Counts(cbor)}; JSON {Counts(json)}"),
+        Target: "issue 15 (there through our bridge): cbor ≥ 3× JSON",
+        Met: cbor.PerSecond / json.PerSecond >= 3);
+
+    private static string Rate(LoopResult result, bool small) =>
+        Invariant($"{(small ? Invariant($"{result.PerSecond:0} msg/s") : MBps(result))}; {Counts(result)}");
+
+    // The real bridge reports no drops: what did not arrive is lost, and only our client's own drops are known.
+    private static string Counts(LoopResult r) =>
+        Invariant($"sent {r.Sent}, arrived {r.Arrived}, lost {r.Lost}") + (r.DroppedByClient == 0 ? "" : Invariant($" (dropped by our client {r.DroppedByClient})"));
+
+    private static string MBps(LoopResult result) => Invariant($"{result.PerSecond * Width * Height / MB:0.0} MB/s");
+
+    private static string Subscribe(BenchTopic topic, string compression) =>
+        $"{{\"op\":\"subscribe\",\"id\":\"bench\",\"topic\":\"{topic.Name}\",\"type\":\"{topic.Type}\",\"compression\":\"{compression}\",\"throttle_rate\":0,\"queue_length\":0}}";
+
+    private static BenchTopic Strings() => new(Unique("/rossharp_bench_string"), "std_msgs/String", $"{{\"data\":\"{CountingSubscriber.ProbeMark}\"}}");
+
+    // Fields left out take their defaults on the real bridge.
+    private static BenchTopic Images() => new(Unique("/rossharp_bench_image"), "sensor_msgs/Image", $"{{\"encoding\":\"{CountingSubscriber.ProbeMark}\"}}");
+
+    private static string Unique(string prefix) => $"{prefix}_{Guid.NewGuid():N}";
+
+    private static Ros1Image Image()
+    {
+        var data = new byte[Width * Height];
+        for (int i = 0; i < data.Length; i++)
+        {
+            data[i] = (byte)(i * 31);
+        }
+
+        return new Ros1Image { height = Height, width = Width, encoding = "mono8", step = Width, data = data };
+    }
+
+    private static Task SendTextAsync(ClientWebSocket socket, string text) =>
+        socket.SendAsync(Encoding.UTF8.GetBytes(text), WebSocketMessageType.Text, true, CancellationToken.None);
+
+    private static string Invariant(FormattableString text) => text.ToString(CultureInfo.InvariantCulture);
+}
