@@ -2,10 +2,12 @@ namespace RosSharp.Benchmarks.EndToEnd;
 
 using System;
 using System.Collections.Generic;
+using System.Diagnostics;
 using System.Globalization;
 using System.Linq;
 using System.Net.WebSockets;
 using System.Text;
+using System.Text.Json;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
@@ -44,29 +46,63 @@ public static class RealBridgeRun
     // messages do not, so an error is not counted as a message.
     private const string PublishedMark = "publish";
 
-    /// <summary>The rows against the bridge at <paramref name="uri"/>.</summary>
-    public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work)
+    /// <summary>
+    /// The rows against the bridge at <paramref name="uri"/>; with <paramref name="bridgePid"/> (the
+    /// bridge's process on this machine), also the CPU the bridge spent per message in each loop.
+    /// </summary>
+    /// <param name="rospy">
+    /// A Python with rospy, or null: then a native ROS publisher (rospy_image_publisher.py) also
+    /// publishes the images, so the bridge's cost of sending them is seen without that of receiving them.
+    /// </param>
+    public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work, int? bridgePid, string? rospy = null)
     {
         string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
         ISerializer[] serializers = work.BothSerializers ? new ISerializer[] { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance } : new ISerializer[] { MicrosoftSerializer.Instance };
         var runs = new List<(string, Func<Task<LoopResult>>)>();
+        var samples = new Dictionary<string, List<Sample>>();
+        void Add(string name, int warmup, Func<Task<LoopResult>> run)
+        {
+            var mine = samples[name] = new List<Sample>();
+            runs.Add((name, async () =>
+            {
+                TimeSpan? before = bridgePid is int pid ? BridgeCpu.Read(pid) : null;
+                LoopResult result = await run();
+                TimeSpan? after = bridgePid is int again ? BridgeCpu.Read(again) : null;
+                // Its warm-up included: the bridge handled every one of them.
+                double? cpu = before is null || after is null ? null : (after.Value - before.Value).TotalMilliseconds / Math.Max(1, result.Arrived + warmup);
+                mine.Add(new Sample(result, cpu));
+                Console.Error.WriteLine(Invariant($"  {name}: {result.PerSecond:0.0} msg/s, {Counts(result)}") + (cpu is null ? "" : Invariant($", bridge CPU {cpu:0.00} ms/msg")));
+                return result;
+            }));
+        }
+
+        // Each JSON loop beside its cbor loop, so a burst of load falls on both alike.
+        foreach (ISerializer serializer in serializers)
+        {
+            foreach (string compression in new[] { "none", "cbor" })
+            {
+                Add($"socket {serializer.Name} {compression}", work.LargeWarmup, () => OursToSocketAsync(uri, serializer, compression, work));
+            }
+        }
+
         foreach (string compression in new[] { "none", "cbor" })
         {
-            foreach (ISerializer serializer in serializers)
-            {
-                runs.Add(($"socket {serializer.Name} {compression}", () => OursToSocketAsync(uri, serializer, compression, work)));
-            }
+            Add($"frames {compression}", work.LargeWarmup, () => FramesToCounterAsync(uri, compression, work));
+        }
 
-            runs.Add(($"frames {compression}", () => FramesToCounterAsync(uri, compression, work)));
+        foreach (string compression in rospy is null ? Array.Empty<string>() : new[] { "none", "cbor" })
+        {
+            Add($"rospy {compression}", work.LargeWarmup, () => RospyToCounterAsync(uri, rospy!, compression, work));
         }
 
         foreach (bool small in new[] { true, false })
         {
             string size = small ? "small" : "large";
-            runs.Add(("ours " + size, () => OursToCounterAsync(uri, small, work)));
+            int warmup = small ? work.SmallWarmup : work.LargeWarmup;
+            Add("ours " + size, warmup, () => OursToCounterAsync(uri, small, work));
             if (roslibjsMissing is null)
             {
-                runs.Add(("roslibjs " + size, () => RoslibjsToCounterAsync(uri, small, work)));
+                Add("roslibjs " + size, warmup, () => RoslibjsToCounterAsync(uri, small, work));
             }
         }
 
@@ -77,13 +113,27 @@ public static class RealBridgeRun
             table.Add(CborRow(
                 $"real bridge: ours (microsoft), 1 MB sensor_msgs/Image, plain Publish loop to a RosSocket subscriber ({serializer.Name}) decoding cbor vs JSON (medians of {work.Rounds})",
                 medians[$"socket {serializer.Name} cbor"],
-                medians[$"socket {serializer.Name} none"]));
+                medians[$"socket {serializer.Name} none"],
+                samples[$"socket {serializer.Name} cbor"],
+                samples[$"socket {serializer.Name} none"]));
         }
 
         table.Add(CborRow(
             $"real bridge: diagnostic, ready-made 1 MB sensor_msgs/Image JSON text frames (no client serializing) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
             medians["frames cbor"],
-            medians["frames none"]));
+            medians["frames none"],
+            samples["frames cbor"],
+            samples["frames none"]));
+
+        if (rospy is not null)
+        {
+            table.Add(CborRow(
+                $"real bridge: diagnostic, a native rospy publisher of 1 MB sensor_msgs/Image (queue_size 100, no WebSocket publisher) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
+                medians["rospy cbor"],
+                medians["rospy none"],
+                samples["rospy cbor"],
+                samples["rospy none"]));
+        }
 
         foreach (bool small in new[] { true, false })
         {
@@ -91,10 +141,13 @@ public static class RealBridgeRun
             string what = small ? "64 B std_msgs/String" : "1 MB sensor_msgs/Image";
             LoopResult ours = medians["ours " + size];
             LoopResult? js = medians.GetValueOrDefault("roslibjs " + size);
-            table.Add(new ResultRow($"real bridge: ours (microsoft), {what}, plain Publish loop to a counting subscriber (JSON)", Rate(ours, small), VsRoslibjs: js is null ? null : ours.PerSecond / js.PerSecond));
+            table.Add(new ResultRow(
+                $"real bridge: ours (microsoft), {what}, plain Publish loop to a counting subscriber (JSON), medians of {work.Rounds}",
+                Rate(ours, small) + Cpu(samples["ours " + size]),
+                VsRoslibjs: js is null ? null : ours.PerSecond / js.PerSecond));
             table.Add(js is null
                 ? new ResultRow($"real bridge: roslibjs 2.1.0, {what}", roslibjsMissing!)
-                : new ResultRow($"real bridge: roslibjs 2.1.0, {what}, plain publish loop to a counting subscriber (JSON)", Rate(js, small), VsRoslibjs: 1));
+                : new ResultRow($"real bridge: roslibjs 2.1.0, {what}, plain publish loop to a counting subscriber (JSON), medians of {work.Rounds}", Rate(js, small) + Cpu(samples["roslibjs " + size]), VsRoslibjs: 1));
         }
 
         return table;
@@ -206,6 +259,50 @@ public static class RealBridgeRun
     }
 
     /// <summary>
+    /// A native ROS publisher's plain loop of 1 MiB images (rospy_image_publisher.py run by
+    /// <paramref name="python"/>, with this process's ROS environment) to a <see cref="CountingSubscriber"/>
+    /// asking for <paramref name="compression"/>.
+    /// </summary>
+    private static async Task<LoopResult> RospyToCounterAsync(Uri uri, string python, string compression, RealBridgeWorkload work)
+    {
+        BenchTopic topic = Images();
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(uri, Subscribe(topic, compression), PublishedMark);
+        var start = new ProcessStartInfo(python) { RedirectStandardInput = true, RedirectStandardOutput = true, UseShellExecute = false };
+        foreach (string arg in new[] { System.IO.Path.Combine(RepositoryPaths.Benchmarks, "EndToEnd", "rospy_image_publisher.py"), topic.Name, Invariant($"{Workload.LargeBytes}") })
+        {
+            start.ArgumentList.Add(arg);
+        }
+
+        using Process script = Process.Start(start)!;
+        try
+        {
+            // Its probes reach the subscriber once the bridge's ROS subscription has connected to it.
+            await subscriber.Probed.WaitAsync(TimeSpan.FromSeconds(30));
+            return await PublishLoop.RunAsync(subscriber.CountWith, work.LargeWarmup, work.LargeCount, async total =>
+            {
+                await script.StandardInput.WriteLineAsync(Invariant($"{total}"));
+                await script.StandardInput.FlushAsync();
+                string line = await script.StandardOutput.ReadLineAsync().WaitAsync(Workload.Timeout) ?? throw new InvalidOperationException("rospy_image_publisher.py ended early (its errors are above)");
+                using JsonDocument said = JsonDocument.Parse(line);
+                return said.RootElement.GetProperty("sent").GetInt32();
+            });
+        }
+        finally
+        {
+            // Closing its input lets it end as a ROS node does, unregistering from the master.
+            script.StandardInput.Close();
+            try
+            {
+                await script.WaitForExitAsync().WaitAsync(TimeSpan.FromSeconds(10));
+            }
+            catch (TimeoutException)
+            {
+                script.Kill(entireProcessTree: true);
+            }
+        }
+    }
+
+    /// <summary>
     /// Probes <paramref name="topic"/> until the subscriber has a probe (the bridge's ROS
     /// subscription is connected to its ROS publisher), then runs our publisher's plain loop of
     /// <paramref name="message"/>; the probe's connection stays open until the loop is counted.
@@ -220,11 +317,31 @@ public static class RealBridgeRun
         return result with { DroppedByClient = publisher.DroppedPublishes };
     }
 
-    private static ResultRow CborRow(string name, LoopResult cbor, LoopResult json) => new(
-        name,
-        Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor.PerSecond / json.PerSecond:0.00}×; cbor {Counts(cbor)}; JSON {Counts(json)}"),
-        Target: "issue 15 (there through our bridge): cbor ≥ 3× JSON",
-        Met: cbor.PerSecond / json.PerSecond >= 3);
+    /// <summary>
+    /// The cbor row: the medians' ratio, each round's (its JSON and cbor loops ran one after the
+    /// other), and the bridge's median CPU per message of each, which load does not skew.
+    /// </summary>
+    private static ResultRow CborRow(string name, LoopResult cbor, LoopResult json, List<Sample> cborRounds, List<Sample> jsonRounds)
+    {
+        string rounds = string.Join(", ", cborRounds.Zip(jsonRounds, (c, j) => Invariant($"{c.Result.PerSecond / j.Result.PerSecond:0.00}×")));
+        double? cborCpu = MedianCpu(cborRounds), jsonCpu = MedianCpu(jsonRounds);
+        string cpu = cborCpu is null || jsonCpu is null
+            ? ""
+            : Invariant($"; bridge CPU per message {cborCpu:0} ms vs {jsonCpu:0} ms ({jsonCpu / cborCpu:0.00}× less with cbor)");
+        return new ResultRow(
+            name,
+            Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor.PerSecond / json.PerSecond:0.00}× (rounds {rounds}){cpu}; cbor {Counts(cbor)}; JSON {Counts(json)}"),
+            Target: "issue 15 (there through our bridge): cbor ≥ 3× JSON",
+            Met: cbor.PerSecond / json.PerSecond >= 3);
+    }
+
+    private static string Cpu(List<Sample> rounds) => MedianCpu(rounds) is double cpu ? Invariant($"; bridge CPU {cpu:0.00} ms/msg") : "";
+
+    private static double? MedianCpu(List<Sample> rounds)
+    {
+        double[] known = rounds.Where(r => r.CpuMilliseconds is not null).Select(r => r.CpuMilliseconds!.Value).OrderBy(c => c).ToArray();
+        return known.Length == 0 ? null : known[known.Length / 2];
+    }
 
     private static string Rate(LoopResult result, bool small) =>
         Invariant($"{(small ? Invariant($"{result.PerSecond:0} msg/s") : MBps(result))}; {Counts(result)}");
@@ -260,4 +377,7 @@ public static class RealBridgeRun
         socket.SendAsync(Encoding.UTF8.GetBytes(text), WebSocketMessageType.Text, true, CancellationToken.None);
 
     private static string Invariant(FormattableString text) => text.ToString(CultureInfo.InvariantCulture);
+
+    /// <summary>One loop's outcome and the bridge's CPU per message in it, when known.</summary>
+    private sealed record Sample(LoopResult Result, double? CpuMilliseconds);
 }

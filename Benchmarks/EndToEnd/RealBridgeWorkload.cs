@@ -4,7 +4,7 @@ namespace RosSharp.Benchmarks.EndToEnd;
 /// <param name="BothSerializers">
 /// Whether the cbor-vs-JSON subscriber is measured with Newtonsoft too, not only System.Text.Json:
 /// two more 1 MiB loops a round on a bridge that takes seconds for each (its decoding is a few
-/// milliseconds of a message that costs the real bridge about 200).
+/// milliseconds of a message that costs the real bridge about 100).
 /// </param>
 public sealed record RealBridgeWorkload(int SmallWarmup, int SmallCount, int LargeWarmup, int LargeCount, int Rounds, bool BothSerializers = false)
 {
