@@ -2,12 +2,10 @@ namespace RosSharp.Benchmarks.EndToEnd;
 
 using System;
 using System.Collections.Generic;
-using System.Diagnostics;
 using System.Globalization;
 using System.Linq;
 using System.Net.WebSockets;
 using System.Text;
-using System.Text.Json;
 using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
@@ -51,8 +49,9 @@ public static class RealBridgeRun
     /// bridge's process on this machine), also the CPU the bridge spent per message in each loop.
     /// </summary>
     /// <param name="rospy">
-    /// A Python with rospy, or null: then a native ROS publisher (rospy_image_publisher.py) also
-    /// publishes the images, so the bridge's cost of sending them is seen without that of receiving them.
+    /// A Python with rospy (the ROS environment is this process's), or null. Given, a native ROS
+    /// publisher (<see cref="RospyImagePublisher"/>) also publishes the images, so the bridge's cost
+    /// of sending them is seen without that of receiving them from a WebSocket client.
     /// </param>
     public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work, int? bridgePid, string? rospy = null)
     {
@@ -259,47 +258,17 @@ public static class RealBridgeRun
     }
 
     /// <summary>
-    /// A native ROS publisher's plain loop of 1 MiB images (rospy_image_publisher.py run by
-    /// <paramref name="python"/>, with this process's ROS environment) to a <see cref="CountingSubscriber"/>
-    /// asking for <paramref name="compression"/>.
+    /// A native ROS publisher's plain loop of 1 MiB images (<see cref="RospyImagePublisher"/>, run by
+    /// <paramref name="python"/>) to a <see cref="CountingSubscriber"/> asking for <paramref name="compression"/>.
     /// </summary>
     private static async Task<LoopResult> RospyToCounterAsync(Uri uri, string python, string compression, RealBridgeWorkload work)
     {
         BenchTopic topic = Images();
         await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(uri, Subscribe(topic, compression), PublishedMark);
-        var start = new ProcessStartInfo(python) { RedirectStandardInput = true, RedirectStandardOutput = true, UseShellExecute = false };
-        foreach (string arg in new[] { System.IO.Path.Combine(RepositoryPaths.Benchmarks, "EndToEnd", "rospy_image_publisher.py"), topic.Name, Invariant($"{Workload.LargeBytes}") })
-        {
-            start.ArgumentList.Add(arg);
-        }
-
-        using Process script = Process.Start(start)!;
-        try
-        {
-            // Its probes reach the subscriber once the bridge's ROS subscription has connected to it.
-            await subscriber.Probed.WaitAsync(TimeSpan.FromSeconds(30));
-            return await PublishLoop.RunAsync(subscriber.CountWith, work.LargeWarmup, work.LargeCount, async total =>
-            {
-                await script.StandardInput.WriteLineAsync(Invariant($"{total}"));
-                await script.StandardInput.FlushAsync();
-                string line = await script.StandardOutput.ReadLineAsync().WaitAsync(Workload.Timeout) ?? throw new InvalidOperationException("rospy_image_publisher.py ended early (its errors are above)");
-                using JsonDocument said = JsonDocument.Parse(line);
-                return said.RootElement.GetProperty("sent").GetInt32();
-            });
-        }
-        finally
-        {
-            // Closing its input lets it end as a ROS node does, unregistering from the master.
-            script.StandardInput.Close();
-            try
-            {
-                await script.WaitForExitAsync().WaitAsync(TimeSpan.FromSeconds(10));
-            }
-            catch (TimeoutException)
-            {
-                script.Kill(entireProcessTree: true);
-            }
-        }
+        await using RospyImagePublisher publisher = RospyImagePublisher.Start(python, topic.Name, Workload.LargeBytes);
+        // Its probes reach the subscriber once the bridge's ROS subscription has connected to it.
+        await subscriber.Probed.WaitAsync(TimeSpan.FromSeconds(30));
+        return await PublishLoop.RunAsync(subscriber.CountWith, work.LargeWarmup, work.LargeCount, publisher.PublishAsync);
     }
 
     /// <summary>
