@@ -18,7 +18,7 @@ using RosSharp.Benchmarks.Micro;
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
 /// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
 /// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
-/// <c>real-bridge [--uri ws://…] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--output file]</c>: throughput through a real rosbridge (never in CI), to results/real-ros1.md.
+/// <c>real-bridge [--uri ws://…] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--only socket,frames,rospy,ours,roslibjs] [--output file]</c>: throughput through a real rosbridge (never in CI), to results/real-ros1.md.
 /// </summary>
 public static class Program
 {
@@ -68,11 +68,12 @@ public static class Program
                     args.Contains("--both-serializers"),
                     OptionValue(args, "--bridge-pid") is string pid ? int.Parse(pid, System.Globalization.CultureInfo.InvariantCulture) : null,
                     OptionValue(args, "--rospy"),
+                    OptionValue(args, "--only")?.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries),
                     OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "real-ros1.md"));
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick] | real-bridge [--uri ws://127.0.0.1:9090] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--output file]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick] | real-bridge [--uri ws://127.0.0.1:9090] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--only socket,frames,rospy,ours,roslibjs] [--output file]");
                 return 2;
         }
     }
@@ -89,12 +90,12 @@ public static class Program
         return table.CorrectnessPassed ? 0 : 1;
     }
 
-    private static async Task<int> RealBridgeAsync(Uri uri, bool quick, bool bothSerializers, int? bridgePid, string? rospy, string output)
+    private static async Task<int> RealBridgeAsync(Uri uri, bool quick, bool bothSerializers, int? bridgePid, string? rospy, string[]? only, string output)
     {
-        string command = $"dotnet run -c Release --project Benchmarks -- {RealBridgeRun.Mode} --uri {uri}" + (quick ? " --quick" : "") + (bothSerializers ? " --both-serializers" : "") + (bridgePid is null ? "" : " --bridge-pid PID") + (rospy is null ? "" : " --rospy " + rospy);
+        string command = $"dotnet run -c Release --project Benchmarks -- {RealBridgeRun.Mode} --uri {uri}" + (quick ? " --quick" : "") + (bothSerializers ? " --both-serializers" : "") + (bridgePid is null ? "" : " --bridge-pid PID") + (rospy is null ? "" : " --rospy " + rospy) + (only is null ? "" : " --only " + string.Join(',', only));
         string loadBefore = RealBridgeRun.LoadAverage();
         var clock = Stopwatch.StartNew();
-        ResultTable table = await RealBridgeRun.RunAsync(uri, (quick ? RealBridgeWorkload.Quick : RealBridgeWorkload.Default) with { BothSerializers = bothSerializers }, bridgePid, rospy);
+        ResultTable table = await RealBridgeRun.RunAsync(uri, (quick ? RealBridgeWorkload.Quick : RealBridgeWorkload.Default) with { BothSerializers = bothSerializers }, bridgePid, rospy, only);
         string markdown = RealBridgeRun.ToMarkdown(table, command, clock.Elapsed, uri, loadBefore, RealBridgeRun.LoadAverage());
         Console.WriteLine(markdown);
         Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(output))!);

@@ -53,7 +53,11 @@ public static class RealBridgeRun
     /// publisher (<see cref="RospyImagePublisher"/>) also publishes the images, so the bridge's cost
     /// of sending them is seen without that of receiving them from a WebSocket client.
     /// </param>
-    public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work, int? bridgePid, string? rospy = null)
+    /// <param name="only">
+    /// The groups of loops to run (<c>socket</c>, <c>frames</c>, <c>rospy</c>, <c>ours</c>,
+    /// <c>roslibjs</c>: the first word of their names), or null for all of them.
+    /// </param>
+    public static async Task<ResultTable> RunAsync(Uri uri, RealBridgeWorkload work, int? bridgePid, string? rospy = null, IReadOnlyCollection<string>? only = null)
     {
         string? roslibjsMissing = await RoslibjsThroughput.PrepareAsync();
         ISerializer[] serializers = work.BothSerializers ? new ISerializer[] { MicrosoftSerializer.Instance, NewtonsoftSerializer.Instance } : new ISerializer[] { MicrosoftSerializer.Instance };
@@ -61,6 +65,11 @@ public static class RealBridgeRun
         var samples = new Dictionary<string, List<Sample>>();
         void Add(string name, int warmup, Func<Task<LoopResult>> run)
         {
+            if (only is not null && !only.Contains(name.Split(' ')[0]))
+            {
+                return;
+            }
+
             var mine = samples[name] = new List<Sample>();
             runs.Add((name, async () =>
             {
@@ -107,46 +116,50 @@ public static class RealBridgeRun
 
         Dictionary<string, LoopResult> medians = await PublishLoop.MediansAsync(runs, work.Rounds);
         var table = new ResultTable();
+        void AddCbor(string name, string loops)
+        {
+            if (medians.ContainsKey(loops + " cbor"))
+            {
+                table.Add(CborRow(name, medians[loops + " cbor"], medians[loops + " none"], samples[loops + " cbor"], samples[loops + " none"]));
+            }
+        }
+
         foreach (ISerializer serializer in serializers)
         {
-            table.Add(CborRow(
+            AddCbor(
                 $"real bridge: ours (microsoft), 1 MB sensor_msgs/Image, plain Publish loop to a RosSocket subscriber ({serializer.Name}) decoding cbor vs JSON (medians of {work.Rounds})",
-                medians[$"socket {serializer.Name} cbor"],
-                medians[$"socket {serializer.Name} none"],
-                samples[$"socket {serializer.Name} cbor"],
-                samples[$"socket {serializer.Name} none"]));
+                $"socket {serializer.Name}");
         }
 
-        table.Add(CborRow(
+        AddCbor(
             $"real bridge: diagnostic, ready-made 1 MB sensor_msgs/Image JSON text frames (no client serializing) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
-            medians["frames cbor"],
-            medians["frames none"],
-            samples["frames cbor"],
-            samples["frames none"]));
-
-        if (rospy is not null)
-        {
-            table.Add(CborRow(
-                $"real bridge: diagnostic, a native rospy publisher of 1 MB sensor_msgs/Image (queue_size 100, no WebSocket publisher) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
-                medians["rospy cbor"],
-                medians["rospy none"],
-                samples["rospy cbor"],
-                samples["rospy none"]));
-        }
+            "frames");
+        AddCbor(
+            $"real bridge: diagnostic, a native rospy publisher of 1 MB sensor_msgs/Image (queue_size 100, no WebSocket publisher) to a counting subscriber (no decoding), cbor vs JSON (medians of {work.Rounds})",
+            "rospy");
 
         foreach (bool small in new[] { true, false })
         {
             string size = small ? "small" : "large";
             string what = small ? "64 B std_msgs/String" : "1 MB sensor_msgs/Image";
-            LoopResult ours = medians["ours " + size];
+            LoopResult? ours = medians.GetValueOrDefault("ours " + size);
             LoopResult? js = medians.GetValueOrDefault("roslibjs " + size);
-            table.Add(new ResultRow(
-                $"real bridge: ours (microsoft), {what}, plain Publish loop to a counting subscriber (JSON), medians of {work.Rounds}",
-                Rate(ours, small) + Cpu(samples["ours " + size]),
-                VsRoslibjs: js is null ? null : ours.PerSecond / js.PerSecond));
-            table.Add(js is null
-                ? new ResultRow($"real bridge: roslibjs 2.1.0, {what}", roslibjsMissing!)
-                : new ResultRow($"real bridge: roslibjs 2.1.0, {what}, plain publish loop to a counting subscriber (JSON), medians of {work.Rounds}", Rate(js, small) + Cpu(samples["roslibjs " + size]), VsRoslibjs: 1));
+            if (ours is not null)
+            {
+                table.Add(new ResultRow(
+                    $"real bridge: ours (microsoft), {what}, plain Publish loop to a counting subscriber (JSON), medians of {work.Rounds}",
+                    Rate(ours, small) + Cpu(samples["ours " + size]),
+                    VsRoslibjs: js is null ? null : ours.PerSecond / js.PerSecond));
+            }
+
+            if (js is not null)
+            {
+                table.Add(new ResultRow($"real bridge: roslibjs 2.1.0, {what}, plain publish loop to a counting subscriber (JSON), medians of {work.Rounds}", Rate(js, small) + Cpu(samples["roslibjs " + size]), VsRoslibjs: 1));
+            }
+            else if (roslibjsMissing is not null && (only is null || only.Contains("roslibjs")))
+            {
+                table.Add(new ResultRow($"real bridge: roslibjs 2.1.0, {what}", roslibjsMissing));
+            }
         }
 
         return table;
