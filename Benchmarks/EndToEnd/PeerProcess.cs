@@ -20,18 +20,27 @@ public static class PeerProcess
     /// One run of <paramref name="topic"/>'s messages of <paramref name="bytes"/> by the peer that
     /// <paramref name="start"/> starts (given its arguments); <paramref name="said"/>, if given, sees its line.
     /// </summary>
-    public static async Task<LoopResult> ThroughputAsync(string peer, BenchTopic topic, int bytes, int warmup, int count, Func<string[], Process> start, Action<JsonElement>? said = null)
+    /// <param name="clientOnly">Through the <see cref="FrameForwarder"/> instead of our bridge: the peer's own publishing ceiling.</param>
+    public static async Task<LoopResult> ThroughputAsync(string peer, BenchTopic topic, int bytes, int warmup, int count, Func<string[], Process> start, Action<JsonElement>? said = null, bool clientOnly = false)
     {
-        await using RosBridgeServer bridge = await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
-        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(new Uri(bridge.Uri, "/sub"), CountingSubscriber.Subscribe(topic.Name, topic.Type));
-        await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
+        await using RosBridgeServer? bridge = clientOnly ? null : await RosBridgeServer.StartAsync(new RosBridgeServerOptions { Port = 0 });
+        await using FrameForwarder? forwarder = clientOnly ? await FrameForwarder.StartAsync() : null;
+        Uri uri = bridge?.Uri ?? forwarder!.Uri;
+        // Through the forwarder the subscriber also sees the peer's advertise: count its publishes only.
+        await using CountingSubscriber subscriber = await CountingSubscriber.ConnectAsync(
+            new Uri(uri, "/sub"), clientOnly ? null : CountingSubscriber.Subscribe(topic.Name, topic.Type), clientOnly ? RosSocketThroughput.PublishMark : null);
+        if (bridge is not null)
+        {
+            await SubscriptionProbe.UntilSubscribedAsync(bridge.Uri, subscriber, topic.Name, topic.Type, topic.Probe);
+        }
+
         string kind = topic == BenchTopic.Images ? "image" : "string";
         Process? process = null;
         try
         {
             LoopResult result = await PublishLoop.RunAsync(subscriber.CountWith, warmup, count, async total =>
             {
-                process = start(new[] { new Uri(bridge.Uri, "/pub").ToString(), topic.Name, kind, Invariant(bytes), Invariant(total) });
+                process = start(new[] { new Uri(uri, "/pub").ToString(), topic.Name, kind, Invariant(bytes), Invariant(total) });
                 // Its one line comes once every publish call has returned; what it says it sent is what is counted.
                 string? line = await process.StandardOutput.ReadLineAsync().WaitAsync(Workload.Timeout);
                 if (line is null)
@@ -43,7 +52,7 @@ public static class PeerProcess
                 said?.Invoke(document.RootElement);
                 return document.RootElement.GetProperty("sent").GetInt32();
             });
-            return result with { DroppedByBridge = RosSocketThroughput.DroppedBy(bridge) };
+            return result with { DroppedByBridge = bridge is null ? 0 : RosSocketThroughput.DroppedBy(bridge) };
         }
         finally
         {

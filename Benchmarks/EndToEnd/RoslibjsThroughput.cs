@@ -8,7 +8,8 @@ using System.Threading.Tasks;
 /// <summary>roslibjs 2.1.0's publish loop (Benchmarks/roslibjs/pubsub.mjs) through our bridge, to a <see cref="CountingSubscriber"/>.</summary>
 public static class RoslibjsThroughput
 {
-    private static readonly string Folder = Path.Combine(RepositoryPaths.Benchmarks, "roslibjs");
+    /// <summary>Where pubsub.mjs and its packages are.</summary>
+    internal static readonly string Folder = Path.Combine(RepositoryPaths.Benchmarks, "roslibjs");
 
     /// <summary>Why roslibjs cannot run here, or null when it can (installing its packages with <c>npm ci</c> if needed).</summary>
     public static async Task<string?> PrepareAsync()
@@ -29,6 +30,10 @@ public static class RoslibjsThroughput
     }
 
     /// <summary>One run of <paramref name="topic"/>'s messages of <paramref name="bytes"/>.</summary>
-    public static Task<LoopResult> RunAsync(BenchTopic topic, int bytes, int warmup, int count) =>
-        PeerProcess.ThroughputAsync("roslibjs", topic, bytes, warmup, count, args => PeerProcess.Start("node", Folder, new[] { "pubsub.mjs" }.Concat(args)));
+    /// <param name="clientOnly">
+    /// Through the <see cref="FrameForwarder"/> instead of our bridge: roslibjs's own publishing
+    /// ceiling on this machine, without any bridge's parse and checks.
+    /// </param>
+    public static Task<LoopResult> RunAsync(BenchTopic topic, int bytes, int warmup, int count, bool clientOnly = false) =>
+        PeerProcess.ThroughputAsync("roslibjs", topic, bytes, warmup, count, args => PeerProcess.Start("node", Folder, new[] { "pubsub.mjs" }.Concat(args)), clientOnly: clientOnly);
 }
