@@ -46,10 +46,46 @@ public sealed partial class RosSocket
 
         string id = goalId ?? NextId("send_action_goal", action);
         var queue = new SerialQueue(log, $"goal {id}");
+        // What the receive loop hands over is held until it has been read, not through the
+        // callbacks: what they get owns its data.
         var sent = new SentGoal(
             action,
-            values => queue.Post(() => onFeedback?.Invoke(values.Deserialize<TFeedback>())),
-            message => queue.Post(() => onResult(ReadResult<TResult>(id, message))),
+            values =>
+            {
+                values.Retain();
+                queue.Post(() =>
+                {
+                    TFeedback read;
+                    try
+                    {
+                        read = onFeedback is null ? default! : values.Deserialize<TFeedback>();
+                    }
+                    finally
+                    {
+                        values.Release();
+                    }
+
+                    onFeedback?.Invoke(read);
+                });
+            },
+            message =>
+            {
+                message.Retain();
+                queue.Post(() =>
+                {
+                    ActionResultReceived<TResult> read;
+                    try
+                    {
+                        read = ReadResult<TResult>(id, message);
+                    }
+                    finally
+                    {
+                        message.Release();
+                    }
+
+                    onResult(read);
+                });
+            },
             reason => queue.Post(() => onResult(new ActionResultReceived<TResult>(id, ActionStatusAborted, false, null, reason))));
         if (!sentGoals.TryAdd(id, sent))
         {
@@ -107,7 +143,12 @@ public sealed partial class RosSocket
         var queue = new SerialQueue(log, $"action {action}");
         var provider = new ActionProvider(
             actionType,
-            message => queue.Post(() => AcceptGoal(action, message, onGoal)),
+            message =>
+            {
+                // Held from the receive loop until AcceptGoal has read it.
+                message.Retain();
+                queue.Post(() => AcceptGoal(action, message, onGoal));
+            },
             goalId => queue.Post(() => onCancel(goalId)));
         actions.Set(action, provider);
         Announce("advertise_action:" + action, new ActionAdvertisement { type = actionType, action = action });
@@ -239,29 +280,40 @@ public sealed partial class RosSocket
     private void AcceptGoal<TGoal>(string action, IncomingMessage message, Action<ActionGoalReceived<TGoal>> onGoal)
         where TGoal : class
     {
-        string? id = message.Id;
-        if (id is null)
-        {
-            log.WarnRepeated("Skipped a goal without an id", $"Skipped a goal for {action} without an id.");
-            return;
-        }
-
+        string? id;
         TGoal goal;
+        bool feedback;
         try
         {
-            MessagePayload? args = message.GetPayload("args");
-            goal = args is null || args.Kind == FieldKind.Null ? Activator.CreateInstance<TGoal>() : args.Deserialize<TGoal>();
+            id = message.Id;
+            if (id is null)
+            {
+                log.WarnRepeated("Skipped a goal without an id", $"Skipped a goal for {action} without an id.");
+                return;
+            }
+
+            feedback = message.GetBoolean("feedback") ?? false;
+            try
+            {
+                MessagePayload? args = message.GetPayload("args");
+                goal = args is null || args.Kind == FieldKind.Null ? Activator.CreateInstance<TGoal>() : args.Deserialize<TGoal>();
+            }
+            catch (RosSerializationException e)
+            {
+                // rosbridge lets no error text through an advertiser's action_result: the reason stays
+                // in this log, and the caller sees the goal aborted (status 6).
+                log.Warn($"Aborted goal {id} of {action}: its args are not a goal: {e.Message}");
+                SendActionResult(action, id, null, ActionStatusAborted, false);
+                return;
+            }
         }
-        catch (RosSerializationException e)
+        finally
         {
-            // rosbridge lets no error text through an advertiser's action_result: the reason stays
-            // in this log, and the caller sees the goal aborted (status 6).
-            log.Warn($"Aborted goal {id} of {action}: its args are not a goal: {e.Message}");
-            SendActionResult(action, id, null, ActionStatusAborted, false);
-            return;
+            // Read; onGoal gets only what owns its data.
+            message.Release();
         }
 
-        onGoal(new ActionGoalReceived<TGoal>(id, action, goal, message.GetBoolean("feedback") ?? false));
+        onGoal(new ActionGoalReceived<TGoal>(id, action, goal, feedback));
     }
 
     private void EndSentGoals(string reason) => sentGoals.RemoveAll(goal => goal.Lost(reason));

@@ -111,28 +111,51 @@ public sealed partial class RosSocket
                 await Waits.WaitAsync(call.Response.Task, wait.Token).ConfigureAwait(false);
                 response = await call.Response.Task.ConfigureAwait(false);
             }
-            catch (OperationCanceledException) when (!cancellationToken.IsCancellationRequested)
+            catch (OperationCanceledException)
             {
-                throw new RosTimeoutException($"Service {service} did not answer within {limit.TotalSeconds:0.###} s (call {id}).");
+                if (call.Response.Task.IsCompletedSuccessfully)
+                {
+                    // Given up on as the response came: nobody reads it, so its hold goes back.
+                    call.Response.Task.Result.Release();
+                }
+
+                if (!cancellationToken.IsCancellationRequested)
+                {
+                    throw new RosTimeoutException($"Service {service} did not answer within {limit.TotalSeconds:0.###} s (call {id}).");
+                }
+
+                throw;
             }
 
-            MessagePayload? values = response.GetPayload("values");
-            if (response.GetBoolean("result") != true)
+            try
             {
-                throw new RosServiceException(service, values?.AsString() ?? values?.GetRawText() ?? "no reason given");
+                return ReadResponse<TResponse>(service, response);
             }
-
-            if (values is null || values.Kind != FieldKind.Object)
+            finally
             {
-                throw new RosServiceException(service, "the response has no 'values' object");
+                response.Release();
             }
-
-            return values.Deserialize<TResponse>();
         }
         finally
         {
             pendingCalls.Remove(id);
         }
+    }
+
+    private static TResponse ReadResponse<TResponse>(string service, IncomingMessage response)
+    {
+        MessagePayload? values = response.GetPayload("values");
+        if (response.GetBoolean("result") != true)
+        {
+            throw new RosServiceException(service, values?.AsString() ?? values?.GetRawText() ?? "no reason given");
+        }
+
+        if (values is null || values.Kind != FieldKind.Object)
+        {
+            throw new RosServiceException(service, "the response has no 'values' object");
+        }
+
+        return values.Deserialize<TResponse>();
     }
 
     /// <summary>Offers <paramref name="service"/> through the bridge; <paramref name="handler"/> answers each call, one at a time, off the receive loop.</summary>
@@ -172,7 +195,12 @@ public sealed partial class RosSocket
 
         string type = Message.GetRosMessageName<TRequest>();
         var queue = new SerialQueue(log, $"service {service}");
-        services.Set(service, new ServiceProvider(type, (id, args) => queue.Post(() => AnswerCall(service, id, args, handler))));
+        services.Set(service, new ServiceProvider(type, (id, args) =>
+        {
+            // Held from the receive loop until AnswerCall has read it.
+            args?.Retain();
+            queue.Post(() => AnswerCall(service, id, args, handler));
+        }));
         Announce("advertise_service:" + service, new ServiceAdvertisement { type = type, service = service });
         return service;
     }
@@ -195,9 +223,18 @@ public sealed partial class RosSocket
         bool result;
         try
         {
-            TRequest request = args is null || args.Kind == FieldKind.Null
-                ? Activator.CreateInstance<TRequest>()
-                : args.Deserialize<TRequest>();
+            TRequest request;
+            try
+            {
+                request = args is null || args.Kind == FieldKind.Null
+                    ? Activator.CreateInstance<TRequest>()
+                    : args.Deserialize<TRequest>();
+            }
+            finally
+            {
+                args?.Release();
+            }
+
             // The queue runs one call at a time; waiting here keeps calls of one service in order.
             TResponse? response = handler(request, supervisor.Lifetime).GetAwaiter().GetResult();
             result = response is not null;

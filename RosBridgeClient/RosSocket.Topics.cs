@@ -278,14 +278,31 @@ public sealed partial class RosSocket
 
         string id = NextId("subscribe", topic);
         queue ??= new SerialQueue(log, $"subscription {id}");
-        var subscriber = new TopicSubscriber(id, topic, raw, payload => queue.Post(() =>
+        var subscriber = new TopicSubscriber(id, topic, raw, payload =>
         {
-            // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
-            if (topics.IsSubscribed(id) && Decode<T>(payload, id, topic) is { } decoded)
+            // Held from the receive loop until decoded, not through the handler: what it gets
+            // owns its data. One closure per message, as without holds: a few more small objects
+            // per message would cost about what the document's pooling saves.
+            payload.Retain();
+            queue.Post(() =>
             {
-                handler(decoded);
-            }
-        }));
+                T? decoded;
+                try
+                {
+                    // Checked when the handler would run, so nothing arrives after Unsubscribe returns.
+                    decoded = topics.IsSubscribed(id) ? Decode<T>(payload, id, topic) : null;
+                }
+                finally
+                {
+                    payload.Release();
+                }
+
+                if (decoded is not null)
+                {
+                    handler(decoded);
+                }
+            });
+        });
         topics.AddSubscriber(subscriber);
 
         Announce(

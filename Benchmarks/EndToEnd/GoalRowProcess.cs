@@ -61,6 +61,9 @@ public static class GoalRowProcess
             Console.Error.WriteLine($"{dialect}: {count} goals ended {how}");
         }
 
+        // On standard error, which the parent passes through: the row's whole process (bridge,
+        // server and client) allocated this much, for comparing the receive path's garbage.
+        Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{dialect} goal row: {GC.GetTotalAllocatedBytes(precise: true) / 1048576.0:0.0} MB allocated in the process"));
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{r.Goals} {r.Wall.TotalSeconds:R} {r.PeakWorkingSet} {r.Lost} {r.Wrong}"));
         return 0;
     }

@@ -115,8 +115,13 @@ internal sealed class IncomingOperations
         _ => serializer.Parse(CborToJson.Convert(frame)),
     };
 
-    /// <summary>Parses and routes one message.</summary>
-    private void Receive(byte[] utf8)
+    /// <summary>
+    /// Parses and routes one message, then gives back the parser's hold on it: whatever reads it
+    /// later, off this loop, took a hold of its own while it was routed. Only a message the
+    /// built-in serializer parsed is known to be this loop's alone; a user's serializer (one that
+    /// wraps the built-in, say) may keep what it returns.
+    /// </summary>
+    private void Receive(ReadOnlyMemory<byte> utf8)
     {
         IncomingMessage message;
         try
@@ -129,7 +134,17 @@ internal sealed class IncomingOperations
             return;
         }
 
-        Route(message);
+        try
+        {
+            Route(message);
+        }
+        finally
+        {
+            if (serializer is MicrosoftSerializer)
+            {
+                message.Release();
+            }
+        }
     }
 
     /// <summary>Routes one parsed message by its op.</summary>
@@ -213,7 +228,12 @@ internal sealed class IncomingOperations
             return;
         }
 
-        call.Response.TrySetResult(message);
+        // The caller reads the response on its own thread and gives the hold back.
+        message.Retain();
+        if (!call.Response.TrySetResult(message))
+        {
+            message.Release();
+        }
     }
 
     private void OnCallService(IncomingMessage message)

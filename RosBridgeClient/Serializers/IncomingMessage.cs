@@ -33,4 +33,22 @@ public abstract class IncomingMessage
 
     /// <summary>The whole envelope as compact JSON text.</summary>
     public abstract string GetRawText();
+
+    /// <summary>
+    /// Takes one more hold on what this message and its payloads read from, for a reader that
+    /// reads it later, off the receive loop; each hold is given back with one <see cref="Release"/>.
+    /// Nothing to hold unless the parse rented pooled memory (System.Text.Json's document).
+    /// </summary>
+    internal virtual void Retain()
+    {
+    }
+
+    /// <summary>
+    /// Gives one hold back; the last (the parser's own, then every <see cref="Retain"/>'s) returns
+    /// the pooled memory, after which nothing of the message may be read. A hold never given back
+    /// costs only the pooling: the garbage collector takes the memory instead.
+    /// </summary>
+    internal virtual void Release()
+    {
+    }
 }

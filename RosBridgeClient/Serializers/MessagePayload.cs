@@ -19,4 +19,14 @@ public abstract class MessagePayload
 
     /// <summary>The value when it is a JSON string (rosbridge sends error texts this way); otherwise <c>null</c>.</summary>
     public abstract string? AsString();
+
+    /// <summary>Holds the message this value is part of, as <see cref="IncomingMessage.Retain"/> does: for a reader off the receive loop.</summary>
+    internal virtual void Retain()
+    {
+    }
+
+    /// <summary>Gives back a hold taken with <see cref="Retain"/>; the value may not be read afterwards.</summary>
+    internal virtual void Release()
+    {
+    }
 }

@@ -1,11 +1,16 @@
 namespace RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 using System.Text.Json;
+using System.Threading;
 
 internal sealed class MicrosoftIncomingMessage : IncomingMessage
 {
     private readonly JsonElement root;
     private readonly JsonDocument? document;
+
+    // The parser's hold, then one per reader queued off the receive loop: the document is given
+    // back when the last of them is done, never while one may still read it.
+    private int holds = 1;
 
     public MicrosoftIncomingMessage(JsonElement root, JsonDocument? document = null)
     {
@@ -13,13 +18,21 @@ internal sealed class MicrosoftIncomingMessage : IncomingMessage
         this.document = document;
     }
 
+    /// <inheritdoc />
+    internal override void Retain() => Interlocked.Increment(ref holds);
+
     /// <summary>
-    /// Gives the parsed document's pooled buffers back, for a reader that is done with the message
-    /// and every element of it (the bridge, once a frame is dispatched): an undisposed document's
-    /// rented metadata is never returned, so every parse rented a fresh one. Nothing of the message
-    /// may be read afterwards.
+    /// Gives one hold back; the last returns the parsed document's pooled buffers (the bridge,
+    /// which reads a frame only while it dispatches it, holds nothing more than the parser's): an
+    /// undisposed document's rented metadata is never returned, so every parse rented a fresh one.
     /// </summary>
-    internal void Release() => document?.Dispose();
+    internal override void Release()
+    {
+        if (Interlocked.Decrement(ref holds) == 0)
+        {
+            document?.Dispose();
+        }
+    }
 
     public override FieldKind KindOf(string field) =>
         root.TryGetProperty(field, out JsonElement value) ? MicrosoftPayload.KindOf(value) : FieldKind.Missing;
@@ -51,7 +64,7 @@ internal sealed class MicrosoftIncomingMessage : IncomingMessage
         root.TryGetProperty(field, out JsonElement value) && value.ValueKind == JsonValueKind.Number ? value.GetDouble() : null;
 
     public override MessagePayload? GetPayload(string field) =>
-        root.TryGetProperty(field, out JsonElement value) ? new MicrosoftPayload(value) : null;
+        root.TryGetProperty(field, out JsonElement value) ? new MicrosoftPayload(value, this) : null;
 
     public override string GetRawText() => root.GetRawText();
 

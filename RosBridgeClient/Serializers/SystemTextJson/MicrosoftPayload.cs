@@ -5,10 +5,14 @@ using System.Text.Json;
 internal sealed class MicrosoftPayload : MessagePayload
 {
     private readonly JsonElement element;
+    private readonly MicrosoftIncomingMessage? owner;
 
-    public MicrosoftPayload(JsonElement element)
+    /// <param name="element">The value.</param>
+    /// <param name="owner">The message whose document <paramref name="element"/> is in, held for readers that read it later.</param>
+    public MicrosoftPayload(JsonElement element, MicrosoftIncomingMessage? owner = null)
     {
         this.element = element;
+        this.owner = owner;
     }
 
     public override FieldKind Kind => KindOf(element);
@@ -18,6 +22,10 @@ internal sealed class MicrosoftPayload : MessagePayload
     public override string GetRawText() => element.GetRawText();
 
     public override string? AsString() => element.ValueKind == JsonValueKind.String ? element.GetString() : null;
+
+    internal override void Retain() => owner?.Retain();
+
+    internal override void Release() => owner?.Release();
 
     internal static FieldKind KindOf(JsonElement value) => value.ValueKind switch
     {
