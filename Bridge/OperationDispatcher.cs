@@ -317,10 +317,10 @@ internal sealed class OperationDispatcher
     private void Reassemble(BridgeConnection client, OperationReader fields)
     {
         string id = fields.RequireString("id");
-        string data = fields.RequireString("data");
+        byte[] data = Encoding.UTF8.GetBytes(fields.RequireString("data"));
         long num = fields.RequireInteger("num", 0, long.MaxValue);
         long total = fields.RequireInteger("total", 1, long.MaxValue);
-        string? whole;
+        (byte[] Rented, int Length)? whole;
         try
         {
             whole = client.Fragments.Add(id, num, total, data);
@@ -330,9 +330,17 @@ internal sealed class OperationDispatcher
             throw new OperationRefusedException($"fragment: {e.Message}; the series was dropped.");
         }
 
-        if (whole is not null)
+        if (whole is { } joined)
         {
-            Dispatch(client, Encoding.UTF8.GetBytes(whole));
+            try
+            {
+                Dispatch(client, joined.Rented.AsMemory(0, joined.Length));
+            }
+            finally
+            {
+                // Dispatch keeps nothing of the frame it handled.
+                System.Buffers.ArrayPool<byte>.Shared.Return(joined.Rented);
+            }
         }
     }
 

@@ -1,14 +1,17 @@
 namespace RosSharp.RosBridgeClient.Internal;
 
 using System;
+using System.Buffers;
 using System.Collections.Generic;
-using System.Text;
 
 /// <summary>
 /// Puts <c>fragment</c> series back together: slices may arrive in any order, a series is
-/// bounded in total size and in age, and only a few series may be open at once. The size bound
-/// counts the characters that arrived, over all open series together, so neither one long series
-/// nor many unfinished ones can hold more than it.
+/// bounded in total size and in age, and only a few series may be open at once. Slices are kept
+/// as the UTF-8 bytes of their text and joined into one pooled buffer, never as strings. The size
+/// bound counts the bytes that arrived, over all open series together (as an unfragmented
+/// message is bounded by its bytes), so neither one long series nor many unfinished ones can hold
+/// more than it. rosbridge's slices are ASCII (Python's json.dumps escapes the rest), so there a
+/// byte is a character.
 /// Called only from the receive loop, so it needs no lock.
 /// </summary>
 internal sealed class FragmentAssembler
@@ -21,14 +24,14 @@ internal sealed class FragmentAssembler
     // swallowed, or they would open a partial series that the next series of that id (the real
     // bridges name every publish 0) would be mixed into.
     private readonly Dictionary<string, long> discarding = new(StringComparer.Ordinal);
-    private readonly long maxChars;
+    private readonly long maxBytes;
     private readonly TimeSpan maxAge;
     private readonly Func<DateTime> clock;
     private readonly Action<string>? dropped;
     private readonly bool inArrivalOrder;
     private long buffered;
 
-    /// <param name="maxChars">The most characters kept, over all open series.</param>
+    /// <param name="maxBytes">The most bytes kept, over all open series.</param>
     /// <param name="maxAge">How long a series may stay incomplete.</param>
     /// <param name="clock">The time; the system clock unless set.</param>
     /// <param name="dropped">Told why, when an open series is dropped to make room or for its age.</param>
@@ -36,10 +39,10 @@ internal sealed class FragmentAssembler
     /// Whether slices must come in order, 0 first: rosbridge's defragmentation.py joins them in
     /// the order they arrive, so a bridge that stands in for it refuses any other order.
     /// </param>
-    public FragmentAssembler(long maxChars, TimeSpan maxAge, Func<DateTime>? clock = null, Action<string>? dropped = null, bool inArrivalOrder = false)
+    public FragmentAssembler(long maxBytes, TimeSpan maxAge, Func<DateTime>? clock = null, Action<string>? dropped = null, bool inArrivalOrder = false)
     {
         this.inArrivalOrder = inArrivalOrder;
-        this.maxChars = maxChars;
+        this.maxBytes = maxBytes;
         this.maxAge = maxAge;
         this.clock = clock ?? (() => DateTime.UtcNow);
         this.dropped = dropped;
@@ -47,18 +50,22 @@ internal sealed class FragmentAssembler
 
     public int OpenSeries => open.Count;
 
-    /// <summary>The characters held by open series.</summary>
-    public long BufferedChars => buffered;
+    /// <summary>The bytes held by open series.</summary>
+    public long BufferedBytes => buffered;
 
-    /// <summary>Adds one slice; returns the whole text when this slice completes its series.</summary>
+    /// <summary>
+    /// Adds one slice, the UTF-8 bytes of its text (kept, not copied); returns the whole message's
+    /// UTF-8 when this slice completes its series, in an array rented from
+    /// <see cref="ArrayPool{T}.Shared"/> that the caller returns there.
+    /// </summary>
     /// <exception cref="FormatException">The slice is inconsistent; the message says how. Its series is dropped.</exception>
-    public string? Add(string id, long num, long total, string data)
+    public (byte[] Rented, int Length)? Add(string id, long num, long total, byte[] data)
     {
         DropExpired();
-        if (total < 1 || total > Math.Min(maxChars, MaxSlices))
+        if (total < 1 || total > Math.Min(maxBytes, MaxSlices))
         {
             Remove(id);
-            throw new FormatException($"fragment '{id}' has total {total}, outside 1..{Math.Min(maxChars, MaxSlices)}");
+            throw new FormatException($"fragment '{id}' has total {total}, outside 1..{Math.Min(maxBytes, MaxSlices)}");
         }
 
         if (num < 0 || num >= total)
@@ -88,7 +95,7 @@ internal sealed class FragmentAssembler
         {
             if (total == 1)
             {
-                return data;
+                return Join(new[] { data }, data.Length);
             }
 
             if (open.Count >= MaxOpenSeries)
@@ -111,9 +118,9 @@ internal sealed class FragmentAssembler
             return null; // A repeated slice adds nothing.
         }
 
-        // An empty slice counts as one character, so a series of empty slices is bounded too.
+        // An empty slice counts as one byte, so a series of empty slices is bounded too.
         long cost = Math.Max(data.Length, 1);
-        if (series.Chars + cost > maxChars)
+        if (series.Bytes + cost > maxBytes)
         {
             Remove(id);
             if (discarding.Count >= MaxOpenSeries)
@@ -122,18 +129,19 @@ internal sealed class FragmentAssembler
             }
 
             discarding[id] = total;
-            throw new FormatException($"fragment '{id}' exceeds the maximum message size of {maxChars} characters");
+            throw new FormatException($"fragment '{id}' exceeds the maximum message size of {maxBytes} bytes");
         }
 
         // Room for this slice is made by dropping older unfinished series, never the one it belongs to.
         // This series fits on its own (checked above), so dropping the others always makes room.
-        while (buffered + cost > maxChars && DropOldest(except: id, "the fragments buffered reached the maximum message size"))
+        while (buffered + cost > maxBytes && DropOldest(except: id, "the fragments buffered reached the maximum message size"))
         {
             // Each turn drops one.
         }
 
         series.Parts[num] = data;
-        series.Chars += cost;
+        series.Bytes += cost;
+        series.Length += data.Length;
         buffered += cost;
 
         if (series.Parts.Count < series.Total)
@@ -142,13 +150,28 @@ internal sealed class FragmentAssembler
         }
 
         Remove(id);
-        var whole = new StringBuilder((int)series.Chars);
+        var slices = new byte[series.Total][];
         for (long slice = 0; slice < series.Total; slice++)
         {
-            whole.Append(series.Parts[slice]);
+            slices[slice] = series.Parts[slice];
         }
 
-        return whole.ToString();
+        return Join(slices, series.Length);
+    }
+
+    /// <summary>The slices one after another, in one rented array: the one copy joining needs.</summary>
+    private static (byte[] Rented, int Length) Join(byte[][] slices, long length)
+    {
+        // The bound (at most maxBytes, itself an int-sized message limit) keeps this within an array.
+        byte[] whole = ArrayPool<byte>.Shared.Rent((int)length);
+        int at = 0;
+        foreach (byte[] slice in slices)
+        {
+            slice.CopyTo(whole, at);
+            at += slice.Length;
+        }
+
+        return (whole, at);
     }
 
     private void DropExpired()
@@ -205,7 +228,7 @@ internal sealed class FragmentAssembler
     {
         if (open.Remove(id, out Series? series))
         {
-            buffered -= series.Chars;
+            buffered -= series.Bytes;
         }
     }
 
@@ -220,10 +243,14 @@ internal sealed class FragmentAssembler
         public long Total { get; }
 
         // Keyed by num and filled as slices arrive, so memory follows what arrived, not what a total claims.
-        public Dictionary<long, string> Parts { get; } = new();
+        public Dictionary<long, byte[]> Parts { get; } = new();
 
         public DateTime Started { get; }
 
-        public long Chars { get; set; }
+        /// <summary>What the slices count against the bound (an empty one as one byte).</summary>
+        public long Bytes { get; set; }
+
+        /// <summary>The bytes of the slices themselves.</summary>
+        public long Length { get; set; }
     }
 }

@@ -11,7 +11,7 @@ using RosSharp.RosBridgeClient.Serializers;
 /// <c>3.0</c> or, usually, a fraction such as <c>50.99</c> whose integral part is the number of
 /// slices (roslibjs floors it too).
 /// </summary>
-internal readonly record struct FragmentFields(string Id, long Num, long Total, string Data)
+internal readonly record struct FragmentFields(string Id, long Num, long Total, byte[] Data)
 {
     /// <summary>
     /// Reads the fields of <paramref name="message"/>; <c>null</c> when they are unusable, with
@@ -28,7 +28,7 @@ internal readonly record struct FragmentFields(string Id, long Num, long Total, 
             FieldKind.Number => message.GetDouble("id") is double n && IsWhole(n) ? n.ToString("R", CultureInfo.InvariantCulture) : null,
             _ => null,
         };
-        string? data = message.GetString("data");
+        byte[]? data = message.GetUtf8Slice("data");
         if (id is null || data is null)
         {
             problem = "a fragment needs a string or integer 'id' and a string 'data'";

@@ -1,8 +1,8 @@
 namespace RosSharp.RosBridgeClient.Internal;
 
 using System;
+using System.Buffers;
 using System.Linq;
-using System.Text;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;
@@ -121,17 +121,39 @@ internal sealed class IncomingOperations
     /// built-in serializer parsed is known to be this loop's alone; a user's serializer (one that
     /// wraps the built-in, say) may keep what it returns.
     /// </summary>
-    private void Receive(ReadOnlyMemory<byte> utf8)
+    private void Receive(ReadOnlyMemory<byte> utf8) => Receive(utf8, rented: null);
+
+    /// <summary>
+    /// As <see cref="Receive(ReadOnlyMemory{byte})"/>, over bytes in <paramref name="rented"/>, an
+    /// array of the shared pool that goes back there once nothing reads from it: with the built-in
+    /// System.Text.Json serializer, with the document parsed over it; with Newtonsoft's, which
+    /// copies what it parses into tokens, right after parsing. A user's serializer may keep what it
+    /// is given, so it gets an array of its own.
+    /// </summary>
+    private void Receive(ReadOnlyMemory<byte> utf8, byte[]? rented)
     {
         IncomingMessage message;
         try
         {
-            message = serializer.Parse(utf8);
+            message = (serializer, rented) switch
+            {
+                (_, null) => serializer.Parse(utf8),
+                (MicrosoftSerializer, _) => MicrosoftSerializer.Parse(utf8, rented),
+                (NewtonsoftSerializer, _) => serializer.Parse(utf8),
+                _ => serializer.Parse(utf8.ToArray()),
+            };
         }
         catch (RosSerializationException e)
         {
             log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
             return;
+        }
+        finally
+        {
+            if (rented is not null && serializer is not MicrosoftSerializer)
+            {
+                ArrayPool<byte>.Shared.Return(rented);
+            }
         }
 
         try
@@ -306,7 +328,7 @@ internal sealed class IncomingOperations
             return;
         }
 
-        string? whole;
+        (byte[] Rented, int Length)? whole;
         try
         {
             whole = fragments.Add(fragment.Id, fragment.Num, fragment.Total, fragment.Data);
@@ -317,9 +339,9 @@ internal sealed class IncomingOperations
             return;
         }
 
-        if (whole is not null)
+        if (whole is { } joined)
         {
-            Receive(Encoding.UTF8.GetBytes(whole));
+            Receive(joined.Rented.AsMemory(0, joined.Length), joined.Rented);
         }
     }
 

@@ -35,6 +35,14 @@ public abstract class IncomingMessage
     public abstract string GetRawText();
 
     /// <summary>
+    /// The field's value as the UTF-8 bytes of its text if it is a string, else <c>null</c>: a
+    /// <c>fragment</c>'s <c>data</c>, joined with its series as bytes. A lone surrogate, which
+    /// UTF-8 cannot carry, becomes U+FFFD (as Newtonsoft.Json reads an escaped one already).
+    /// </summary>
+    internal virtual byte[]? GetUtf8Slice(string field) =>
+        GetString(field) is { } text ? System.Text.Encoding.UTF8.GetBytes(text) : null;
+
+    /// <summary>
     /// Takes one more hold on what this message and its payloads read from, for a reader that
     /// reads it later, off the receive loop; each hold is given back with one <see cref="Release"/>.
     /// Nothing to hold unless the parse rented pooled memory (System.Text.Json's document).

@@ -51,7 +51,32 @@ public sealed class MicrosoftSerializer : ISerializer
     }
 
     /// <inheritdoc />
-    public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json)
+    public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json) => Parse(utf8Json, rented: null);
+
+    /// <summary>
+    /// Parses as <see cref="Parse(ReadOnlyMemory{byte})"/> does, over <paramref name="utf8Json"/>
+    /// in <paramref name="rented"/>, an array of <see cref="System.Buffers.ArrayPool{T}.Shared"/>
+    /// that goes back there with the document (its elements read from it), or at once when the
+    /// parse fails.
+    /// </summary>
+    internal static IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json, byte[]? rented)
+    {
+        try
+        {
+            return new MicrosoftIncomingMessage(ParseDocument(utf8Json), rented);
+        }
+        catch
+        {
+            if (rented is not null)
+            {
+                System.Buffers.ArrayPool<byte>.Shared.Return(rented);
+            }
+
+            throw;
+        }
+    }
+
+    private static JsonDocument ParseDocument(ReadOnlyMemory<byte> utf8Json)
     {
         // JsonDocument checks the UTF-8 of strings only when they are read; a bad byte would then
         // surface as an InvalidOperationException on the receive loop, far from here.
@@ -81,10 +106,12 @@ public sealed class MicrosoftSerializer : ISerializer
 
         if (document.RootElement.ValueKind != JsonValueKind.Object)
         {
-            throw new RosSerializationException($"The message is JSON {document.RootElement.ValueKind}, not an object.");
+            JsonValueKind kind = document.RootElement.ValueKind;
+            document.Dispose();
+            throw new RosSerializationException($"The message is JSON {kind}, not an object.");
         }
 
-        return new MicrosoftIncomingMessage(document.RootElement, document);
+        return document;
     }
 
     /// <inheritdoc />

@@ -21,11 +21,29 @@ internal sealed class MicrosoftPayload : MessagePayload
 
     public override string GetRawText() => element.GetRawText();
 
-    public override string? AsString() => element.ValueKind == JsonValueKind.String ? element.GetString() : null;
+    public override string? AsString() => element.ValueKind == JsonValueKind.String ? StringOf(element) : null;
 
     internal override void Retain() => owner?.Retain();
 
     internal override void Release() => owner?.Release();
+
+    /// <summary>
+    /// The text of a JSON string. An escaped lone surrogate, which System.Text.Json refuses to
+    /// read as text (an exception that, thrown on the receive loop, ended the connection), is
+    /// read as Newtonsoft.Json reads it, as U+FFFD, so both serializers see the same text.
+    /// </summary>
+    internal static string StringOf(JsonElement value)
+    {
+        try
+        {
+            return value.GetString()!;
+        }
+        catch (System.InvalidOperationException)
+        {
+            using var reader = new Newtonsoft.Json.JsonTextReader(new System.IO.StringReader(value.GetRawText())) { DateParseHandling = Newtonsoft.Json.DateParseHandling.None };
+            return reader.ReadAsString()!;
+        }
+    }
 
     internal static FieldKind KindOf(JsonElement value) => value.ValueKind switch
     {

@@ -78,6 +78,24 @@ public class RealRos1TopicTests
         Assert.Contains(text, received);
     }
 
+    [RealRos1Fact]
+    public async Task Fragments_of_7_characters_cut_through_the_escapes_of_non_ASCII_text_and_it_arrives_whole()
+    {
+        // The real bridge writes its JSON with Python's ensure_ascii ("\u00e9", "\ud83e\udd16") and
+        // slices that text: 7 characters cut inside escapes and between a pair's halves.
+        string topic = UniqueName.For("/rossharp_escaped_fragments");
+        string text = string.Concat(Enumerable.Range(0, 40).Select(i => $"{i} é ✓ 🤖 \"q\" "));
+        await using RosSocket subscriber = await RealRos1.ConnectAsync(output);
+        await using RosSocket publisher = await RealRos1.ConnectAsync(output);
+        var received = new ConcurrentQueue<string>();
+        subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data), fragment_size: 7);
+        string id = publisher.Advertise<StdString>(topic);
+
+        await PublishUntilReceivedAsync(publisher, id, received, text);
+
+        Assert.Contains(text, received);
+    }
+
     [RealRos1Theory]
     [InlineData("cbor")]
     [InlineData("png")]

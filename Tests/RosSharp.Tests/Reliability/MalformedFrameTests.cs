@@ -117,6 +117,7 @@ public class MalformedFrameTests : LoopbackSocketTest
                 ("deeply nested JSON", () => new string('[', 5000) + new string(']', 5000)),
                 ("deeply nested msg", () => "{\"op\":\"publish\",\"topic\":\"" + subscribedTopic + "\",\"msg\":" + new string('[', 3000) + new string(']', 3000) + "}"),
                 ("lone surrogate escape", () => "{\"op\":\"publish\",\"topic\":\"" + subscribedTopic + "\",\"msg\":{\"data\":\"\\ud800\"}}"),
+                ("lone surrogate escape in an envelope field", () => Pick("{\"op\":\"\\ud800\"}", "{\"op\":\"publish\",\"topic\":\"/t\\udd16\",\"msg\":{}}", "{\"op\":\"status\",\"level\":\"error\",\"msg\":\"\\ud83e\"}", "{\"op\":\"fragment\",\"id\":\"\\udd16\",\"data\":\"{\\ud83e\",\"num\":0,\"total\":2}")),
                 ("duplicate keys", () => "{\"op\":\"publish\",\"op\":\"nonsense\",\"topic\":\"" + subscribedTopic + "\",\"msg\":{\"data\":\"dup\"}}"),
                 ("unicode noise", () => "{\"op\":\"\u0000\u200b\uFFFF\",\"x\":\"" + Garbage(20) + "\"}"),
             };

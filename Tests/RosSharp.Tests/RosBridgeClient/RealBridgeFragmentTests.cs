@@ -5,9 +5,11 @@ using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Linq;
+using System.Text;
 using System.Text.Json;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Internal;
 using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
@@ -19,6 +21,8 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// </summary>
 public class RealBridgeFragmentTests : LoopbackSocketTest
 {
+    private const string Robot = "🤖";
+
     public RealBridgeFragmentTests(ITestOutputHelper output)
         : base(output)
     {
@@ -186,6 +190,141 @@ public class RealBridgeFragmentTests : LoopbackSocketTest
         Assert.Single(bridge.ReceivedOps("publish"));
     }
 
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task Boundaries_inside_the_escapes_of_non_ASCII_characters_join_to_the_text_sent(string serializer)
+    {
+        (LoopbackSession session, string topic, ConcurrentQueue<string> received) = await SubscribedAsync(serializer, "/escaped");
+        await using LoopbackSession _ = session;
+        LoopbackBridge bridge = session.Bridge;
+        // Python's text holds "\ud83e\udd16" for the robot and "\u00e9" for é: slices of 1 to 13 characters
+        // cut inside each escape, and between the two halves of the pair, at every place.
+        const string Text = "é🤖✓ \"q\" 🤖é";
+        string whole = PythonPublish(topic, Text);
+        Assert.Contains("\\ud83e\\udd16", whole, StringComparison.OrdinalIgnoreCase);
+
+        for (int size = 1; size <= 13; size++)
+        {
+            foreach (string fragment in PythonFragments(whole, size, "0"))
+            {
+                await bridge.SendAsync(fragment);
+            }
+        }
+
+        await Poll.UntilAsync(() => received.Count == 13, "one message per slice size");
+        Assert.All(received, text => Assert.Equal(Text, text));
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task Slices_of_unescaped_non_ASCII_text_join_byte_for_byte(string serializer)
+    {
+        (LoopbackSession session, string topic, ConcurrentQueue<string> received) = await SubscribedAsync(serializer, "/unescaped");
+        await using LoopbackSession _ = session;
+        LoopbackBridge bridge = session.Bridge;
+        string text = string.Concat(Enumerable.Repeat("héllo wörld ✓ " + Robot + " ", 40));
+        // A sender that writes UTF-8 as it is (this project's bridge): slices of 7 characters
+        // end between characters of one, two, three and four bytes, never inside one. Written by
+        // hand: the loopback's JSON would escape the characters outside the BMP.
+        string whole = $"{{\"op\":\"publish\",\"topic\":\"{topic}\",\"msg\":{{\"data\":\"{text}\"}}}}";
+        List<string> slices = FragmentSlicer.Slice(whole, 7);
+        Assert.Contains(slices, s => s.EndsWith(Robot, StringComparison.Ordinal));
+
+        for (int num = 0; num < slices.Count; num++)
+        {
+            await bridge.SendAsync($"{{\"op\":\"fragment\",\"id\":\"raw\",\"data\":\"{slices[num].Replace("\\", "\\\\", StringComparison.Ordinal).Replace("\"", "\\\"", StringComparison.Ordinal)}\",\"num\":{num},\"total\":{slices.Count}}}");
+        }
+
+        await Poll.UntilAsync(() => !received.IsEmpty, "the joined message");
+        Assert.Equal(text, received.Single());
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task A_large_message_in_fragments_as_rosbridge_sends_it_arrives_whole(string serializer)
+    {
+        (LoopbackSession session, string topic, ConcurrentQueue<string> received) = await SubscribedAsync(serializer, "/large");
+        await using LoopbackSession _ = session;
+        LoopbackBridge bridge = session.Bridge;
+        var text = new StringBuilder();
+        for (int i = 0; text.Length < 2_000_000; i++)
+        {
+            text.Append(i).Append(i % 3 == 0 ? " ✓ 🤖 " : " é \"quoted\" ");
+        }
+
+        string[] fragments = PythonFragments(PythonPublish(topic, text.ToString()), 100_000, "0").ToArray();
+        Assert.True(fragments.Length > 20, $"{fragments.Length} fragments");
+        foreach (string fragment in fragments)
+        {
+            await bridge.SendAsync(fragment);
+        }
+
+        await Poll.UntilAsync(() => !received.IsEmpty, "the large message");
+        Assert.Equal(text.ToString(), received.Single());
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task A_pair_cut_between_its_halves_arrives_as_replacement_characters_and_the_connection_goes_on(string serializer)
+    {
+        (LoopbackSession session, string topic, ConcurrentQueue<string> received) = await SubscribedAsync(serializer, "/halves");
+        await using LoopbackSession _ = session;
+        LoopbackBridge bridge = session.Bridge;
+        string text = "before " + Robot + " after";
+        // By hand: the loopback's JSON escapes characters outside the BMP, and this one must stay a pair.
+        string whole = $"{{\"op\":\"publish\",\"topic\":\"{topic}\",\"msg\":{{\"data\":\"{text}\"}}}}";
+        int cut = whole.IndexOf(Robot, StringComparison.Ordinal) + 1;
+        // Unlike rosbridge's Python, which cuts between code points: each slice holds a lone surrogate's escape.
+        string[] slices = { Escaped(whole[..cut]), Escaped(whole[cut..]) };
+        Assert.EndsWith("\\ud83e\"", slices[0], StringComparison.Ordinal);
+
+        // Newtonsoft.Json reads each lone escape as U+FFFD, and so the slices always joined; System.Text.Json
+        // refuses to read it as text, which used to end the connection from the receive loop.
+        await bridge.SendAsync($"{{\"op\":\"fragment\",\"id\":\"halves\",\"data\":{slices[1]},\"num\":1,\"total\":2}}");
+        await bridge.SendAsync($"{{\"op\":\"fragment\",\"id\":\"halves\",\"data\":{slices[0]},\"num\":0,\"total\":2}}");
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "publish", topic, msg = new { data = "next" } }));
+
+        await Poll.UntilAsync(() => received.Count == 2, "the joined message and the next");
+        Assert.Equal(new[] { "before \uFFFD\uFFFD after", "next" }, received.ToArray());
+        Assert.Single(bridge.Connections);
+    }
+
+    /// <summary>A session whose socket has subscribed (the bridge saw it) to a new topic of <paramref name="prefix"/>, keeping what arrives.</summary>
+    private async Task<(LoopbackSession Session, string Topic, ConcurrentQueue<string> Received)> SubscribedAsync(string serializer, string prefix)
+    {
+        LoopbackSession session = await StartAsync("net", serializer);
+        try
+        {
+            string topic = UniqueName.For(prefix);
+            var received = new ConcurrentQueue<string>();
+            session.Socket.Subscribe<M.Std.String>(topic, message => received.Enqueue(message.data));
+            await session.Bridge.WaitForOpAsync("subscribe");
+            return (session, topic, received);
+        }
+        catch
+        {
+            await session.DisposeAsync();
+            throw;
+        }
+    }
+
+    /// <summary>A JSON string of <paramref name="text"/> as Python's ensure_ascii writes one, a lone surrogate as its escape (System.Text.Json would write U+FFFD).</summary>
+    private static string Escaped(string text)
+    {
+        var json = new StringBuilder("\"");
+        foreach (char c in text)
+        {
+            json.Append(c switch
+            {
+                '"' => "\\\"",
+                '\\' => "\\\\",
+                < ' ' or > '~' => $"\\u{(int)c:x4}",
+                _ => c.ToString(),
+            });
+        }
+
+        return json.Append('"').ToString();
+    }
     /// <summary>A publish as rosbridge's Python writes it: <c>json.dumps</c> spacing, non-ASCII escaped.</summary>
     private static string PythonPublish(string topic, string data) =>
         $"{{\"op\": \"publish\", \"topic\": {Ascii(topic)}, \"msg\": {{\"data\": {Ascii(data)}}}}}";
