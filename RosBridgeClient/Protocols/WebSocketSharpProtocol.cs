@@ -100,14 +100,16 @@ public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver, IServe
                 return;
             }
 
+            // The bytes websocket-sharp assembled, handed on as they are: no copy, no string.
+            byte[] bytes = WebSocketSharpMessage.BytesOf(e);
             long limit = Interlocked.Read(ref maxBytes);
-            if (e.RawData.LongLength > limit)
+            if (bytes.LongLength > limit)
             {
-                skipped?.Invoke(OversizedMessage.Describe(Uri, e.RawData.LongLength, limit));
+                skipped?.Invoke(OversizedMessage.Describe(Uri, bytes.LongLength, limit));
                 return;
             }
 
-            inbox.Writer.TryWrite(e.RawData);
+            inbox.Writer.TryWrite(bytes);
         };
         socket.OnError += (_, e) =>
         {
