@@ -1,8 +1,8 @@
 namespace RosSharp.RosBridgeClient.Internal;
 
 using System;
+using System.Buffers;
 using System.Linq;
-using System.Text;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;
@@ -115,21 +115,58 @@ internal sealed class IncomingOperations
         _ => serializer.Parse(CborToJson.Convert(frame)),
     };
 
-    /// <summary>Parses and routes one message.</summary>
-    private void Receive(byte[] utf8)
+    /// <summary>
+    /// Parses and routes one message, then gives back the parser's hold on it: whatever reads it
+    /// later, off this loop, took a hold of its own while it was routed. Only a message the
+    /// built-in serializer parsed is known to be this loop's alone; a user's serializer (one that
+    /// wraps the built-in, say) may keep what it returns.
+    /// </summary>
+    private void Receive(ReadOnlyMemory<byte> utf8) => Receive(utf8, rented: null);
+
+    /// <summary>
+    /// As <see cref="Receive(ReadOnlyMemory{byte})"/>, over bytes in <paramref name="rented"/>, an
+    /// array of the shared pool that goes back there once nothing reads from it: with the built-in
+    /// System.Text.Json serializer, with the document parsed over it; with Newtonsoft's, which
+    /// copies what it parses into tokens, right after parsing. A user's serializer may keep what it
+    /// is given, so it gets an array of its own.
+    /// </summary>
+    private void Receive(ReadOnlyMemory<byte> utf8, byte[]? rented)
     {
         IncomingMessage message;
         try
         {
-            message = serializer.Parse(utf8);
+            message = (serializer, rented) switch
+            {
+                (_, null) => serializer.Parse(utf8),
+                (MicrosoftSerializer, _) => MicrosoftSerializer.Parse(utf8, rented),
+                (NewtonsoftSerializer, _) => serializer.Parse(utf8),
+                _ => serializer.Parse(utf8.ToArray()),
+            };
         }
         catch (RosSerializationException e)
         {
             log.WarnRepeated("Skipped an unreadable message", $"Skipped a message from the bridge: {e.Message}");
             return;
         }
+        finally
+        {
+            if (rented is not null && serializer is not MicrosoftSerializer)
+            {
+                ArrayPool<byte>.Shared.Return(rented);
+            }
+        }
 
-        Route(message);
+        try
+        {
+            Route(message);
+        }
+        finally
+        {
+            if (serializer is MicrosoftSerializer)
+            {
+                message.Release();
+            }
+        }
     }
 
     /// <summary>Routes one parsed message by its op.</summary>
@@ -213,7 +250,12 @@ internal sealed class IncomingOperations
             return;
         }
 
-        call.Response.TrySetResult(message);
+        // The caller reads the response on its own thread and gives the hold back.
+        message.Retain();
+        if (!call.Response.TrySetResult(message))
+        {
+            message.Release();
+        }
     }
 
     private void OnCallService(IncomingMessage message)
@@ -286,7 +328,7 @@ internal sealed class IncomingOperations
             return;
         }
 
-        string? whole;
+        (byte[] Rented, int Length)? whole;
         try
         {
             whole = fragments.Add(fragment.Id, fragment.Num, fragment.Total, fragment.Data);
@@ -297,9 +339,9 @@ internal sealed class IncomingOperations
             return;
         }
 
-        if (whole is not null)
+        if (whole is { } joined)
         {
-            Receive(Encoding.UTF8.GetBytes(whole));
+            Receive(joined.Rented.AsMemory(0, joined.Length), joined.Rented);
         }
     }
 

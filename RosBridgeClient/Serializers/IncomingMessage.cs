@@ -33,4 +33,30 @@ public abstract class IncomingMessage
 
     /// <summary>The whole envelope as compact JSON text.</summary>
     public abstract string GetRawText();
+
+    /// <summary>
+    /// The field's value as the UTF-8 bytes of its text if it is a string, else <c>null</c>: a
+    /// <c>fragment</c>'s <c>data</c>, joined with its series as bytes. A lone surrogate, which
+    /// UTF-8 cannot carry, becomes U+FFFD (as Newtonsoft.Json reads an escaped one already).
+    /// </summary>
+    internal virtual byte[]? GetUtf8Slice(string field) =>
+        GetString(field) is { } text ? System.Text.Encoding.UTF8.GetBytes(text) : null;
+
+    /// <summary>
+    /// Takes one more hold on what this message and its payloads read from, for a reader that
+    /// reads it later, off the receive loop; each hold is given back with one <see cref="Release"/>.
+    /// Nothing to hold unless the parse rented pooled memory (System.Text.Json's document).
+    /// </summary>
+    internal virtual void Retain()
+    {
+    }
+
+    /// <summary>
+    /// Gives one hold back; the last (the parser's own, then every <see cref="Retain"/>'s) returns
+    /// the pooled memory, after which nothing of the message may be read. A hold never given back
+    /// costs only the pooling: the garbage collector takes the memory instead.
+    /// </summary>
+    internal virtual void Release()
+    {
+    }
 }
