@@ -17,7 +17,7 @@ using RosSharp.Benchmarks.Micro;
 /// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file]</c>: the
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
 /// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
-/// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>publish-frame [--quick]</c>: one publish's frame (and one receive) per serializer, time and allocations. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// </summary>
 public static class Program
 {
@@ -59,10 +59,12 @@ public static class Program
                 ResultTable goalRows = await EndToEndRun.ConcurrentGoalsOnlyAsync(quick ? Workload.Quick : Workload.Full, dialect);
                 Console.WriteLine(goalRows.ToMarkdown($"dotnet run -c Release --project Benchmarks -- goals --dialect {dialect}" + (quick ? " --quick" : ""), goalsClock.Elapsed));
                 return goalRows.CorrectnessPassed ? 0 : 1;
+            case PublishFrameCost.Mode:
+                return PublishFrameCost.Run(quick);
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | publish-frame [--quick] | leak [--quick]");
                 return 2;
         }
     }
