@@ -75,6 +75,13 @@ public sealed class NewtonsoftSerializer : ISerializer
     /// <inheritdoc />
     public IncomingMessage Parse(ReadOnlyMemory<byte> utf8Json)
     {
+        // Strict JSON, nearly every envelope: its objects and arrays stay bytes until a consumer
+        // reads one into its type. Anything else is read as it always was, into a token tree.
+        if (Utf8Text.IsValid(utf8Json.Span) && EnvelopeScan.TryRead(utf8Json) is { } fields)
+        {
+            return new NewtonsoftIncomingMessage(fields, utf8Json);
+        }
+
         JToken token;
         try
         {
@@ -104,24 +111,43 @@ public sealed class NewtonsoftSerializer : ISerializer
     }
 
     /// <inheritdoc />
-    public T Deserialize<T>(ReadOnlyMemory<byte> utf8Json)
+    public T Deserialize<T>(ReadOnlyMemory<byte> utf8Json) => Fitting(() =>
+    {
+        using JsonTextReader reader = CreateReader(utf8Json);
+        return Reader.Deserialize<T>(reader)!;
+    });
+
+    internal static T ToObject<T>(JToken token) => Fitting(() => token.ToObject<T>(Reader)!);
+
+    /// <summary>
+    /// Reads the UTF-8 JSON of one value (a payload found by <see cref="EnvelopeScan"/>) straight
+    /// into <typeparamref name="T"/>, token for token as <see cref="ToObject{T}"/> reads the value's token tree.
+    /// </summary>
+    internal static T ReadPayload<T>(ReadOnlyMemory<byte> utf8) => Fitting(() =>
     {
         try
         {
-            using JsonTextReader reader = CreateReader(utf8Json);
+            using var reader = new Utf8PayloadReader(utf8);
             return Reader.Deserialize<T>(reader)!;
         }
-        catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException or OverflowException)
+        catch (NotThisReaderException)
         {
-            throw new RosSerializationException($"The JSON does not fit {typeof(T).Name}: {e.Message}", e);
+            return ReadTree(utf8).ToObject<T>(Reader)!;
         }
+    });
+
+    /// <summary>The token tree of the UTF-8 JSON of one value already checked as JSON, for its raw text.</summary>
+    internal static JToken ReadTree(ReadOnlyMemory<byte> utf8)
+    {
+        using JsonTextReader reader = CreatePayloadReader(utf8);
+        return JToken.ReadFrom(reader);
     }
 
-    internal static T ToObject<T>(JToken token)
+    private static T Fitting<T>(Func<T> read)
     {
         try
         {
-            return token.ToObject<T>(Reader)!;
+            return read();
         }
         catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException or OverflowException)
         {
@@ -152,11 +178,18 @@ public sealed class NewtonsoftSerializer : ISerializer
         Stream stream = MemoryMarshal.TryGetArray(utf8Json, out ArraySegment<byte> segment)
             ? new MemoryStream(segment.Array!, segment.Offset, segment.Count, writable: false)
             : new MemoryStream(utf8Json.ToArray(), writable: false);
-        return new JsonTextReader(new StreamReader(stream, Utf8))
-        {
-            DateParseHandling = DateParseHandling.None,
-            FloatParseHandling = FloatParseHandling.Double,
-            MaxDepth = 256,
-        };
+        return Configured(new JsonTextReader(new StreamReader(stream, Utf8)));
+    }
+
+    // Over the bytes themselves, its character buffer rented: no stream, no stream reader's buffers.
+    private static JsonTextReader CreatePayloadReader(ReadOnlyMemory<byte> utf8) =>
+        Configured(new JsonTextReader(new Utf8TextReader(utf8)) { ArrayPool = CharArrayPool.Instance });
+
+    private static JsonTextReader Configured(JsonTextReader reader)
+    {
+        reader.DateParseHandling = DateParseHandling.None;
+        reader.FloatParseHandling = FloatParseHandling.Double;
+        reader.MaxDepth = 256;
+        return reader;
     }
 }

@@ -20,6 +20,12 @@ internal sealed class ByteArrayConverter : JsonConverter
             case JsonToken.Null:
                 return null;
             case JsonToken.String:
+                // A received payload's base64 straight from its UTF-8 bytes, not through a string.
+                if (reader is Utf8PayloadReader payload && payload.TryReadBase64(out byte[]? bytes))
+                {
+                    return bytes;
+                }
+
                 try
                 {
                     return Convert.FromBase64String((string)reader.Value!);
@@ -30,7 +36,7 @@ internal sealed class ByteArrayConverter : JsonConverter
                 }
 
             case JsonToken.StartArray:
-                var bytes = new List<byte>();
+                var list = new List<byte>();
                 while (reader.Read() && reader.TokenType != JsonToken.EndArray)
                 {
                     if (reader.TokenType != JsonToken.Integer || reader.Value is not long number || number < byte.MinValue || number > byte.MaxValue)
@@ -38,10 +44,10 @@ internal sealed class ByteArrayConverter : JsonConverter
                         throw StrictRead.Mistyped(reader, "an integer 0..255");
                     }
 
-                    bytes.Add((byte)number);
+                    list.Add((byte)number);
                 }
 
-                return bytes.ToArray();
+                return list.ToArray();
             default:
                 throw StrictRead.Mistyped(reader, "base64 text or a list of numbers");
         }
