@@ -30,6 +30,7 @@ public static class PublishFrameCost
     {
         int rounds = quick ? 3 : 7;
         Publication image = SamplePayloads.ImagePublication(1024 * 1024);
+        Publication scan = SamplePayloads.LaserScanPublication(1_080);
         var text = new Publication { id = "publish:/bench_string:1", topic = "/bench_string", msg = new Ros2String { data = new string('x', 64) } };
         byte[] imageMicrosoft = MicrosoftSerializer.Instance.Serialize(image);
         byte[] imageNewtonsoft = NewtonsoftSerializer.Instance.Serialize(image);
@@ -38,6 +39,7 @@ public static class PublishFrameCost
         {
             ("publish frame, 1 MiB sensor_msgs/Image", quick ? 100 : 400, () => Pooled(MicrosoftSerializer.SerializePooled(image)), () => Pooled(NewtonsoftSerializer.SerializePooled(image))),
             ("publish frame, 64 B std_msgs/String", quick ? 50_000 : 200_000, () => Pooled(MicrosoftSerializer.SerializePooled(text)), () => Pooled(NewtonsoftSerializer.SerializePooled(text))),
+            ("publish frame, sensor_msgs/LaserScan of 1,080 beams", quick ? 500 : 2_000, () => Pooled(MicrosoftSerializer.SerializePooled(scan)), () => Pooled(NewtonsoftSerializer.SerializePooled(scan))),
             ("receive, 1 MiB sensor_msgs/Image (parse + msg to type)", quick ? 50 : 200, () => Receive(MicrosoftSerializer.Instance, imageMicrosoft), () => Receive(NewtonsoftSerializer.Instance, imageNewtonsoft)),
         };
 

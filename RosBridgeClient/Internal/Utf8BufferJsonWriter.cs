@@ -1,5 +1,7 @@
 namespace RosSharp.RosBridgeClient.Internal;
 
+using System;
+using System.Globalization;
 using Newtonsoft.Json;
 
 /// <summary>
@@ -30,5 +32,50 @@ internal sealed class Utf8BufferJsonWriter : JsonTextWriter
         WriteRawValue("\"");
         text.WriteBase64(value);
         WriteRaw("\"");
+    }
+
+    /// <summary>
+    /// Writes <paramref name="value"/> (finite) in its shortest round-trip form, as
+    /// <c>ToString("R")</c> writes it, formatted in place rather than into a string per number
+    /// (a laser scan has two thousand of them).
+    /// </summary>
+    public void WriteRoundTrip(double value)
+    {
+        Span<char> chars = stackalloc char[32];
+        value.TryFormat(chars, out int length, "R", CultureInfo.InvariantCulture);
+        WriteRawChars(chars.Slice(0, length));
+    }
+
+    /// <inheritdoc cref="WriteRoundTrip(double)" />
+    public void WriteRoundTrip(float value)
+    {
+        Span<char> chars = stackalloc char[32];
+        value.TryFormat(chars, out int length, "R", CultureInfo.InvariantCulture);
+        WriteRawChars(chars.Slice(0, length));
+    }
+
+    /// <summary>
+    /// Writes <paramref name="value"/> as <see cref="Serializers.JsonStringLiteral.Quote"/> writes
+    /// it; one that needs nothing escaped (most ids, topics and texts) goes in as it is, without
+    /// first being copied into a quoted string of its own.
+    /// </summary>
+    public void WriteStringLiteral(string value)
+    {
+        if (!Serializers.JsonStringLiteral.IsPlain(value))
+        {
+            WriteRawValue(Serializers.JsonStringLiteral.Quote(value));
+            return;
+        }
+
+        WriteRawValue("\"");
+        WriteRaw(value);
+        WriteRaw("\"");
+    }
+
+    // An empty raw value first, so the writer puts any comma before the characters and knows a value was written.
+    private void WriteRawChars(ReadOnlySpan<char> chars)
+    {
+        WriteRawValue(string.Empty);
+        text.Write(chars);
     }
 }

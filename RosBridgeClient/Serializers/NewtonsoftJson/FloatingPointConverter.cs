@@ -4,6 +4,7 @@ using System;
 using System.Globalization;
 using System.Numerics;
 using Newtonsoft.Json;
+using RosSharp.RosBridgeClient.Internal;
 
 // float and double, plain or nullable. Writes the shortest round-trip form, as System.Text.Json
 // does (Newtonsoft alone writes 5 as 5.0), and NaN and Infinity as null, as rosbridge does;
@@ -33,10 +34,26 @@ internal sealed class FloatingPointConverter : JsonConverter
         switch (value)
         {
             case double d when !double.IsNaN(d) && !double.IsInfinity(d):
-                writer.WriteRawValue(d.ToString("R", CultureInfo.InvariantCulture));
+                if (writer is Utf8BufferJsonWriter direct)
+                {
+                    direct.WriteRoundTrip(d);
+                }
+                else
+                {
+                    writer.WriteRawValue(d.ToString("R", CultureInfo.InvariantCulture));
+                }
+
                 break;
             case float f when !float.IsNaN(f) && !float.IsInfinity(f):
-                writer.WriteRawValue(f.ToString("R", CultureInfo.InvariantCulture));
+                if (writer is Utf8BufferJsonWriter single)
+                {
+                    single.WriteRoundTrip(f);
+                }
+                else
+                {
+                    writer.WriteRawValue(f.ToString("R", CultureInfo.InvariantCulture));
+                }
+
                 break;
             default:
                 writer.WriteNull();

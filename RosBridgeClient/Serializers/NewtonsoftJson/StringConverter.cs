@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 using System;
 using Newtonsoft.Json;
+using RosSharp.RosBridgeClient.Internal;
 
 // Strings are written by JsonStringLiteral so that both serializers escape them alike, and read
 // only from JSON strings: Newtonsoft would otherwise turn a number into text, which
@@ -17,6 +18,15 @@ internal sealed class StringConverter : JsonConverter
         _ => throw StrictRead.Mistyped(reader, "a string"),
     };
 
-    public override void WriteJson(JsonWriter writer, object? value, JsonSerializer serializer) =>
-        writer.WriteRawValue(JsonStringLiteral.Quote((string)value!));
+    public override void WriteJson(JsonWriter writer, object? value, JsonSerializer serializer)
+    {
+        if (writer is Utf8BufferJsonWriter direct)
+        {
+            direct.WriteStringLiteral((string)value!);
+        }
+        else
+        {
+            writer.WriteRawValue(JsonStringLiteral.Quote((string)value!));
+        }
+    }
 }

@@ -57,6 +57,59 @@ public class PooledSerializationTests
         }
     }
 
+    [Fact]
+    public void Both_serializers_write_the_same_pooled_frame_for_images_escapes_non_finite_numbers_and_nested_arrays()
+    {
+        var publications = new (string What, Message Message)[]
+        {
+            ("a 1 MiB image", new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image { height = 1024, width = 1024, step = 1024, encoding = "mono8", data = Enumerable.Range(0, 1024 * 1024).Select(i => (byte)(i * 31)).ToArray() }),
+            ("escapes", new RosSharp.RosBridgeClient.MessageTypes.Std.String { data = "\"q\" \\ / \b\f\n\r\t \u0001\u001f \u007f \u2028 é 😀 \ud800 lone \udc00" }),
+            ("an empty text", new RosSharp.RosBridgeClient.MessageTypes.Std.String { data = string.Empty }),
+            ("numbers at their edges", new SerializerValueTests.Numbers
+            {
+                d = -0.0,
+                f = float.MaxValue,
+                maybe_d = double.Epsilon,
+                maybe_f = float.NaN,
+                ds = new[] { 0.1, 1e21, 1e-7, double.MaxValue, double.NaN, double.NegativeInfinity, 5, -2.5e-300 },
+                fs = new[] { 0.1f, 1e-7f, float.Epsilon, float.MinValue, float.PositiveInfinity, 3f, 16777217f },
+            }),
+            ("a laser scan", new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.LaserScan
+            {
+                header = new ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header { frame_id = "laser" },
+                angle_min = -2.35619f,
+                angle_increment = 0.00436332f,
+                ranges = Enumerable.Range(0, 1080).Select(i => i % 60 == 59 ? float.PositiveInfinity : 0.5f + (i * 7919 % 3001 / 257f)).ToArray(),
+                intensities = Enumerable.Range(0, 1080).Select(i => (float)(i * 104729 % 10007 / 9.7)).ToArray(),
+            }),
+            ("a point cloud, an array of messages", new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.PointCloud2
+            {
+                fields = new[]
+                {
+                    new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.PointField { name = "x", offset = 0, datatype = 7, count = 1 },
+                    new ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.PointField { name = "rgb", offset = 12, datatype = 7, count = 1 },
+                },
+                point_step = 16,
+                data = Enumerable.Range(0, 4096).Select(i => (byte)i).ToArray(),
+            }),
+        };
+        foreach ((string what, Message message) in publications)
+        {
+            var publication = new Publication { id = "publish:/t:1", topic = "/t \"x\"", msg = message };
+            (byte[] microsoft, int microsoftLength) = MicrosoftSerializer.SerializePooled(publication);
+            (byte[] newtonsoft, int newtonsoftLength) = NewtonsoftSerializer.SerializePooled(publication);
+            try
+            {
+                Assert.True(microsoft.AsSpan(0, microsoftLength).SequenceEqual(newtonsoft.AsSpan(0, newtonsoftLength)), $"{what}: the serializers' pooled JSON differs");
+            }
+            finally
+            {
+                ArrayPool<byte>.Shared.Return(microsoft);
+                ArrayPool<byte>.Shared.Return(newtonsoft);
+            }
+        }
+    }
+
     private static void AssertSame(string serializer, Publication publication, string what)
     {
         bool newtonsoft = serializer == "newtonsoft";
