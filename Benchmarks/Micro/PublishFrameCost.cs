@@ -9,12 +9,14 @@ using System.Diagnostics;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 using Ros2Image = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.Image;
+using Ros2LaserScan = ros2::RosSharp.RosBridgeClient.MessageTypes.Sensor.LaserScan;
 using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
 /// <summary>
 /// What one publish costs each serializer in process, on the path a <c>RosSocket</c> takes: the
 /// publish operation serialized into a pooled UTF-8 frame (the e2e rows' publisher), and a received
-/// frame parsed and its <c>msg</c> converted to its type (a subscriber). Stopwatch loops, the two
+/// frame parsed and its <c>msg</c> converted to its type (a subscriber), for a 1 MiB image (base64
+/// dominates), a 64 B text (per-message overhead) and a laser scan (two float arrays). Stopwatch loops, the two
 /// serializers alternating in rounds in one run, so the Newtonsoft ÷ System.Text.Json ratio holds
 /// on a shared machine; allocations are exact (bytes allocated on the measuring thread).
 /// </summary>
@@ -34,13 +36,16 @@ public static class PublishFrameCost
         var text = new Publication { id = "publish:/bench_string:1", topic = "/bench_string", msg = new Ros2String { data = new string('x', 64) } };
         byte[] imageMicrosoft = MicrosoftSerializer.Instance.Serialize(image);
         byte[] imageNewtonsoft = NewtonsoftSerializer.Instance.Serialize(image);
+        byte[] scanMicrosoft = MicrosoftSerializer.Instance.Serialize(scan);
+        byte[] scanNewtonsoft = NewtonsoftSerializer.Instance.Serialize(scan);
 
         var rows = new List<(string Name, int Count, Operation Microsoft, Operation Newtonsoft)>
         {
             ("publish frame, 1 MiB sensor_msgs/Image", quick ? 100 : 400, () => Pooled(MicrosoftSerializer.SerializePooled(image)), () => Pooled(NewtonsoftSerializer.SerializePooled(image))),
             ("publish frame, 64 B std_msgs/String", quick ? 50_000 : 200_000, () => Pooled(MicrosoftSerializer.SerializePooled(text)), () => Pooled(NewtonsoftSerializer.SerializePooled(text))),
             ("publish frame, sensor_msgs/LaserScan of 1,080 beams", quick ? 500 : 2_000, () => Pooled(MicrosoftSerializer.SerializePooled(scan)), () => Pooled(NewtonsoftSerializer.SerializePooled(scan))),
-            ("receive, 1 MiB sensor_msgs/Image (parse + msg to type)", quick ? 50 : 200, () => Receive(MicrosoftSerializer.Instance, imageMicrosoft), () => Receive(NewtonsoftSerializer.Instance, imageNewtonsoft)),
+            ("receive, 1 MiB sensor_msgs/Image (parse + msg to type)", quick ? 50 : 200, () => Receive<Ros2Image>(MicrosoftSerializer.Instance, imageMicrosoft), () => Receive<Ros2Image>(NewtonsoftSerializer.Instance, imageNewtonsoft)),
+            ("receive, sensor_msgs/LaserScan of 1,080 beams", quick ? 500 : 2_000, () => Receive<Ros2LaserScan>(MicrosoftSerializer.Instance, scanMicrosoft), () => Receive<Ros2LaserScan>(NewtonsoftSerializer.Instance, scanNewtonsoft)),
         };
 
         Console.WriteLine("| operation | microsoft ms/msg | microsoft B/msg | newtonsoft ms/msg | newtonsoft B/msg | newtonsoft ÷ microsoft (time) |");
@@ -77,8 +82,8 @@ public static class PublishFrameCost
 
     private static void Pooled((byte[] Buffer, int Length) frame) => ArrayPool<byte>.Shared.Return(frame.Buffer);
 
-    private static void Receive(ISerializer serializer, byte[] frame) =>
-        GC.KeepAlive(serializer.Parse(frame).GetPayload("msg")!.Deserialize<Ros2Image>());
+    private static void Receive<T>(ISerializer serializer, byte[] frame) =>
+        GC.KeepAlive(serializer.Parse(frame).GetPayload("msg")!.Deserialize<T>());
 
     private static (double MsPerMessage, long BytesPerMessage) Measure(Operation operation, int count)
     {

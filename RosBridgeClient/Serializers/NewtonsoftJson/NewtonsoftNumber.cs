@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 using System;
+using System.Buffers.Text;
 using System.Globalization;
 using System.Numerics;
 using System.Text;
@@ -14,15 +15,23 @@ internal static class NewtonsoftNumber
     /// </summary>
     public static object Read(ReadOnlySpan<byte> literal)
     {
-        string text = Encoding.UTF8.GetString(literal);
-        if (literal.IndexOfAny((byte)'.', (byte)'e', (byte)'E') >= 0)
+        bool integer = literal.IndexOfAny((byte)'.', (byte)'e', (byte)'E') < 0;
+        // Straight from the bytes where that is certain to give what parsing the text gives (both
+        // round correctly); the rest (beyond long, beyond double's range) from the text, as Newtonsoft parses it.
+        if (integer && Utf8Parser.TryParse(literal, out long whole, out int used) && used == literal.Length)
         {
-            return double.Parse(text, NumberStyles.Float, CultureInfo.InvariantCulture);
+            return whole;
         }
 
-        // Boxed apart: in one conditional expression the long would become a BigInteger.
-        return long.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out long number)
-            ? (object)number
-            : BigInteger.Parse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture);
+        if (!integer && Utf8Parser.TryParse(literal, out double fraction, out used) && used == literal.Length && !double.IsInfinity(fraction))
+        {
+            return fraction;
+        }
+
+        string text = Encoding.UTF8.GetString(literal);
+        // Boxed apart, so that neither becomes the other's type.
+        return integer
+            ? (object)BigInteger.Parse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture)
+            : double.Parse(text, NumberStyles.Float, CultureInfo.InvariantCulture);
     }
 }

@@ -94,6 +94,29 @@ public class NewtonsoftReceiveTests
         Assert.Equal(Written("image", TreeOf(envelope).GetPayload("msg")!), Encoding.UTF8.GetString(NewtonsoftSerializer.Instance.Serialize(read)));
     }
 
+    [Fact]
+    public void Numbers_read_from_the_bytes_are_the_numbers_newtonsoft_parses_to_the_last_bit()
+    {
+        var random = new Random(15);
+        string[] literals = Enumerable.Range(0, 2000)
+            .Select(i => i % 2 == 0
+                ? BitConverter.Int64BitsToDouble(random.NextInt64() & 0x7FEF_FFFF_FFFF_FFFF).ToString("R", System.Globalization.CultureInfo.InvariantCulture)
+                : ((float)(random.NextDouble() * Math.Pow(10, random.Next(-40, 39)))).ToString("R", System.Globalization.CultureInfo.InvariantCulture))
+            .Concat(new[]
+            {
+                "0", "-0", "-0.0", "0.1", "5e-324", "4.9406564584124654E-324", "2.2250738585072014E-308", "1.7976931348623157e308", "1e400", "-1e400", "1e-400",
+                "9223372036854775807", "-9223372036854775808", "9223372036854775808", "123456789012345678901234567890", "0.30000000000000004", "1E+2", "1e-0",
+            })
+            .ToArray();
+        string envelope = "{\"op\":\"publish\",\"msg\":{\"ds\":[" + string.Join(",", literals) + "]}}";
+
+        double[] read = NewtonsoftSerializer.Instance.Parse(Encoding.UTF8.GetBytes(envelope)).GetPayload("msg")!.Deserialize<SerializerValueTests.Numbers>().ds;
+        double[] tree = TreeOf(envelope).GetPayload("msg")!.Deserialize<SerializerValueTests.Numbers>().ds;
+
+        Assert.Equal(literals.Length, read.Length);
+        Assert.Equal(tree.Select(BitConverter.DoubleToInt64Bits), read.Select(BitConverter.DoubleToInt64Bits));
+    }
+
     [Theory]
     [InlineData("""{"op":"publish","msg":{"uuid":"AAF/gP7"}}""")]
     [InlineData("""{"op":"publish","msg":{"uuid":"AA=A"}}""")]
