@@ -33,31 +33,49 @@ internal sealed class FloatingPointConverter : JsonConverter
     {
         switch (value)
         {
-            case double d when !double.IsNaN(d) && !double.IsInfinity(d):
-                if (writer is Utf8BufferJsonWriter direct)
-                {
-                    direct.WriteRoundTrip(d);
-                }
-                else
-                {
-                    writer.WriteRawValue(d.ToString("R", CultureInfo.InvariantCulture));
-                }
-
+            case double d:
+                Write(writer, d);
                 break;
-            case float f when !float.IsNaN(f) && !float.IsInfinity(f):
-                if (writer is Utf8BufferJsonWriter single)
-                {
-                    single.WriteRoundTrip(f);
-                }
-                else
-                {
-                    writer.WriteRawValue(f.ToString("R", CultureInfo.InvariantCulture));
-                }
-
+            case float f:
+                Write(writer, f);
                 break;
             default:
                 writer.WriteNull();
                 break;
+        }
+    }
+
+    /// <summary>Writes <paramref name="value"/> in its shortest round-trip form, or <c>null</c> when it is not finite.</summary>
+    internal static void Write(JsonWriter writer, double value)
+    {
+        if (double.IsNaN(value) || double.IsInfinity(value))
+        {
+            writer.WriteNull();
+        }
+        else if (writer is Utf8BufferJsonWriter direct)
+        {
+            direct.WriteRoundTrip(value);
+        }
+        else
+        {
+            writer.WriteRawValue(value.ToString("R", CultureInfo.InvariantCulture));
+        }
+    }
+
+    /// <inheritdoc cref="Write(JsonWriter, double)" />
+    internal static void Write(JsonWriter writer, float value)
+    {
+        if (float.IsNaN(value) || float.IsInfinity(value))
+        {
+            writer.WriteNull();
+        }
+        else if (writer is Utf8BufferJsonWriter direct)
+        {
+            direct.WriteRoundTrip(value);
+        }
+        else
+        {
+            writer.WriteRawValue(value.ToString("R", CultureInfo.InvariantCulture));
         }
     }
 }
