@@ -36,21 +36,16 @@ internal sealed class Utf8BufferJsonWriter : JsonTextWriter
 
     /// <summary>
     /// Writes <paramref name="value"/> (finite) in its shortest round-trip form, as
-    /// <c>ToString("R")</c> writes it, formatted in place rather than into a string per number
-    /// (a laser scan has two thousand of them).
+    /// <c>ToString("R")</c> writes it (the <see cref="float"/>'s when <paramref name="single"/>),
+    /// formatted in place rather than into a string per number (a laser scan has two thousand of them).
     /// </summary>
-    public void WriteRoundTrip(double value)
+    public void WriteRoundTrip(double value, bool single)
     {
         Span<char> chars = stackalloc char[32];
-        value.TryFormat(chars, out int length, "R", CultureInfo.InvariantCulture);
-        WriteRawChars(chars.Slice(0, length));
-    }
-
-    /// <inheritdoc cref="WriteRoundTrip(double)" />
-    public void WriteRoundTrip(float value)
-    {
-        Span<char> chars = stackalloc char[32];
-        value.TryFormat(chars, out int length, "R", CultureInfo.InvariantCulture);
+        int length;
+        _ = single
+            ? ((float)value).TryFormat(chars, out length, "R", CultureInfo.InvariantCulture)
+            : value.TryFormat(chars, out length, "R", CultureInfo.InvariantCulture);
         WriteRawChars(chars.Slice(0, length));
     }
 

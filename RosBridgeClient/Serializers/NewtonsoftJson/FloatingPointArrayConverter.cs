@@ -22,14 +22,14 @@ internal sealed class FloatingPointArrayConverter : JsonConverter
         {
             foreach (double d in doubles)
             {
-                FloatingPointConverter.Write(writer, d);
+                FloatingPointConverter.Write(writer, d, single: false);
             }
         }
         else
         {
             foreach (float f in (float[])value!)
             {
-                FloatingPointConverter.Write(writer, f);
+                FloatingPointConverter.Write(writer, f, single: true);
             }
         }
 

@@ -34,10 +34,10 @@ internal sealed class FloatingPointConverter : JsonConverter
         switch (value)
         {
             case double d:
-                Write(writer, d);
+                Write(writer, d, single: false);
                 break;
             case float f:
-                Write(writer, f);
+                Write(writer, f, single: true);
                 break;
             default:
                 writer.WriteNull();
@@ -45,8 +45,12 @@ internal sealed class FloatingPointConverter : JsonConverter
         }
     }
 
-    /// <summary>Writes <paramref name="value"/> in its shortest round-trip form, or <c>null</c> when it is not finite.</summary>
-    internal static void Write(JsonWriter writer, double value)
+    /// <summary>
+    /// Writes <paramref name="value"/> in its shortest round-trip form, as a <see cref="float"/>'s
+    /// when <paramref name="single"/> (a float widened to double and back is the same float), or
+    /// <c>null</c> when it is not finite.
+    /// </summary>
+    internal static void Write(JsonWriter writer, double value, bool single)
     {
         if (double.IsNaN(value) || double.IsInfinity(value))
         {
@@ -54,28 +58,11 @@ internal sealed class FloatingPointConverter : JsonConverter
         }
         else if (writer is Utf8BufferJsonWriter direct)
         {
-            direct.WriteRoundTrip(value);
+            direct.WriteRoundTrip(value, single);
         }
         else
         {
-            writer.WriteRawValue(value.ToString("R", CultureInfo.InvariantCulture));
-        }
-    }
-
-    /// <inheritdoc cref="Write(JsonWriter, double)" />
-    internal static void Write(JsonWriter writer, float value)
-    {
-        if (float.IsNaN(value) || float.IsInfinity(value))
-        {
-            writer.WriteNull();
-        }
-        else if (writer is Utf8BufferJsonWriter direct)
-        {
-            direct.WriteRoundTrip(value);
-        }
-        else
-        {
-            writer.WriteRawValue(value.ToString("R", CultureInfo.InvariantCulture));
+            writer.WriteRawValue(single ? ((float)value).ToString("R", CultureInfo.InvariantCulture) : value.ToString("R", CultureInfo.InvariantCulture));
         }
     }
 }
