@@ -42,7 +42,7 @@ internal sealed class Utf8PayloadReader : JsonReader
         stringStart = -1;
         text = null;
         var reader = new Utf8JsonReader(utf8.Span.Slice(consumed), isFinalBlock: true, state);
-        if (!reader.Read())
+        if (!Next(ref reader))
         {
             SetToken(JsonToken.None);
             return false;
@@ -112,6 +112,20 @@ internal sealed class Utf8PayloadReader : JsonReader
 
         bytes = decoded;
         return true;
+    }
+
+    // The payload was checked as JSON when the envelope was scanned; should this reader still
+    // refuse it, Newtonsoft's own reader has the last word, as for text (below).
+    private static bool Next(ref Utf8JsonReader reader)
+    {
+        try
+        {
+            return reader.Read();
+        }
+        catch (System.Text.Json.JsonException e)
+        {
+            throw new NotThisReaderException(e);
+        }
     }
 
     // Text that System.Text.Json will not hand over (an escaped lone surrogate, which Newtonsoft
