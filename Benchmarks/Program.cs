@@ -17,7 +17,7 @@ using RosSharp.Benchmarks.Micro;
 /// <c>micro</c>: BenchmarkDotNet serializer benchmarks (envelopes, and large sensor messages against a System.Text.Json baseline). <c>e2e [--quick] [--output file] [--rossharp-source dir]</c>: the
 /// end-to-end table. <c>compression [--quick]</c>: its cbor-vs-JSON row alone. <c>publish-memory</c>: its
 /// plain-Publish-loop memory row alone (run in a child, <c>publish-loop</c>). <c>goals [--dialect ros1|ros2|both] [--quick]</c>: the
-/// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>leak [--quick]</c>: many publishes and goals, memory before and after.
+/// concurrent-goal rows alone (each in a child, <c>goal-row</c>). <c>publish-frame [--quick]</c>: one publish's frame (and one receive) per serializer, time and allocations. <c>leak [--quick]</c>: many publishes and goals, memory before and after.
 /// <c>real-bridge [--uri ws://…] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--only socket,frames,rospy,ours,roslibjs] [--output file]</c>: throughput through a real rosbridge (never in CI), to results/real-ros1.md.
 /// </summary>
 public static class Program
@@ -73,10 +73,12 @@ public static class Program
                     OptionValue(args, "--rospy"),
                     OptionValue(args, "--only")?.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries),
                     OptionValue(args, "--output") ?? Path.Combine(RepositoryPaths.Benchmarks, "results", "real-ros1.md"));
+            case PublishFrameCost.Mode:
+                return PublishFrameCost.Run(quick);
             case "leak":
                 return await LeakCheck.RunAsync(quick ? LeakCheck.Quick : LeakCheck.Full);
             default:
-                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] [--rossharp-source dir] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | leak [--quick] | real-bridge [--uri ws://127.0.0.1:9090] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--only socket,frames,rospy,ours,roslibjs] [--output file]");
+                Console.Error.WriteLine("usage: Benchmarks micro [BenchmarkDotNet options] | e2e [--quick] [--output file] [--rossharp-source dir] | compression [--quick] | publish-memory | goals [--dialect ros1|ros2|both] [--quick] | publish-frame [--quick] | leak [--quick] | real-bridge [--uri ws://127.0.0.1:9090] [--quick] [--both-serializers] [--bridge-pid PID] [--rospy PYTHON] [--only socket,frames,rospy,ours,roslibjs] [--output file]");
                 return 2;
         }
     }

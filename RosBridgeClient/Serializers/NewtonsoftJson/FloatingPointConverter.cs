@@ -4,6 +4,7 @@ using System;
 using System.Globalization;
 using System.Numerics;
 using Newtonsoft.Json;
+using RosSharp.RosBridgeClient.Internal;
 
 // float and double, plain or nullable. Writes the shortest round-trip form, as System.Text.Json
 // does (Newtonsoft alone writes 5 as 5.0), and NaN and Infinity as null, as rosbridge does;
@@ -32,15 +33,36 @@ internal sealed class FloatingPointConverter : JsonConverter
     {
         switch (value)
         {
-            case double d when !double.IsNaN(d) && !double.IsInfinity(d):
-                writer.WriteRawValue(d.ToString("R", CultureInfo.InvariantCulture));
+            case double d:
+                Write(writer, d, single: false);
                 break;
-            case float f when !float.IsNaN(f) && !float.IsInfinity(f):
-                writer.WriteRawValue(f.ToString("R", CultureInfo.InvariantCulture));
+            case float f:
+                Write(writer, f, single: true);
                 break;
             default:
                 writer.WriteNull();
                 break;
+        }
+    }
+
+    /// <summary>
+    /// Writes <paramref name="value"/> in its shortest round-trip form, as a <see cref="float"/>'s
+    /// when <paramref name="single"/> (a float widened to double and back is the same float), or
+    /// <c>null</c> when it is not finite.
+    /// </summary>
+    internal static void Write(JsonWriter writer, double value, bool single)
+    {
+        if (double.IsNaN(value) || double.IsInfinity(value))
+        {
+            writer.WriteNull();
+        }
+        else if (writer is Utf8BufferJsonWriter direct)
+        {
+            direct.WriteRoundTrip(value, single);
+        }
+        else
+        {
+            writer.WriteRawValue(single ? ((float)value).ToString("R", CultureInfo.InvariantCulture) : value.ToString("R", CultureInfo.InvariantCulture));
         }
     }
 }
