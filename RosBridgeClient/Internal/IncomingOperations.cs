@@ -126,9 +126,9 @@ internal sealed class IncomingOperations
     /// <summary>
     /// As <see cref="Receive(ReadOnlyMemory{byte})"/>, over bytes in <paramref name="rented"/>, an
     /// array of the shared pool that goes back there once nothing reads from it: with the built-in
-    /// System.Text.Json serializer, with the document parsed over it; with Newtonsoft's, which
-    /// copies what it parses into tokens, right after parsing. A user's serializer may keep what it
-    /// is given, so it gets an array of its own.
+    /// System.Text.Json serializer, with the document parsed over it. Newtonsoft's keeps the
+    /// payloads as ranges of the bytes it parsed, read later on the consumers' queues, and a user's
+    /// serializer may keep what it is given, so each of those gets an array of its own.
     /// </summary>
     private void Receive(ReadOnlyMemory<byte> utf8, byte[]? rented)
     {
@@ -139,7 +139,6 @@ internal sealed class IncomingOperations
             {
                 (_, null) => serializer.Parse(utf8),
                 (MicrosoftSerializer, _) => MicrosoftSerializer.Parse(utf8, rented),
-                (NewtonsoftSerializer, _) => serializer.Parse(utf8),
                 _ => serializer.Parse(utf8.ToArray()),
             };
         }

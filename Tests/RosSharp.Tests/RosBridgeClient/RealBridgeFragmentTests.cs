@@ -53,6 +53,51 @@ public class RealBridgeFragmentTests : LoopbackSocketTest
 
     [Theory]
     [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public async Task A_fragmented_publish_read_after_later_fragmented_ones_were_joined_is_still_itself(string serializer)
+    {
+        // The series are joined in pooled buffers: one a subscription has not read yet must not be
+        // reused for the next series.
+        await using LoopbackSession session = await StartAsync("net", serializer);
+        (LoopbackBridge bridge, RosSocket socket) = session;
+        string topic = UniqueName.For("/fragmented_held");
+        var received = new ConcurrentQueue<string>();
+        var release = new TaskCompletionSource(TaskCreationOptions.RunContinuationsAsynchronously);
+        socket.Subscribe<M.Std.String>(topic, message =>
+        {
+            if (message.data == "hold")
+            {
+                release.Task.Wait(Bound);
+            }
+
+            received.Enqueue(message.data);
+        });
+        await bridge.WaitForOpAsync("subscribe");
+        string[] texts = { new('a', 5000), new('b', 5000), new('c', 5000), new('d', 5000) };
+
+        await bridge.SendAsync(PythonPublish(topic, "hold"));
+        foreach (string text in texts)
+        {
+            foreach (string fragment in PythonFragments(PythonPublish(topic, text), 700, "0"))
+            {
+                await bridge.SendAsync(fragment);
+            }
+        }
+
+        // A marker behind them all: once it is routed, every series has been joined and parsed.
+        string marker = UniqueName.For("/marker");
+        var routed = new TaskCompletionSource(TaskCreationOptions.RunContinuationsAsynchronously);
+        socket.Subscribe<M.Std.String>(marker, _ => routed.TrySetResult());
+        await bridge.WaitForOpAsync("subscribe", m => m.GetProperty("topic").GetString() == marker);
+        await bridge.SendAsync(PythonPublish(marker, "m"));
+        await routed.Task.WaitAsync(Bound);
+        release.TrySetResult();
+
+        await Poll.UntilAsync(() => received.Count == 5, "the held publish and the four fragmented ones");
+        Assert.Equal(new[] { "hold" }.Concat(texts), received.ToArray());
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
     public async Task Interleaved_series_with_integer_and_string_ids_and_whole_totals_are_assembled_apart(string serializer)
     {
         await using LoopbackSession session = await StartAsync("net", serializer);
