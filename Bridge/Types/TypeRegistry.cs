@@ -235,7 +235,11 @@ internal sealed class TypeRegistry
             (definition, typeName) = ActionPart(dialect, package, name, typeName);
         }
 
-        return definition is null ? Remember(key, null) : Compile(dialect, definition, typeName);
+        // A miss is not remembered here: the key is also the compiled name of a service's request
+        // or response (pkg/srv/Name_Request is pkg/Name_Request canonically), so a message lookup
+        // of that name, which finds no .msg, would make the service unknown for every bridge in
+        // the process after it. File remembers the missing file; that keeps a miss cheap.
+        return definition is null ? null : Compile(dialect, definition, typeName);
     }
 
     /// <summary>A message an <c>.action</c> makes: its goal, result or feedback, and in ROS 1 genaction's wrappers.</summary>

@@ -77,6 +77,23 @@ public class TypeRegistryTests
         Assert.Empty(problems);
     }
 
+    [Theory]
+    [InlineData("example_interfaces/srv/AddTwoInts_Request", "example_interfaces/srv/AddTwoInts")]
+    [InlineData("example_interfaces/srv/AddTwoInts_Response", "example_interfaces/srv/AddTwoInts")]
+    [InlineData("std_srvs/srv/Trigger_Request", "std_srvs/srv/Trigger")]
+    public void A_message_lookup_of_a_service_parts_name_leaves_the_service_known(string partName, string service)
+    {
+        // Once a full-suite run looked such a name up first (a message class's ROS name), and every
+        // bridge in the process then passed that service's calls on unchecked.
+        var registry = new TypeRegistry(TypeRegistry.ReadEmbedded);
+
+        _ = registry.Message(partName);
+        ServiceTypes? known = registry.Service(service);
+
+        Assert.NotNull(known);
+        Assert.Throws<ConformanceException>(() => known!.Request.ConformArguments(new RawJson("""{"no_such_field":1}""")));
+    }
+
     [Fact]
     public void Names_the_bridge_has_no_definition_for_are_unknown()
     {
