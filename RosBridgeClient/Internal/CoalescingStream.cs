@@ -23,6 +23,7 @@ internal sealed class CoalescingStream : Stream
 
     private readonly Stream inner;
     private readonly byte[] held = new byte[Capacity];
+    private readonly SemaphoreSlim writing = new(1, 1);
     private int length;
 
     public CoalescingStream(Stream inner)
@@ -51,34 +52,50 @@ internal sealed class CoalescingStream : Stream
     }
 
     /// <summary>Writes what is held back, if anything.</summary>
+    /// <remarks>
+    /// The socket's writer calls this outside the WebSocket's own send lock, while the WebSocket
+    /// may be writing a frame of its own (its keep-alive pong, a close), so every write here takes
+    /// <see cref="writing"/>: the connection gets one write at a time and the held bytes are never
+    /// copied into while they are being written.
+    /// </remarks>
     public async ValueTask FlushPendingAsync(CancellationToken cancellationToken)
     {
-        if (length > 0)
+        await writing.WaitAsync(cancellationToken).ConfigureAwait(false);
+        try
         {
-            int count = length;
-            length = 0;
-            InnerWrites++;
-            await inner.WriteAsync(held.AsMemory(0, count), cancellationToken).ConfigureAwait(false);
+            await WriteHeldAsync(cancellationToken).ConfigureAwait(false);
+        }
+        finally
+        {
+            writing.Release();
         }
     }
 
     public override async ValueTask WriteAsync(ReadOnlyMemory<byte> buffer, CancellationToken cancellationToken = default)
     {
-        if (length + buffer.Length <= Capacity && (Holding || length > 0))
+        await writing.WaitAsync(cancellationToken).ConfigureAwait(false);
+        try
         {
-            buffer.Span.CopyTo(held.AsSpan(length));
-            length += buffer.Length;
-            if (!Holding)
+            if (length + buffer.Length <= Capacity && (Holding || length > 0))
             {
-                await FlushPendingAsync(cancellationToken).ConfigureAwait(false);
+                buffer.Span.CopyTo(held.AsSpan(length));
+                length += buffer.Length;
+                if (!Holding)
+                {
+                    await WriteHeldAsync(cancellationToken).ConfigureAwait(false);
+                }
+
+                return;
             }
 
-            return;
+            await WriteHeldAsync(cancellationToken).ConfigureAwait(false);
+            InnerWrites++;
+            await inner.WriteAsync(buffer, cancellationToken).ConfigureAwait(false);
         }
-
-        await FlushPendingAsync(cancellationToken).ConfigureAwait(false);
-        InnerWrites++;
-        await inner.WriteAsync(buffer, cancellationToken).ConfigureAwait(false);
+        finally
+        {
+            writing.Release();
+        }
     }
 
     public override Task WriteAsync(byte[] buffer, int offset, int count, CancellationToken cancellationToken) =>
@@ -104,6 +121,18 @@ internal sealed class CoalescingStream : Stream
     public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
 
     public override void SetLength(long value) => throw new NotSupportedException();
+
+    /// <summary>Under <see cref="writing"/>: the held bytes go out in one write.</summary>
+    private async ValueTask WriteHeldAsync(CancellationToken cancellationToken)
+    {
+        if (length > 0)
+        {
+            int count = length;
+            length = 0;
+            InnerWrites++;
+            await inner.WriteAsync(held.AsMemory(0, count), cancellationToken).ConfigureAwait(false);
+        }
+    }
 
     protected override void Dispose(bool disposing)
     {
