@@ -112,26 +112,28 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
         SendAsync(utf8Text, more, cancellationToken);
 
     /// <inheritdoc />
-    async Task IBatchingSender.FlushAsync(CancellationToken cancellationToken)
+    Task IBatchingSender.FlushAsync(CancellationToken cancellationToken)
     {
 #if NET7_0_OR_GREATER
-        if (connection is { } held)
-        {
-            try
-            {
-                await held.FlushPendingAsync(cancellationToken).ConfigureAwait(false);
-            }
-            catch (System.IO.IOException e)
-            {
-                throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
-            }
-        }
+        return connection is { } held ? FlushAsync(held, cancellationToken) : Task.CompletedTask;
 #else
-        await Task.CompletedTask.ConfigureAwait(false);
+        return Task.CompletedTask;
 #endif
     }
 
 #if NET7_0_OR_GREATER
+    private async Task FlushAsync(CoalescingStream held, CancellationToken cancellationToken)
+    {
+        try
+        {
+            await held.FlushPendingAsync(cancellationToken).ConfigureAwait(false);
+        }
+        catch (System.IO.IOException e)
+        {
+            throw BrokeWhileSending(e);
+        }
+    }
+
     /// <summary>How many writes the current connection made to its socket (tests see the batching in it).</summary>
     internal int ConnectionWrites => connection?.InnerWrites ?? 0;
 
@@ -195,7 +197,7 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
         }
         catch (WebSocketException e)
         {
-            throw new RosConnectionException(Uri, "the connection broke while sending: " + e.Message, e);
+            throw BrokeWhileSending(e);
         }
 #if NET7_0_OR_GREATER
         finally
@@ -207,6 +209,8 @@ public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerC
         }
 #endif
     }
+
+    private RosConnectionException BrokeWhileSending(Exception e) => new(Uri, "the connection broke while sending: " + e.Message, e);
 
     /// <inheritdoc />
     void IBoundedReceiver.Limit(long maxBytes, Action<string> skipped)
