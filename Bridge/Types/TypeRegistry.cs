@@ -9,7 +9,7 @@ using RosSharp.MessageGeneration;
 
 /// <summary>
 /// The message, service and action types the bridge has definitions for: the vendored
-/// <c>MessageDefinitions</c> of both dialects, embedded in the assembly, each file parsed with
+/// <c>MessageTypes/Definitions</c> of both dialects, embedded in the assembly, each file parsed with
 /// <see cref="InterfaceParser"/> the first time a type needs it and compiled into a
 /// <see cref="MessageShape"/> once. Lookups are cached by the name a client wrote, so a type
 /// without a definition costs one dictionary read per message.

@@ -25,7 +25,7 @@ public class SourceGeneratorBuildTests
         // The dialect comes only from the item's metadata, so the props must have made it visible.
         File.WriteAllText(folder.PathOf("Consumer.csproj"), $"""
             <Project Sdk="Microsoft.NET.Sdk">
-              <Import Project="{SourceTree.PathOf("MessageGeneration.SourceGenerator", "build", "RosSharp.MessageGeneration.SourceGenerator.props")}" />
+              <Import Project="{SourceTree.PathOf("MessageGeneration", "SourceGenerator", "build", "RosSharp.MessageGeneration.SourceGenerator.props")}" />
               <PropertyGroup>
                 <TargetFramework>net10.0</TargetFramework>
               </PropertyGroup>

@@ -226,7 +226,7 @@ public class ToolTests
     [InlineData("1", "ros1", "std_msgs/Header")]
     public async Task The_vendored_std_msgs_package_generates_one_file_per_message(string ros, string dialect, string header)
     {
-        string package = SourceTree.PathOf("MessageDefinitions", dialect, "std_msgs");
+        string package = SourceTree.PathOf("MessageTypes", "Definitions", dialect, "std_msgs");
         // ROS 1's Time and Duration are MessageTypes' hand-written classes behind the time and duration primitives.
         string[] messages = Directory.GetFiles(Path.Combine(package, "msg"), "*.msg")
             .Select(Path.GetFileNameWithoutExtension)
@@ -247,7 +247,7 @@ public class ToolTests
         Assert.Contains($"public const string RosMessageName = \"{header}\";", File.ReadAllText(Path.Combine(output, "Std", "msg", "Header.cs")), StringComparison.Ordinal);
     }
 
-    private const string Project = "MessageGeneration.Tool";
+    private const string Project = "MessageGeneration/Tool";
 
     private const string Program = "rossharp-msggen";
 

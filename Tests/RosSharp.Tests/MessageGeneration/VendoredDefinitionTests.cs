@@ -8,7 +8,7 @@ using RosSharp.MessageGeneration;
 using RosSharp.Tests.Packaging;
 using Xunit;
 
-// The vendored standard definitions (MessageDefinitions/) and the generator meet here: every
+// The vendored standard definitions (MessageTypes/Definitions/) and the generator meet here: every
 // file must parse in its dialect and emit, so the data and the parser cannot drift apart.
 public class VendoredDefinitionTests
 {
@@ -28,7 +28,7 @@ public class VendoredDefinitionTests
     [MemberData(nameof(Dialects))]
     public void Every_vendored_definition_parses_emits_and_compiles_in_its_dialect(string dialect)
     {
-        string root = SourceTree.PathOf("MessageDefinitions", dialect);
+        string root = SourceTree.PathOf("MessageTypes", "Definitions", dialect);
         string[] files = Directory.GetFiles(root, "*.*", SearchOption.AllDirectories)
             .Where(f => f.EndsWith(".msg", StringComparison.Ordinal) || f.EndsWith(".srv", StringComparison.Ordinal) || f.EndsWith(".action", StringComparison.Ordinal))
             .OrderBy(f => f, StringComparer.Ordinal)
@@ -38,7 +38,7 @@ public class VendoredDefinitionTests
 
         foreach (string file in files)
         {
-            string relative = Path.GetRelativePath(SourceTree.PathOf("MessageDefinitions"), file).Replace('\\', '/');
+            string relative = Path.GetRelativePath(SourceTree.PathOf("MessageTypes", "Definitions"), file).Replace('\\', '/');
             if (NotGenerated.Contains(relative))
             {
                 continue;

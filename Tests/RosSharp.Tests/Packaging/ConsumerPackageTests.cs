@@ -40,6 +40,19 @@ public class ConsumerPackageTests
         ["RosSharp.MessageGeneration.SourceGenerator"] = Array.Empty<string>(),
     };
 
+    /// <summary>The folder of each package's project, which is named after the package.</summary>
+    private static readonly Dictionary<string, string> Folders = new()
+    {
+        ["RosSharp.Messages"] = "MessageTypes/Base",
+        ["RosSharp.RosBridgeClient"] = "RosBridgeClient",
+        ["RosSharp.MessageTypes.Ros1"] = "MessageTypes/Ros1",
+        ["RosSharp.MessageTypes.Ros2"] = "MessageTypes/Ros2",
+        ["RosSharp.Actions"] = "Actions/Core",
+        ["RosSharp.Actions.Ros1"] = "Actions/Ros1",
+        ["RosSharp.Actions.Ros2"] = "Actions/Ros2",
+        ["RosSharp.MessageGeneration.SourceGenerator"] = "MessageGeneration/SourceGenerator",
+    };
+
     private static readonly TimeSpan BuildLimit = TimeSpan.FromMinutes(5);
     private static readonly TimeSpan QuickLimit = TimeSpan.FromMinutes(1);
 
@@ -61,7 +74,7 @@ public class ConsumerPackageTests
         // by an earlier run can stand in for this one.
         string suffix = "consumer-" + Guid.NewGuid().ToString("N")[..12];
         File.WriteAllText(work.PathOf("packages.slnx"), new XElement("Solution",
-            Packages.Keys.Select(name => new XElement("Project", new XAttribute("Path", SourceTree.PathOf(name["RosSharp.".Length..], name["RosSharp.".Length..] + ".csproj"))))).ToString());
+            Packages.Keys.Select(name => new XElement("Project", new XAttribute("Path", SourceTree.PathOf(Folders[name], name + ".csproj"))))).ToString());
         await DotnetAsync(work.Path, BuildLimit, null, "pack", "packages.slnx", "-c", "Release", "-o", feed, "--version-suffix", suffix, "-p:ArtifactsPath=" + work.PathOf("artifacts"), "-nodeReuse:false");
 
         string version = Regex.Match(Path.GetFileName(Directory.GetFiles(feed, "RosSharp.Messages.*.nupkg").Single()), @"^RosSharp\.Messages\.(.+)\.nupkg$").Groups[1].Value;

@@ -115,7 +115,7 @@ public class MessageJsonTests
         // of the standard types the engine and samples use; every type is held to the round trips below.
         int Classes(string dialect, int perService, params string[] leftOut)
         {
-            string[] files = Directory.GetFiles(RosSharp.Tests.Packaging.SourceTree.PathOf("MessageDefinitions", dialect), "*.*", SearchOption.AllDirectories)
+            string[] files = Directory.GetFiles(RosSharp.Tests.Packaging.SourceTree.PathOf("MessageTypes", "Definitions", dialect), "*.*", SearchOption.AllDirectories)
                 .Where(file => !leftOut.Any(part => file.Replace('\\', '/').Contains(part, StringComparison.Ordinal)))
                 .ToArray();
             return files.Count(file => file.EndsWith(".msg", StringComparison.Ordinal))
