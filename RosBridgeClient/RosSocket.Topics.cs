@@ -134,7 +134,7 @@ public sealed partial class RosSocket
         }
 
         // The advertisement id is this socket's handle; on the wire each message gets its own
-        // id, so a bridge's status about one publish names that publish (ROSBRIDGE-NOTES §1).
+        // id, so a bridge's status about one publish names that publish (docs/rosbridge-protocol.md, Envelope).
         var publication = new Publication { id = NextId("publish", publisher.Topic), topic = publisher.Topic, msg = message };
         return Counted(publication, out size, sent, wanted);
     }

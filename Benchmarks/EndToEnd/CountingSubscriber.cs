@@ -8,8 +8,8 @@ using System.Threading;
 using System.Threading.Tasks;
 
 /// <summary>
-/// A plain WebSocket subscriber that only counts the messages it receives (issue 15's measuring
-/// method): it parses nothing, so every throughput row measures its publisher and what lies
+/// A plain WebSocket subscriber that only counts the messages it receives (the measuring
+/// method of Benchmarks/README.md): it parses nothing, so every throughput row measures its publisher and what lies
 /// between, not a client's decoding. A message whose first bytes hold <see cref="ProbeMark"/>
 /// is a probe (<see cref="SubscriptionProbe"/>) and not counted; with a required mark, neither is
 /// one without it (through the raw forwarder, the publisher's own <c>advertise</c>).

@@ -70,7 +70,7 @@ public static class EndToEndRun
             }
         }
 
-        // Issue 15: the Newtonsoft serializer at ≥ 0.5× System.Text.Json's rate, through the same bridge.
+        // The target: the Newtonsoft serializer at ≥ 0.5× System.Text.Json's rate, through the same bridge.
         (double stjSmall, double stjLarge) = rates[MicrosoftSerializer.Instance.Name];
         (double nsSmall, double nsLarge) = rates[NewtonsoftSerializer.Instance.Name];
         table.Add(new ResultRow(
@@ -198,7 +198,7 @@ public static class EndToEndRun
     }
 
     /// <summary>
-    /// A throughput row with issue 15's targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs
+    /// A throughput row with its targets: at 64 B ≥ 0.8× the relay limit and ≥ 1.5× roslibjs
     /// (and ROS#, where it was measured), at 1 MiB ≥ 0.5× and ≥ 2×; 0 lost in every row.
     /// </summary>
     private static ResultRow ThroughputRow(string name, string rate, LoopResult result, LoopResult relay, LoopResult? js, LoopResult? rs, bool small)
@@ -213,7 +213,7 @@ public static class EndToEndRun
         return new ResultRow(name, Invariant($"{rate}; {result.Counts()}"), toRelay, toJs, Invariant($"≥ {vsRelay:0.0}× relay, ≥ {vsPeers:0.0}× {peers}, 0 lost"), met, toRs);
     }
 
-    /// <summary>Issue 15's targets against ROS# alone, measured in the same rounds: ≥ 1.5× at 64 B, ≥ 2× at 1 MiB, 0 lost on both sides.</summary>
+    /// <summary>The targets against ROS# alone, measured in the same rounds: ≥ 1.5× at 64 B, ≥ 2× at 1 MiB, 0 lost on both sides.</summary>
     private static ResultRow VersusRosSharpRow(string name, (LoopResult Ours, LoopResult Rs) small, (LoopResult Ours, LoopResult Rs) large)
     {
         double toSmall = small.Ours.PerSecond / small.Rs.PerSecond, toLarge = large.Ours.PerSecond / large.Rs.PerSecond;
@@ -265,7 +265,7 @@ public static class EndToEndRun
             Met: withTargets ? r.P50Milliseconds <= 1 && r.P99Milliseconds <= 5 && r.Lost + r.Wrong == 0 : null));
     }
 
-    // Issue 15's ROS 1 targets for the full workload's 1,000 goals.
+    // The ROS 1 targets for the full workload's 1,000 goals: under 5 s, peak working set under 300 MB.
     private static readonly TimeSpan Ros1ConcurrentLimit = TimeSpan.FromSeconds(5);
     private const long Ros1ConcurrentPeakLimit = 300L * 1024 * 1024;
 

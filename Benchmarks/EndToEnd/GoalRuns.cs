@@ -46,7 +46,7 @@ public static class GoalRuns
         return new LatencyResult(goals, Percentile(samples, 0.50), Percentile(samples, 0.99), lost, wrong);
     }
 
-    /// <summary>The orders concurrent goals cycle through (issue 15: 1–46, the whole int32 range): each result is checked against its own, and each goal sends order feedback messages.</summary>
+    /// <summary>The orders concurrent goals cycle through (1–46, the whole int32 range): each result is checked against its own, and each goal sends order feedback messages.</summary>
     public const int MaxConcurrentOrder = FibonacciSequence.MaxOrder;
 
     /// <summary>Sends <paramref name="goals"/> goals at once, orders 1 to <see cref="MaxConcurrentOrder"/> in turn, and checks each result against its own order.</summary>

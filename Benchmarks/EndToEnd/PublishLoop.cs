@@ -29,7 +29,7 @@ public static class PublishLoop
 
     /// <summary>
     /// Each of <paramref name="runs"/> <paramref name="rounds"/> times, one after the other in each
-    /// round, and the median of each with its messages summed (issue 15: medians of 3 rounds).
+    /// round, and the median of each with its messages summed (the method's medians of 3 rounds).
     /// Interleaved, so a burst of load on a shared machine falls on one round of every row, and
     /// the ratios between rows, measured minutes apart otherwise, hold better.
     /// </summary>

@@ -313,7 +313,7 @@ public static class RealBridgeRun
         return new ResultRow(
             name,
             Invariant($"{MBps(cbor)} vs {MBps(json)}: {cbor.PerSecond / json.PerSecond:0.00}× (rounds {rounds}){cpu}; cbor {Counts(cbor)}; JSON {Counts(json)}"),
-            Target: "issue 15 (there through our bridge): cbor ≥ 3× JSON",
+            Target: "as through our bridge: cbor ≥ 3× JSON",
             Met: cbor.PerSecond / json.PerSecond >= 3);
     }
 

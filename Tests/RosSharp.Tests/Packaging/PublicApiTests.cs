@@ -25,7 +25,7 @@ public class PublicApiTests
     /// <summary>Set to <c>1</c> to rewrite the approved listings from the current build.</summary>
     public const string ApproveVariable = "ROSSHARP_APPROVE_API";
 
-    /// <summary>The command that rewrites every listing, as the README gives it.</summary>
+    /// <summary>The command that rewrites every listing, as docs/getting-started.md gives it.</summary>
     public const string ApproveCommand = "dotnet test Tests/RosSharp.Tests --filter FullyQualifiedName~RosSharp.Tests.Packaging.PublicApiTests -e " + ApproveVariable + "=1";
 
     private static readonly Dictionary<string, Assembly> Packages = new[]

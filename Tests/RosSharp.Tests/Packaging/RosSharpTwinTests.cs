@@ -23,7 +23,7 @@ using Ros2Header = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header;
 /// </summary>
 public class RosSharpTwinTests
 {
-    /// <summary>The share of ROS#'s classes that must have a twin (issue 12).</summary>
+    /// <summary>The share of ROS#'s classes that must have a twin: at least 95%.</summary>
     private const double Required = 0.95;
 
     private static readonly Dictionary<string, Assembly> Assemblies = new(StringComparer.Ordinal)

@@ -18,7 +18,7 @@ public static class RealRos1
     /// <summary>The variable naming the real rosbridge's WebSocket address.</summary>
     public const string UriVariable = "ROSSHARP_REAL_ROS1";
 
-    /// <summary>The variable naming the rig script that runs a real actionlib client (<c>shared/real-ros1/rig.sh</c>).</summary>
+    /// <summary>The variable naming the rig script that runs a real actionlib client (docs/ros1.md, Against a real ROS 1 bridge).</summary>
     public const string RigVariable = "ROSSHARP_REAL_ROS1_RIG";
 
     /// <summary>The variable naming the ROS master's XML-RPC address; <c>http://127.0.0.1:11311</c> if unset.</summary>
@@ -38,7 +38,7 @@ public static class RealRos1
     /// developer's check of what our embedded bridge cannot prove: that the real one agrees.
     /// </summary>
     public static string? SkipReason(bool needsRig) =>
-        Uri is null ? $"needs a real ROS 1 rosbridge: set {UriVariable}=ws://127.0.0.1:9090 (README: Against a real ROS 1 bridge)"
+        Uri is null ? $"needs a real ROS 1 rosbridge: set {UriVariable}=ws://127.0.0.1:9090 (docs/ros1.md, Against a real ROS 1 bridge)"
         : needsRig && RigScript is null ? $"needs the real-ROS 1 rig's script for a real actionlib client: set {RigVariable}=/path/to/rig.sh"
         : null;
 

@@ -13,7 +13,7 @@ using Xunit;
 using StdString = RosSharp.RosBridgeClient.MessageTypes.Std.String;
 
 /// <summary>
-/// Every envelope in <c>Operations</c> against the wire format of ROSBRIDGE-NOTES.md §2: field
+/// Every envelope in <c>Operations</c> against the wire format of docs/rosbridge-protocol.md, Operations: field
 /// names, order, and which optional fields are left out when unset.
 /// </summary>
 public class OperationJsonTests
@@ -92,7 +92,7 @@ public class OperationJsonTests
             """{"secs":-1,"nsecs":999999999}"""),
     };
 
-    /// <summary>ROSBRIDGE-NOTES.md §2: each op's required and optional fields, besides <c>op</c>.</summary>
+    /// <summary>docs/rosbridge-protocol.md, Operations: each op's required and optional fields, besides <c>op</c>.</summary>
     private static readonly Dictionary<string, (string[] Required, string[] Optional)> WireFields = new(StringComparer.Ordinal)
     {
         ["advertise"] = (new[] { "topic", "type" }, new[] { "id", "latch", "queue_size" }),

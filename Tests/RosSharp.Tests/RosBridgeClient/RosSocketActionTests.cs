@@ -14,7 +14,7 @@ using Xunit;
 using Xunit.Abstractions;
 using Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
-/// <summary>rosbridge's ROS 2 action operations as RosSocket speaks them (ROSBRIDGE-NOTES.md §3), over real WebSockets.</summary>
+/// <summary>rosbridge's ROS 2 action operations as RosSocket speaks them (docs/rosbridge-protocol.md, ROS 2 actions), over real WebSockets.</summary>
 public class RosSocketActionTests : LoopbackSocketTest
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";

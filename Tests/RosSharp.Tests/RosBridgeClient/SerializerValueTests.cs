@@ -13,7 +13,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>
-/// The value rules of ROSBRIDGE-NOTES.md §1 in both serializers: numbers in their shortest exact
+/// The value rules of docs/rosbridge-protocol.md, Envelope, in both serializers: numbers in their shortest exact
 /// form, NaN and Infinity as <c>null</c> (and <c>null</c> read back as NaN), <c>uint8[]</c> as
 /// base64 (a number list accepted on input), text as UTF-8, and mistyped JSON refused with a
 /// <see cref="RosSerializationException"/> rather than any other exception.
