@@ -15,7 +15,7 @@ using RosSharp.RosBridgeClient.Protocols;
 using Xunit;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 
-// The README's code, as written there, so the documentation cannot drift from the library.
+// The documentation's code, as written there (README.md and docs/porting-from-ros-sharp.md), so it cannot drift from the library; DocumentedExampleTests checks that the pages still show it.
 public class ReadmeExampleTests
 {
     [Fact]
@@ -27,7 +27,7 @@ public class ReadmeExampleTests
         CancellationToken ct = timeout.Token;
         var printed = new List<string>();
 
-        // --- from README.md, "The library in a few lines" (Console.WriteLine captured) ---
+        // --- from README.md, "In code", ROS 2 (Console.WriteLine captured) ---
         await using var socket = new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { AutoConnect = false });
         await socket.ConnectAsync(ct);
 
@@ -50,7 +50,7 @@ public class ReadmeExampleTests
         var handle = await client.SendGoalAsync(new FibonacciGoal { order = 10 }, ct);
         await foreach (var feedback in handle.ReadFeedbackAsync(ct)) printed.Add(string.Join(", ", feedback.partial_sequence));
         var result = await handle.GetResultAsync(TimeSpan.FromSeconds(30), ct);
-        // --- end of the README's code ---
+        // --- end of the documented code ---
 
         Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
         Assert.Equal(new[] { 0, 1, 1, 2, 3, 5, 8, 13, 21, 34, 55 }, result.Result!.sequence);
@@ -66,7 +66,7 @@ public class ReadmeExampleTests
         server.Initialize();
         await serverSocket.PingAsync();
 
-        // --- from README.md, "The library in a few lines" ---
+        // --- from docs/porting-from-ros-sharp.md, "The ROS# face" ---
         var rosSocket = new RosSocket(new WebSocketNetProtocol(session.Bridge.Uri));
         var fibonacciActionClient = new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient("/fibonacci", rosSocket);
         fibonacciActionClient.Initialize();
@@ -75,7 +75,7 @@ public class ReadmeExampleTests
         await fibonacciActionClient.Outcome.WaitAsync(TimeSpan.FromSeconds(30));
         bool success = fibonacciActionClient.lastResultSuccess;
         rosSocket.Close();
-        // --- end of the README's code ---
+        // --- end of the documented code ---
 
         Assert.True(success);
         Assert.Equal("0, 1, 1, 2, 3, 5", fibonacciActionClient.GetResultString());
