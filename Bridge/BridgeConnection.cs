@@ -9,7 +9,6 @@ using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
-using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
@@ -20,6 +19,13 @@ using RosSharp.RosBridgeClient.Serializers;
 /// slow or stalled socket delays its own client and, for a bounded time, those whose messages
 /// fill its queue (backpressure, see <see cref="RosBridgeServerOptions.SendQueueWait"/>).
 /// </summary>
+/// <remarks>
+/// Composed of parts that each keep their own state: <see cref="ConnectionAdmission"/> (its slot
+/// and authentication), <see cref="ConnectionWriter"/> (the socket's one writer),
+/// <see cref="SenderPacing"/> (waiting for the receivers it backs up),
+/// <see cref="DropReporter"/> (telling it what it lost) and <see cref="IdleTimeout"/>.
+/// What stays here is the read loop, the close, and the lifetime that ties them together.
+/// </remarks>
 internal sealed class BridgeConnection
 {
     private const int ReceiveChunk = 16 * 1024;
@@ -35,8 +41,6 @@ internal sealed class BridgeConnection
     // each action's feedback, as a lagging ROS 2 subscriber would.
     private const int FeedbackQueueLength = 10;
 
-    private const string DropReportKind = "Dropped messages for a client that does not keep up";
-
     private readonly WebSocket socket;
     private readonly OperationDispatcher dispatcher;
     private readonly ISerializer serializer;
@@ -45,55 +49,20 @@ internal sealed class BridgeConnection
     private readonly CancellationTokenSource abort = new();
     private readonly RepeatLimiter repeats;
 
+    // Any thread queues here (see SendQueue); only the writer dequeues.
     private readonly SendQueue outgoing;
-    private readonly ConnectionSlots slots;
-    private readonly TimeProvider clock;
+    private readonly ConnectionWriter writer;
+    private readonly ConnectionAdmission admission;
+    private readonly SenderPacing pacing;
+    private readonly DropReporter drops;
+    private readonly IdleTimeout idle;
     private readonly TimeSpan authenticationTimeout;
-    private readonly TimeSpan? idleTimeout;
-    private readonly long maxSendQueueBytes;
-    private readonly TimeSpan sendQueueWait;
-
-    // The connection whose message is being dispatched on this thread: dispatch is synchronous,
-    // so whatever it queues for others (a publish, a call, a goal) is queued by that sender.
-    [ThreadStatic]
-    private static BridgeConnection? dispatching;
-
-    // The clients whose send queues passed their high-water mark with what this client's last
-    // message queued for them; touched only by this client's read loop.
-    private readonly List<BridgeConnection> backedUpReceivers = new();
+    private readonly TimeProvider clock;
     private readonly ConcurrentDictionary<string, SendQueue.Lane> feedbackLanes = new(StringComparer.Ordinal);
-
-    // Drops are told to the client and the log at most once per RepeatedWarningInterval; a drop
-    // inside the interval arms the timer, so the count left at the end of a burst is told too.
-    private readonly RepeatLimiter dropReports;
-    private readonly object dropGate = new();
-    private Timer? dropTimer;
-    private long reportedDrops;
-    private bool dropReportArmed;
     private StatusLevel statusLevel = StatusLevel.Error;
-    private int authenticated;
-
-    // Whether this connection holds a pending slot rather than a client slot, and whether its
-    // deadline to authenticate has passed; both under admission, which the deadline's timer and
-    // the read loop share.
-    private readonly object admission = new();
-    private bool pendingSlot;
-    private bool authenticationTimedOut;
-
-    // When the last frame came from the client (a TimeProvider timestamp); written by the read
-    // loop, read by the idle timer.
-    private long lastReceived;
-
-    // 0 when messages go whole; set by the read loop, read by the writer.
-    private int fragmentSize;
-    private long fragmentedMessages;
-    private long sentMessages;
 
     // Set once when the bridge decides to end this connection itself; read by both loops.
     private volatile Refusal? refusal;
-
-    // The idle check's timer while the connection runs; it re-arms itself.
-    private volatile ITimer? idleTimer;
 
     /// <summary>
     /// A connection that already holds a slot in <paramref name="slots"/>: a pending one when
@@ -102,24 +71,22 @@ internal sealed class BridgeConnection
     public BridgeConnection(long number, string remote, WebSocket socket, OperationDispatcher dispatcher, ISerializer serializer, RosBridgeServerOptions options, ConnectionSlots slots, ILogger logger, TimeProvider? clock = null)
     {
         Number = number;
-        this.slots = slots;
-        this.clock = clock ?? TimeProvider.System;
-        pendingSlot = options.AuthenticationSecret is not null;
-        authenticationTimeout = options.AuthenticationTimeout;
-        idleTimeout = options.IdleTimeout;
         Remote = remote;
+        this.clock = clock ?? TimeProvider.System;
         this.socket = socket;
         this.dispatcher = dispatcher;
         this.serializer = serializer;
         this.logger = logger;
         maxMessageSize = options.MaxMessageSize;
+        authenticationTimeout = options.AuthenticationTimeout;
         outgoing = new SendQueue(options.MaxSendQueueBytes);
-        maxSendQueueBytes = options.MaxSendQueueBytes;
-        sendQueueWait = options.SendQueueWait;
+        writer = new ConnectionWriter(socket, outgoing, options.FragmentSize);
+        admission = new ConnectionAdmission(slots, pendingSlot: options.AuthenticationSecret is not null);
+        pacing = new SenderPacing(number, options.SendQueueWait, this.clock, logger);
+        drops = new DropReporter(number, remote, options.MaxSendQueueBytes, () => outgoing.Dropped, text => SendStatus(StatusLevel.Warning, text, null), logger, options.RepeatedWarningInterval, this.clock);
+        idle = new IdleTimeout(options.IdleTimeout, this.clock);
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
-        fragmentSize = options.FragmentSize ?? 0;
         repeats = new RepeatLimiter(options.RepeatedWarningInterval);
-        dropReports = new RepeatLimiter(options.RepeatedWarningInterval);
     }
 
     /// <summary>
@@ -165,39 +132,30 @@ internal sealed class BridgeConnection
     /// </summary>
     public int? FragmentSize
     {
-        get => Volatile.Read(ref fragmentSize) is int size and > 0 ? size : null;
-        set => Volatile.Write(ref fragmentSize, value ?? 0);
+        get => writer.FragmentSize;
+        set => writer.FragmentSize = value;
     }
 
     /// <summary>Whether the client has passed the <c>auth</c> check (always <c>false</c> on a bridge without a secret).</summary>
-    public bool IsAuthenticated => Volatile.Read(ref authenticated) != 0;
+    public bool IsAuthenticated => admission.IsAuthenticated;
 
     /// <summary>How many topic and feedback messages this client lost because it did not keep up.</summary>
     public long DroppedMessages => outgoing.Dropped;
 
     /// <summary>How many messages the writer has handed to this client's socket so far.</summary>
-    public long SentMessages => Interlocked.Read(ref sentMessages);
+    public long SentMessages => writer.SentMessages;
 
     /// <summary>How many bytes wait in this client's send queue now.</summary>
     public long QueuedBytes => outgoing.Bytes;
 
     /// <summary>How many messages went to this client as <c>fragment</c> series.</summary>
-    public long FragmentedMessages => Interlocked.Read(ref fragmentedMessages);
+    public long FragmentedMessages => writer.FragmentedMessages;
 
     /// <summary>How many messages wait in this client's send queue now.</summary>
     public int QueuedMessages => outgoing.Count;
 
     /// <summary>Whether this connection holds a pending slot (it has to authenticate yet) rather than a client slot.</summary>
-    public bool HoldsPendingSlot
-    {
-        get
-        {
-            lock (admission)
-            {
-                return pendingSlot;
-            }
-        }
-    }
+    public bool HoldsPendingSlot => admission.HoldsPendingSlot;
 
     /// <summary>
     /// Records that the client passed the <c>auth</c> check, trading its pending slot for a
@@ -205,27 +163,11 @@ internal sealed class BridgeConnection
     /// the bridge already serves <see cref="RosBridgeServerOptions.MaxClients"/> clients (then it
     /// is closed with 1013 and a warning is logged).
     /// </summary>
-    public bool MarkAuthenticated()
+    public bool MarkAuthenticated() => admission.TryAuthenticate(() =>
     {
-        lock (admission)
-        {
-            if (authenticationTimedOut)
-            {
-                return false;
-            }
-
-            if (pendingSlot && !slots.TryPromote())
-            {
-                logger.LogWarning("Refused client {Number} ({Remote}) after it authenticated: the bridge already serves its maximum of {MaxClients} clients.", Number, Remote, slots.MaxClients);
-                Close(ConnectionSlots.TryAgainLater, ConnectionSlots.FullReason(slots.MaxClients));
-                return false;
-            }
-
-            pendingSlot = false;
-            Volatile.Write(ref authenticated, 1);
-            return true;
-        }
-    }
+        logger.LogWarning("Refused client {Number} ({Remote}) after it authenticated: the bridge already serves its maximum of {MaxClients} clients.", Number, Remote, admission.MaxClients);
+        Close(ConnectionSlots.TryAgainLater, ConnectionSlots.FullReason(admission.MaxClients));
+    });
 
     /// <summary>Serializes and queues one ROS 2 action feedback message of <paramref name="action"/>, which may be dropped as topic traffic is (see <see cref="SendDroppable(byte[], SendQueue.Lane)"/>).</summary>
     public bool SendFeedback<T>(string action, T envelope) => SendFeedback(action, serializer.Serialize(envelope));
@@ -239,17 +181,17 @@ internal sealed class BridgeConnection
     /// dropped. Nothing is dropped while the send queue has room; when the client lags past its
     /// bound, the lane's oldest messages go first and it keeps its newest <c>queue_length</c>
     /// (see <see cref="SendQueue"/>): a slow subscriber must not hold the bridge's memory. Every
-    /// drop is counted and reported (see <see cref="ReportDrops"/>).
+    /// drop is counted and reported (see <see cref="DropReporter"/>).
     /// </summary>
     public bool SendDroppable(byte[] utf8Json, SendQueue.Lane lane)
     {
         SendOutcome outcome = outgoing.EnqueueDroppable(utf8Json, lane);
         if (outcome is SendOutcome.QueuedAfterDropping or SendOutcome.Dropped)
         {
-            Dropped();
+            drops.Dropped();
         }
 
-        PaceSender();
+        SenderPacing.Queued(Number, outgoing);
 
         return outcome is SendOutcome.Queued or SendOutcome.QueuedAfterDropping;
     }
@@ -271,7 +213,7 @@ internal sealed class BridgeConnection
             Close(WebSocketCloseStatus.PolicyViolation, "too slow: the send queue is full", abortNow: true);
         }
 
-        PaceSender();
+        SenderPacing.Queued(Number, outgoing);
         return outcome == SendOutcome.Queued;
     }
 
@@ -305,14 +247,12 @@ internal sealed class BridgeConnection
     /// <summary>Serves the client until it leaves, the socket breaks or <paramref name="stopping"/> fires; then tells the routers it is gone.</summary>
     public async Task RunAsync(CancellationToken stopping)
     {
-        lastReceived = clock.GetTimestamp();
-        Task writer = WriteLoopAsync();
+        Task writing = WriteLoopAsync();
         string reason;
         using (stopping.Register(static state => ((BridgeConnection)state!).outgoing.Complete(), this))
         using (HoldsPendingSlot ? clock.CreateTimer(static state => ((BridgeConnection)state!).AuthenticationDeadlinePassed(), this, authenticationTimeout, Timeout.InfiniteTimeSpan) : null)
-        using (ITimer? idle = idleTimeout is { } timeout ? clock.CreateTimer(static state => ((BridgeConnection)state!).CheckIdle(), this, timeout, Timeout.InfiniteTimeSpan) : null)
+        using (idle.Start(Idle))
         {
-            idleTimer = idle;
             try
             {
                 reason = await ReadLoopAsync().ConfigureAwait(false);
@@ -337,141 +277,17 @@ internal sealed class BridgeConnection
                 TryCancelAfter(CloseGrace);
             }
 
-            await writer.ConfigureAwait(false);
+            await writing.ConfigureAwait(false);
         }
 
         abort.Dispose();
-        lock (dropGate)
-        {
-            dropTimer?.Dispose();
-            dropTimer = null;
-            dropReportArmed = true; // no more reports from the timer
-        }
-
-        ReportDrops(toClient: false);
+        drops.Stop();
         foreach (string summary in repeats.Flush())
         {
             logger.LogWarning("Client {Number}: {Summary}", Number, summary);
         }
 
         logger.LogInformation("Client {Number} ({Remote}) disconnected: {Reason}.", Number, Remote, reason);
-    }
-
-    // Called after queuing for this client: when that took its queue past the high-water mark,
-    // the client whose message is being dispatched waits for room before it reads its next one.
-    private void PaceSender()
-    {
-        if (dispatching is { } sender && sender.sendQueueWait > TimeSpan.Zero && !sender.backedUpReceivers.Contains(this) && outgoing.NeedsRoom)
-        {
-            sender.backedUpReceivers.Add(this);
-        }
-    }
-
-    /// <summary>
-    /// Backpressure: after a message of this client took others' send queues past their
-    /// high-water mark, its read loop waits — reading nothing more, so TCP slows the client's
-    /// sending — until their writers have taken them down to their low-water mark, for at most
-    /// <see cref="RosBridgeServerOptions.SendQueueWait"/>. It waits for all of them at once, so a
-    /// stalled one does not use up the time of one that reads. A queue that does not come down
-    /// in time is given up on (see <see cref="SendQueue"/>): what comes for it meanwhile is
-    /// dropped by its subscriptions' <c>queue_length</c> as before, and nobody waits for it
-    /// again until it has come down.
-    /// </summary>
-    private async ValueTask WaitForReceiversAsync()
-    {
-        try
-        {
-            if (backedUpReceivers.Count == 1)
-            {
-                await WaitForRoomAsync(backedUpReceivers[0]).ConfigureAwait(false);
-                return;
-            }
-
-            var waits = new Task[backedUpReceivers.Count];
-            for (int i = 0; i < waits.Length; i++)
-            {
-                waits[i] = WaitForRoomAsync(backedUpReceivers[i]).AsTask();
-            }
-
-            await Task.WhenAll(waits).ConfigureAwait(false);
-        }
-        finally
-        {
-            backedUpReceivers.Clear();
-        }
-    }
-
-    private async ValueTask WaitForRoomAsync(BridgeConnection receiver)
-    {
-        if (!await receiver.outgoing.WaitForRoomAsync(sendQueueWait, clock, abort.Token).ConfigureAwait(false))
-        {
-            logger.LogDebug("Client {Number}: stopped waiting for client {Receiver}'s send queue after {Wait}; it is not keeping up.", Number, receiver.Number, sendQueueWait);
-        }
-    }
-
-    private void Dropped()
-    {
-        if (dropReports.Admit(DropReportKind, out _))
-        {
-            ReportDrops(toClient: true);
-            return;
-        }
-
-        lock (dropGate)
-        {
-            if (dropReportArmed)
-            {
-                return;
-            }
-
-            dropReportArmed = true;
-            dropTimer ??= new Timer(static state => ((BridgeConnection)state!).DropReportDue(), this, Timeout.Infinite, Timeout.Infinite);
-            dropTimer.Change(dropReports.Interval, Timeout.InfiniteTimeSpan);
-        }
-    }
-
-    private void DropReportDue()
-    {
-        lock (dropGate)
-        {
-            if (dropTimer is null)
-            {
-                return; // Disconnected; the last count is logged there.
-            }
-
-            dropReportArmed = false;
-        }
-
-        // Admitted unless the timer fired a little early; then it is armed again.
-        Dropped();
-    }
-
-    /// <summary>
-    /// Tells the client (a <c>status</c> warning, if its <c>set_level</c> admits warnings) and
-    /// the log how many of its messages were dropped since the last report. Never blocks on
-    /// the client: the status is queued as a message that is not dropped.
-    /// </summary>
-    private void ReportDrops(bool toClient)
-    {
-        long total;
-        long count;
-        lock (dropGate)
-        {
-            total = outgoing.Dropped;
-            count = total - reportedDrops;
-            reportedDrops = total;
-        }
-
-        if (count <= 0)
-        {
-            return;
-        }
-
-        logger.LogWarning("Client {Number} ({Remote}) is not keeping up: dropped {Count} topic and feedback messages ({Total} in all) as its send queue of {Bytes} bytes was full.", Number, Remote, count, total, maxSendQueueBytes);
-        if (toClient)
-        {
-            SendStatus(StatusLevel.Warning, string.Create(System.Globalization.CultureInfo.InvariantCulture, $"Dropped {count} topic and feedback messages to this client ({total} in all): it reads slower than they come and its send queue of {maxSendQueueBytes} bytes was full; each subscription kept its newest messages (no more than its queue_length, if it set one)."), null);
-        }
     }
 
     private async Task<string> ReadLoopAsync()
@@ -498,7 +314,7 @@ internal sealed class BridgeConnection
         {
             Memory<byte> space = tooLarge ? discard : message.GetMemory(ReceiveChunk);
             ValueWebSocketReceiveResult received = await socket.ReceiveAsync(space, abort.Token).ConfigureAwait(false);
-            Volatile.Write(ref lastReceived, clock.GetTimestamp());
+            idle.Received();
             if (received.MessageType == WebSocketMessageType.Close)
             {
                 return refusal?.Description ?? "closed by the client";
@@ -539,23 +355,18 @@ internal sealed class BridgeConnection
             {
                 // Binary frames are read as JSON text too: rosbridge clients send JSON either way.
                 // Dispatch is synchronous and keeps no reference to the buffer, which is reused below.
-                dispatching = this;
-                try
+                using (pacing.BeginDispatch())
                 {
                     dispatcher.Dispatch(this, message.WrittenMemory);
                 }
-                finally
-                {
-                    dispatching = null;
-                }
             }
 
-            if (backedUpReceivers.Count > 0)
+            if (pacing.MustWait)
             {
-                await WaitForReceiversAsync().ConfigureAwait(false);
+                await pacing.WaitForReceiversAsync(abort.Token).ConfigureAwait(false);
 
                 // Time the bridge spent not reading is not the client's silence (IdleTimeout).
-                Volatile.Write(ref lastReceived, clock.GetTimestamp());
+                idle.Received();
             }
 
             length = 0;
@@ -576,15 +387,7 @@ internal sealed class BridgeConnection
     {
         try
         {
-            while (await outgoing.WaitToReadAsync(abort.Token).ConfigureAwait(false))
-            {
-                while (outgoing.TryDequeue(out byte[] item))
-                {
-                    await SendWholeOrInFragmentsAsync(item).ConfigureAwait(false);
-                    Interlocked.Increment(ref sentMessages);
-                }
-            }
-
+            await writer.DrainAsync(abort.Token).ConfigureAwait(false);
             if (socket.State is WebSocketState.Open or WebSocketState.CloseReceived)
             {
                 Refusal? refused = refusal;
@@ -601,40 +404,11 @@ internal sealed class BridgeConnection
         }
     }
 
-    private async Task SendWholeOrInFragmentsAsync(byte[] item)
-    {
-        // The queue holds bytes without their kind; JSON text always starts with '{', the CBOR
-        // frames of compressed subscriptions with a map byte (0xA0–0xBF). CBOR goes binary and
-        // whole, as rosbridge sends it: a fragment carries a slice of JSON text.
-        if (CborToJson.IsCborMap(item))
-        {
-            await socket.SendAsync(item, WebSocketMessageType.Binary, endOfMessage: true, abort.Token).ConfigureAwait(false);
-            return;
-        }
-
-        if (FragmentSize is not int size || FragmentWriter.Split(item, size) is not { } fragments)
-        {
-            await socket.SendAsync(item, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
-            return;
-        }
-
-        Interlocked.Increment(ref fragmentedMessages);
-        foreach (byte[] fragment in fragments)
-        {
-            await socket.SendAsync(fragment, WebSocketMessageType.Text, endOfMessage: true, abort.Token).ConfigureAwait(false);
-        }
-    }
-
     private void AuthenticationDeadlinePassed()
     {
-        lock (admission)
+        if (!admission.TryTimeOut())
         {
-            if (!pendingSlot)
-            {
-                return;
-            }
-
-            authenticationTimedOut = true;
+            return;
         }
 
         string seconds = authenticationTimeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture);
@@ -642,26 +416,9 @@ internal sealed class BridgeConnection
         Close(WebSocketCloseStatus.PolicyViolation, $"authentication timeout: no valid 'auth' within {seconds} s");
     }
 
-    // Runs when the idle timeout may have passed: closes the connection if nothing came for that
-    // long, or looks again when it would have, counted from the last frame.
-    private void CheckIdle()
+    // The idle timeout passed with nothing from the client.
+    private void Idle(TimeSpan timeout)
     {
-        TimeSpan timeout = idleTimeout!.Value;
-        TimeSpan quiet = clock.GetElapsedTime(Volatile.Read(ref lastReceived));
-        if (quiet < timeout)
-        {
-            try
-            {
-                idleTimer?.Change(timeout - quiet, Timeout.InfiniteTimeSpan);
-            }
-            catch (ObjectDisposedException)
-            {
-                // The connection is over.
-            }
-
-            return;
-        }
-
         if (refusal is not null)
         {
             return;
