@@ -1,0 +1,98 @@
+namespace RosSharp.Tests.Bridge;
+
+using System;
+using System.Threading;
+using System.Threading.Tasks;
+using Microsoft.Extensions.Time.Testing;
+using RosSharp.Bridge;
+using Xunit;
+
+// The sender's side of backpressure: only what a sender's own dispatch queues past a receiver's
+// high-water mark makes that sender wait, and it waits no longer than the receiver needs to
+// come down or the bound allows.
+public class SenderPacingTests
+{
+    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(1);
+
+    private readonly FakeTimeProvider clock = new();
+    private readonly RecordingLoggerProvider log = new();
+    private readonly SendQueue receiver = new(maxBytes: 100);
+
+    [Fact(Timeout = 10_000)]
+    public async Task A_receiver_backed_up_by_the_dispatch_holds_the_sender_until_its_queue_comes_down()
+    {
+        SenderPacing sender = Pacing(Bound);
+        BackUp();
+
+        SenderPacing.Queued(2, receiver); // queued outside any dispatch: nobody's to pace
+        Assert.False(sender.MustWait);
+        using (sender.BeginDispatch())
+        {
+            SenderPacing.Queued(2, receiver);
+            SenderPacing.Queued(2, receiver);
+        }
+
+        Assert.True(sender.MustWait);
+        Task waiting = sender.WaitForReceiversAsync(CancellationToken.None).AsTask();
+        Assert.False(waiting.IsCompleted);
+
+        Assert.True(receiver.TryDequeue(out _));
+        await waiting.WaitAsync(TimeSpan.FromSeconds(5));
+        Assert.False(sender.MustWait);
+    }
+
+    [Fact(Timeout = 10_000)]
+    public async Task A_receiver_that_does_not_come_down_within_the_bound_is_given_up_on()
+    {
+        SenderPacing sender = Pacing(Bound);
+        BackUp();
+        using (sender.BeginDispatch())
+        {
+            SenderPacing.Queued(2, receiver);
+        }
+
+        Task waiting = sender.WaitForReceiversAsync(CancellationToken.None).AsTask();
+        clock.Advance(Bound - TimeSpan.FromMilliseconds(1));
+        Assert.False(waiting.IsCompleted);
+        clock.Advance(TimeSpan.FromMilliseconds(1));
+        await waiting.WaitAsync(TimeSpan.FromSeconds(5));
+
+        // Given up on: a next dispatch does not wait for it again until it has come down.
+        Assert.False(receiver.NeedsRoom);
+        using (sender.BeginDispatch())
+        {
+            SenderPacing.Queued(2, receiver);
+        }
+
+        Assert.False(sender.MustWait);
+    }
+
+    [Fact]
+    public void A_zero_wait_never_paces_and_what_another_thread_queues_meanwhile_does_not_pace_the_sender()
+    {
+        SenderPacing unpaced = Pacing(TimeSpan.Zero);
+        BackUp();
+        using (unpaced.BeginDispatch())
+        {
+            SenderPacing.Queued(2, receiver);
+        }
+
+        Assert.False(unpaced.MustWait);
+
+        SenderPacing sender = Pacing(Bound);
+        using (sender.BeginDispatch())
+        {
+            // A thread of its own, joined inside the dispatch: the queuing surely overlaps it.
+            var elsewhere = new Thread(() => SenderPacing.Queued(2, receiver));
+            elsewhere.Start();
+            Assert.True(elsewhere.Join(TimeSpan.FromSeconds(5)));
+        }
+
+        Assert.False(sender.MustWait);
+    }
+
+    // 60 of 100 bytes: past the high-water mark.
+    private void BackUp() => receiver.EnqueueDroppable(new byte[60], new SendQueue.Lane());
+
+    private SenderPacing Pacing(TimeSpan wait) => new(number: 1, wait, clock, log.CreateLogger("bridge"));
+}
