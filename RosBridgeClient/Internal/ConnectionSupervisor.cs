@@ -28,14 +28,28 @@ internal sealed class ConnectionSupervisor : IDisposable
     private readonly ConnectionHooks hooks;
     private readonly ConnectionRunner runner;
     private readonly CancellationTokenSource lifetime = new();
-    private readonly object stateLock = new();
     private readonly TaskCompletionSource<bool> closed = new(TaskCreationOptions.RunContinuationsAsynchronously);
     private readonly Random jitter = new();
-    private RosSocketState state = RosSocketState.Disconnected;
+
+    // The one lock. It guards the state machine's moves (state, with closeReason set on the move
+    // to Closed) and the start of the one connect attempt (connecting): each is a check and a
+    // write that must be one step, as two threads may race to it (a break on the reader against
+    // one on the writer, a refused auth or a failed connect against the user's close, two
+    // ConnectAsync calls). A lock rather than an owner loop because every caller needs the
+    // result at once and synchronously: RosSocket.State is a property, a move decides on the
+    // caller's thread whether it goes on reconnecting, and Shutdown must have ended everything
+    // waiting before it returns. Held only for those few reads and writes: the hooks, the log
+    // and the connect itself run outside it.
+    private readonly object transitions = new();
+    private volatile RosSocketState state = RosSocketState.Disconnected;
+    private volatile Exception? closeReason;
     private Task? connecting;
-    private SocketConnection? current;
-    private Task? reconnecting;
-    private Exception? closeReason;
+
+    // Each published whole by the one task at a time that starts a connection or a reconnect, read once
+    // by others (a status, the close), with no invariant between them: volatile suffices.
+    private volatile SocketConnection? current;
+    private volatile Task? reconnecting;
+
     private int connectionNumber;
     private volatile bool closeRequested;
 
@@ -65,27 +79,10 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <summary>Counts the connections opened so far (0 before the first).</summary>
     public int ConnectionNumber => Volatile.Read(ref connectionNumber);
 
-    public RosSocketState State
-    {
-        get
-        {
-            lock (stateLock)
-            {
-                return state;
-            }
-        }
-    }
+    public RosSocketState State => state;
 
-    public Exception? CloseReason
-    {
-        get
-        {
-            lock (stateLock)
-            {
-                return closeReason;
-            }
-        }
-    }
+    // Written before the move to Closed publishes it, so whoever sees Closed sees the reason.
+    public Exception? CloseReason => closeReason;
 
     public Task Completion => closed.Task;
 
@@ -95,7 +92,8 @@ internal sealed class ConnectionSupervisor : IDisposable
     public Task ConnectAsync(CancellationToken cancellationToken)
     {
         Task attempt;
-        lock (stateLock)
+        Task<Task>? starting = null;
+        lock (transitions)
         {
             // A closed socket never opens again: only an attempt that is failing, or has failed,
             // is worth awaiting, for its own reason; a connection that was made and closed is not.
@@ -104,10 +102,18 @@ internal sealed class ConnectionSupervisor : IDisposable
                 return Task.FromException(ClosedError());
             }
 
-            connecting ??= ConnectCoreAsync();
+            if (connecting is null)
+            {
+                starting = new Task<Task>(ConnectCoreAsync);
+                connecting = starting.Unwrap();
+            }
+
             attempt = connecting;
         }
 
+        // Started here, on the caller's thread as before, but outside the lock: its first step
+        // tells the move to Connecting, and the hooks are told under no lock.
+        starting?.RunSynchronously(TaskScheduler.Default);
         return cancellationToken.CanBeCanceled ? Waits.WaitAsync(attempt, cancellationToken) : attempt;
     }
 
@@ -117,12 +123,7 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <summary>Notes a <c>status</c> from the bridge: an error while an <c>auth</c> awaits its answer says why it was refused.</summary>
     public void NoteStatus(RosStatusMessage status)
     {
-        SocketConnection? connection;
-        lock (stateLock)
-        {
-            connection = current;
-        }
-
+        SocketConnection? connection = current;
         if (connection is { AwaitingAuthentication: true } && status.Level == "error")
         {
             connection.RefusalText = status.Text;
@@ -132,14 +133,9 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <summary>Sends what is queued, within <paramref name="grace"/>, then closes the connection and ends everything waiting on it.</summary>
     public async Task CloseAsync(TimeSpan grace, CancellationToken cancellationToken = default)
     {
-        Task? running;
-        Task? receiving;
-        lock (stateLock)
-        {
-            bool open = state != RosSocketState.Closed;
-            running = open ? current?.Writer : null;
-            receiving = open ? current?.Reader : null;
-        }
+        SocketConnection? open = state != RosSocketState.Closed ? current : null;
+        Task? running = open?.Writer;
+        Task? receiving = open?.Reader;
 
         // From here on, the end of the stream is the close we asked for, not a lost connection.
         closeRequested = true;
@@ -186,11 +182,7 @@ internal sealed class ConnectionSupervisor : IDisposable
         }
 
         Shutdown(null);
-        Task? retrying;
-        lock (stateLock)
-        {
-            retrying = reconnecting;
-        }
+        Task? retrying = reconnecting;
 
         // A reconnect under way stops at the lifetime's end; the transport must be free of it first.
         if (retrying is not null)
@@ -198,11 +190,7 @@ internal sealed class ConnectionSupervisor : IDisposable
             await WithinGraceAsync(retrying, grace, "The reconnect under way did not stop").ConfigureAwait(false);
         }
 
-        SocketConnection? last;
-        lock (stateLock)
-        {
-            last = current;
-        }
+        SocketConnection? last = current;
 
         await WithinGraceAsync(protocol.DisposeAsync().AsTask(), grace, "The transport did not finish closing").ConfigureAwait(false);
         if (last is not null)
@@ -281,11 +269,7 @@ internal sealed class ConnectionSupervisor : IDisposable
     private void StartConnection(bool restore)
     {
         var connection = new SocketConnection(Lifetime, restore, Interlocked.Increment(ref connectionNumber));
-        lock (stateLock)
-        {
-            current = connection;
-        }
-
+        current = connection;
         runner.Run(connection);
     }
 
@@ -325,10 +309,7 @@ internal sealed class ConnectionSupervisor : IDisposable
 
         log.Warn($"Lost the connection to {Uri} ({lost.Cause}); reconnecting.");
         hooks.Lost(lost);
-        lock (stateLock)
-        {
-            reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
-        }
+        reconnecting = Task.Run(() => ReconnectAsync(connection, lost));
     }
 
     /// <summary>
@@ -445,17 +426,11 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// <summary>Ends everything that waits on this connection, once: calls fail, goals end, queued messages fail.</summary>
     private void Shutdown(Exception? reason)
     {
-        lock (stateLock)
+        if (!MoveTo(RosSocketState.Closed, reason, out bool moved) || !moved)
         {
-            if (state == RosSocketState.Closed)
-            {
-                return;
-            }
-
-            closeReason = reason;
+            return;
         }
 
-        SetState(RosSocketState.Closed);
         lifetime.Cancel();
         outgoing.Complete();
         var lost = reason as RosConnectionException ?? new RosConnectionException(Uri, reason?.Message.TrimEnd('.') ?? "the socket was closed", reason);
@@ -476,9 +451,18 @@ internal sealed class ConnectionSupervisor : IDisposable
 
     /// <summary>Moves to <paramref name="next"/>; nothing leaves <see cref="RosSocketState.Closed"/>.</summary>
     /// <returns>Whether the state is now <paramref name="next"/>.</returns>
-    private bool SetState(RosSocketState next)
+    private bool SetState(RosSocketState next) => MoveTo(next, null, out _);
+
+    /// <summary>
+    /// Moves to <paramref name="next"/>, with <paramref name="reason"/> when that is
+    /// <see cref="RosSocketState.Closed"/>; nothing leaves Closed. The move is one step, so of
+    /// two racing to close only one goes on to end everything, with its own reason.
+    /// </summary>
+    /// <returns>Whether the state is now <paramref name="next"/>; <paramref name="moved"/> says whether this call moved it.</returns>
+    private bool MoveTo(RosSocketState next, Exception? reason, out bool moved)
     {
-        lock (stateLock)
+        moved = false;
+        lock (transitions)
         {
             if (state == next)
             {
@@ -490,7 +474,13 @@ internal sealed class ConnectionSupervisor : IDisposable
                 return false;
             }
 
+            if (next == RosSocketState.Closed)
+            {
+                closeReason = reason;
+            }
+
             state = next;
+            moved = true;
         }
 
         hooks.StateChanged(next);
