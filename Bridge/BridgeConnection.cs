@@ -2,7 +2,6 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
-using System.Collections.Generic;
 using System.Globalization;
 using System.Collections.Concurrent;
 using System.Net.WebSockets;

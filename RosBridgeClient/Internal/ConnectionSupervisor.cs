@@ -45,8 +45,9 @@ internal sealed class ConnectionSupervisor : IDisposable
     private volatile Exception? closeReason;
     private Task? connecting;
 
-    // Each published whole by the one task at a time that starts a connection or a reconnect, read once
-    // by others (a status, the close), with no invariant between them: volatile suffices.
+    // Each published whole by the one task at a time that starts a connection or a reconnect,
+    // read once by others (a status, the close), with no invariant between them: volatile
+    // suffices.
     private volatile SocketConnection? current;
     private volatile Task? reconnecting;
 
