@@ -21,7 +21,25 @@ internal sealed class GoalHandleCore<TFeedback, TOutcome>
 
     private readonly TaskCompletionSource<TOutcome> outcome = new(TaskCreationOptions.RunContinuationsAsynchronously);
 
+    // The outcome as the dialect-neutral interface sees it, made once on first use.
+    private Task? view;
+
     public Task<TOutcome> Outcome => outcome.Task;
+
+    /// <summary>
+    /// The outcome through an interface it implements (<c>IGoalResult</c>): one task for every
+    /// caller, as <see cref="Outcome"/> is (a task of a record is no task of its interface).
+    /// </summary>
+    public Task<TView> OutcomeAs<TView>()
+        where TView : class
+    {
+        if (Volatile.Read(ref view) is null)
+        {
+            Interlocked.CompareExchange(ref view, Upcast<TView>(outcome.Task), null);
+        }
+
+        return (Task<TView>)view!;
+    }
 
     public bool IsDone => outcome.Task.IsCompleted;
 
@@ -49,6 +67,10 @@ internal sealed class GoalHandleCore<TFeedback, TOutcome>
         }
     }
 
+    public async Task<TView> WaitAsAsync<TView>(TimeSpan timeout, string goalId, CancellationToken cancellationToken)
+        where TView : class =>
+        (TView)(object)(await WaitAsync(timeout, goalId, cancellationToken).ConfigureAwait(false))!;
+
     public async Task<TOutcome> WaitAsync(TimeSpan timeout, string goalId, CancellationToken cancellationToken)
     {
         using var wait = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
@@ -65,4 +87,8 @@ internal sealed class GoalHandleCore<TFeedback, TOutcome>
         cancellationToken.ThrowIfCancellationRequested();
         throw new RosTimeoutException($"Goal {goalId} did not end within {timeout.TotalSeconds:0.###} s.");
     }
+
+    private static async Task<TView> Upcast<TView>(Task<TOutcome> task)
+        where TView : class =>
+        (TView)(object)(await task.ConfigureAwait(false))!;
 }

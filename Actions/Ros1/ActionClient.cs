@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.Actionlib;
@@ -31,7 +32,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyncDisposable
+public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoal, TFeedback, TResult>
     where TGoal : Message, new()
     where TFeedback : Message, new()
     where TResult : Message, new()
@@ -130,6 +131,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
         return false;
     }
+
+    /// <inheritdoc />
+    async Task<IGoalHandle<TFeedback, TResult>> IActionClient<TGoal, TFeedback, TResult>.SendGoalAsync(TGoal goal, CancellationToken cancellationToken) =>
+        await SendGoalAsync(goal, cancellationToken).ConfigureAwait(false);
 
     /// <summary>Waits for the connection, then sends <paramref name="goal"/> as <see cref="SendGoal(TGoal, Action{TFeedback}?, Action{GoalResult{TResult}}?, Action{ActionStatus}?)"/> does.</summary>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>

@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
@@ -33,7 +34,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
+public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
     where TGoal : Message, new()
     where TFeedback : Message, new()
     where TResult : Message, new()

@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
@@ -23,7 +24,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class GoalContext<TGoal, TFeedback, TResult>
+public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal, TFeedback, TResult>
     where TGoal : Message, new()
     where TFeedback : Message, new()
     where TResult : Message, new()
@@ -54,6 +55,15 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
 
     /// <summary>The text of the last transition, as the status array carries it.</summary>
     public string StatusText => goal.Text;
+
+    /// <summary>Where the goal stands, in words both dialects share (<see cref="Status"/> is the dialect's own).</summary>
+    public GoalState State => NeutralStatus.State(Status);
+
+    /// <inheritdoc />
+    Enum IGoalContext<TGoal, TFeedback, TResult>.DialectStatus => Status;
+
+    /// <inheritdoc />
+    string IGoalContext<TGoal, TFeedback, TResult>.GoalId => Id;
 
     /// <summary>Fires when a client asks to cancel the goal, a newer goal preempts it, the server stops, or its connection to rosbridge is lost.</summary>
     public CancellationToken CancellationToken => goal.Token;
@@ -112,6 +122,15 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
     /// <paramref name="result"/> (a partial result, if any) goes to the client.
     /// </summary>
     public bool SetCanceled(TResult? result = null, string text = "") => Apply(GoalEvent.Canceled, result, text, out _);
+
+    /// <inheritdoc />
+    bool IGoalContext<TGoal, TFeedback, TResult>.SetSucceeded(TResult result) => SetSucceeded(result);
+
+    /// <inheritdoc />
+    bool IGoalContext<TGoal, TFeedback, TResult>.SetCanceled(TResult? result) => SetCanceled(result);
+
+    /// <inheritdoc />
+    bool IGoalContext<TGoal, TFeedback, TResult>.SetAborted(TResult? result, string? reason) => SetAborted(result, reason ?? "");
 
     /// <summary>
     /// Applies <paramref name="trigger"/> if actionlib's state machine allows it from where the

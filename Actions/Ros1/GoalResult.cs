@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros1;
 
 using System;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.Actionlib;
 
@@ -20,9 +21,15 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// The server's text for the end, as its status carries it (empty when it gave none), or the
 /// client's reason for <see cref="ActionStatus.LOST"/>; never <c>null</c> in ROS 1.
 /// </param>
-public sealed record GoalResult<TResult>(ActionStatus Status, TResult? Result, string? StatusText)
+public sealed record GoalResult<TResult>(ActionStatus Status, TResult? Result, string? StatusText) : IGoalResult<TResult>
     where TResult : class
 {
+    /// <summary>The end in words both dialects share: preempted and recalled are <see cref="GoalOutcome.Canceled"/>.</summary>
+    public GoalOutcome Outcome => NeutralStatus.Outcome(Status);
+
+    /// <inheritdoc />
+    Enum IGoalResult<TResult>.DialectStatus => Status;
+
     /// <summary>Whether the goal succeeded.</summary>
     public bool Succeeded => Status == ActionStatus.SUCCEEDED;
 

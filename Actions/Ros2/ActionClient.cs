@@ -5,6 +5,7 @@ using System.Diagnostics;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.MessageTypes.Rosapi;
@@ -28,7 +29,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyncDisposable
+public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoal, TFeedback, TResult>
     where TGoal : Message
     where TFeedback : Message
     where TResult : Message
@@ -168,6 +169,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
             await Task.Delay(left < PollInterval ? left : PollInterval, cancellationToken).ConfigureAwait(false);
         }
     }
+
+    /// <inheritdoc />
+    async Task<IGoalHandle<TFeedback, TResult>> IActionClient<TGoal, TFeedback, TResult>.SendGoalAsync(TGoal goal, CancellationToken cancellationToken) =>
+        await SendGoalAsync(goal, cancellationToken).ConfigureAwait(false);
 
     /// <summary>Waits for the connection, then sends <paramref name="goal"/>.</summary>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>

@@ -31,7 +31,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
+public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
     where TGoal : Message
     where TFeedback : Message
     where TResult : Message, new()

@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros2;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actionlib;
@@ -21,7 +22,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class GoalContext<TGoal, TFeedback, TResult>
+public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal, TFeedback, TResult>
     where TGoal : Message
     where TFeedback : Message
     where TResult : Message, new()
@@ -54,6 +55,12 @@ public sealed class GoalContext<TGoal, TFeedback, TResult>
 
     /// <summary>Where the goal stands; <see cref="ActionStatus.STATUS_UNKNOWN"/> until it is accepted or rejected.</summary>
     public ActionStatus Status => goal.State;
+
+    /// <summary>Where the goal stands, in words both dialects share (<see cref="Status"/> is the dialect's own).</summary>
+    public GoalState State => NeutralStatus.State(Status);
+
+    /// <inheritdoc />
+    Enum IGoalContext<TGoal, TFeedback, TResult>.DialectStatus => Status;
 
     /// <summary>Fires when the client asks to cancel the goal, or the server stops.</summary>
     public CancellationToken CancellationToken => goal.Token;

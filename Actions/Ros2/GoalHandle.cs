@@ -4,6 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actionlib;
@@ -15,7 +16,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// </summary>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class GoalHandle<TFeedback, TResult>
+public sealed class GoalHandle<TFeedback, TResult> : IGoalHandle<TFeedback, TResult>
     where TResult : class
 {
     private readonly GoalHandleCore<TFeedback, GoalResult<TResult>> core = new();
@@ -46,6 +47,15 @@ public sealed class GoalHandle<TFeedback, TResult>
     /// </summary>
     public ActionStatus Status => state.State;
 
+    /// <summary>Where the goal stands, in words both dialects share (<see cref="Status"/> is the dialect's own).</summary>
+    public GoalState State => NeutralStatus.State(Status);
+
+    /// <inheritdoc />
+    Enum IGoalHandle<TFeedback, TResult>.DialectStatus => Status;
+
+    /// <inheritdoc />
+    Task<IGoalResult<TResult>> IGoalHandle<TFeedback, TResult>.Result => core.OutcomeAs<IGoalResult<TResult>>();
+
     /// <summary>Completes with the goal's end. It never fails: a refusal or a lost connection is an aborted result with an error.</summary>
     public Task<GoalResult<TResult>> Result => core.Outcome;
 
@@ -53,6 +63,10 @@ public sealed class GoalHandle<TFeedback, TResult>
     /// <exception cref="RosTimeoutException">The goal had not ended by then; it goes on.</exception>
     public Task<GoalResult<TResult>> GetResultAsync(TimeSpan timeout, CancellationToken cancellationToken = default) =>
         core.WaitAsync(timeout, GoalId, cancellationToken);
+
+    /// <inheritdoc />
+    Task<IGoalResult<TResult>> IGoalHandle<TFeedback, TResult>.GetResultAsync(TimeSpan timeout, CancellationToken cancellationToken) =>
+        core.WaitAsAsync<IGoalResult<TResult>>(timeout, GoalId, cancellationToken);
 
     /// <summary>
     /// The feedback as it arrives, ending when the goal ends. Meant for one reader; a reader that

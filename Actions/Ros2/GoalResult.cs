@@ -1,5 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
+using System;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actionlib;
 
@@ -11,9 +13,15 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <param name="Status">The terminal status: succeeded, canceled or aborted (a refused goal, or a lost connection, ends as aborted).</param>
 /// <param name="Result">The result message, when the server sent one (also for canceled and most aborted goals).</param>
 /// <param name="Error">Why the goal failed, when it did: the bridge's or server's text, or the connection's end.</param>
-public sealed record GoalResult<TResult>(ActionStatus Status, TResult? Result, string? Error)
+public sealed record GoalResult<TResult>(ActionStatus Status, TResult? Result, string? Error) : IGoalResult<TResult>
     where TResult : class
 {
+    /// <summary>The end in words both dialects share.</summary>
+    public GoalOutcome Outcome => NeutralStatus.Outcome(Status);
+
+    /// <inheritdoc />
+    Enum IGoalResult<TResult>.DialectStatus => Status;
+
     /// <summary>Whether the goal succeeded.</summary>
     public bool Succeeded => Status == ActionStatus.STATUS_SUCCEEDED;
 
