@@ -9,9 +9,12 @@ using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions;
 using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
+using RosSharp.Samples.Fibonacci.Ros1;
+using RosSharp.Samples.Fibonacci.Ros2;
 
 var connection = new ConnectionOptions();
 var order = new Option<int>("--order")
@@ -69,86 +72,105 @@ root.SetAction(async (parsed, stop) =>
         statusShown |= line.StartsWith("Status: ", StringComparison.Ordinal);
         progress.WriteLine(line);
     };
-    IFibonacciActionClient client = parsed.GetValue(connection.Ros) == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, socket, output)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, socket, output);
-    // The real ROS 2 bridge never answers a goal to an action nobody serves: ask first.
-    TimeSpan serverWait = parsed.GetValue(serverTimeout) ?? TimeSpan.FromSeconds(5);
-    bool serverKnown = false;
-    if (serverWait > TimeSpan.Zero)
+    return parsed.GetValue(connection.Ros) == 1
+        ? await RunAsync(Ros1Fibonacci.CreateClient(socket, actionName), Ros1Fibonacci.Messages)
+        : await RunAsync(Ros2Fibonacci.CreateClient(socket, actionName), Ros2Fibonacci.Messages);
+
+    // One goal through either dialect's client: the same code, whichever dialect the client speaks.
+    async Task<int> RunAsync<TGoal, TFeedback, TResult>(IActionClient<TGoal, TFeedback, TResult> client, FibonacciMessages<TGoal, TFeedback, TResult> messages)
+        where TResult : class
     {
-        try
+        using IActionClient<TGoal, TFeedback, TResult> owned = client;
+
+        // The real ROS 2 bridge never answers a goal to an action nobody serves: ask first.
+        TimeSpan serverWait = parsed.GetValue(serverTimeout) ?? TimeSpan.FromSeconds(5);
+        bool serverKnown = false;
+        if (serverWait > TimeSpan.Zero)
         {
-            if (!await client.WaitForServerAsync(serverWait, stop))
+            try
             {
-                Console.Error.WriteLine($"no action server {actionName} answered within {serverWait.TotalSeconds:0.###} s");
-                return ProgramRunner.UsageOrConnectionError;
+                if (!await client.WaitForServerAsync(serverWait, stop))
+                {
+                    Console.Error.WriteLine($"no action server {actionName} answered within {serverWait.TotalSeconds:0.###} s");
+                    return ProgramRunner.UsageOrConnectionError;
+                }
+
+                serverKnown = true;
+            }
+            catch (RosapiUnavailableException e)
+            {
+                Console.Error.WriteLine($"warning: {e.Message}; sending the goal anyway");
+            }
+            catch (OperationCanceledException) when (stop.IsCancellationRequested)
+            {
+                Console.Error.WriteLine("Interrupted before the goal was sent.");
+                return 1;
+            }
+        }
+
+        (IGoalHandle<TFeedback, TResult> goal, Task<FibonacciOutcome> outcome) = await FibonacciGoals.SendAsync(client, messages, goalOrder, output, CancellationToken.None);
+
+        TimeSpan? cancelDelay = parsed.GetValue(cancelAfter);
+        if (cancelDelay is { } delay)
+        {
+            _ = Task.Delay(delay, stop).ContinueWith(
+                _ =>
+                {
+                    progress.WriteLine("Canceling the goal.");
+                    Observe(goal.CancelAsync());
+                },
+                CancellationToken.None,
+                TaskContinuationOptions.OnlyOnRanToCompletion,
+                TaskScheduler.Default);
+        }
+
+        TimeSpan limit = parsed.GetValue(timeout) ?? TimeSpan.FromSeconds(30);
+        Task finished = await Task.WhenAny(outcome, Task.Delay(limit, stop));
+        progress.Complete();
+        if (finished != outcome)
+        {
+            if (stop.IsCancellationRequested)
+            {
+                try
+                {
+                    await goal.CancelAsync();
+                }
+                catch (RosConnectionException)
+                {
+                    // The connection is gone: there is no server left to tell.
+                }
+
+                Console.Error.WriteLine("Interrupted; asked the server to cancel the goal.");
+                return 1;
             }
 
-            serverKnown = true;
+            Console.Error.WriteLine(serverKnown
+                ? $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone."
+                : $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone, or there may be none.");
+            return ProgramRunner.UsageOrConnectionError;
         }
-        catch (RosapiUnavailableException e)
+
+        FibonacciOutcome result = await outcome;
+        if (!statusShown)
         {
-            Console.Error.WriteLine($"warning: {e.Message}; sending the goal anyway");
+            // A goal that ended here without a result from the server (canceled before it left,
+            // lost) prints no result lines; its status is still worth a line.
+            Console.WriteLine("Status: " + result.Status);
         }
-        catch (OperationCanceledException) when (stop.IsCancellationRequested)
+
+        bool asAsked = cancelDelay is null ? result.Succeeded : result.Canceled;
+        if (!asAsked)
         {
-            Console.Error.WriteLine("Interrupted before the goal was sent.");
-            return 1;
-        }
-    }
-
-    client.SendGoal(goalOrder);
-    Task<FibonacciOutcome> outcome = client.Outcome;
-
-    TimeSpan? cancelDelay = parsed.GetValue(cancelAfter);
-    if (cancelDelay is { } delay)
-    {
-        _ = Task.Delay(delay, stop).ContinueWith(
-            _ =>
-            {
-                progress.WriteLine("Canceling the goal.");
-                client.CancelGoal();
-            },
-            CancellationToken.None,
-            TaskContinuationOptions.OnlyOnRanToCompletion,
-            TaskScheduler.Default);
-    }
-
-    TimeSpan limit = parsed.GetValue(timeout) ?? TimeSpan.FromSeconds(30);
-    Task finished = await Task.WhenAny(outcome, Task.Delay(limit, stop));
-    progress.Complete();
-    if (finished != outcome)
-    {
-        if (stop.IsCancellationRequested)
-        {
-            client.CancelGoal();
-            Console.Error.WriteLine("Interrupted; asked the server to cancel the goal.");
-            return 1;
+            Console.Error.WriteLine($"The goal ended {result.Status}" + (result.Error is null ? "." : $": {result.Error}"));
         }
 
-        Console.Error.WriteLine(serverKnown
-            ? $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone."
-            : $"error: the goal did not end within {limit.TotalSeconds:0.###} s; the action server {actionName} may be gone, or there may be none.");
-        return ProgramRunner.UsageOrConnectionError;
+        await socket.CloseAsync();
+        return asAsked ? 0 : 1;
     }
-
-    FibonacciOutcome result = await outcome;
-    if (!statusShown)
-    {
-        // A goal that ended here without a result from the server (canceled before it left,
-        // lost) runs no result hook; its status is still worth a line.
-        Console.WriteLine("Status: " + result.Status);
-    }
-
-    bool asAsked = cancelDelay is null ? result.Succeeded : result.Canceled;
-    if (!asAsked)
-    {
-        Console.Error.WriteLine($"The goal ended {result.Status}" + (result.Error is null ? "." : $": {result.Error}"));
-    }
-
-    await socket.CloseAsync();
-    return asAsked ? 0 : 1;
 });
 
 return await ProgramRunner.RunAsync(root, args);
+
+// A cancel nobody awaits: its failure (a closed socket) is the socket's news, already told.
+static void Observe(Task task) =>
+    _ = task.ContinueWith(static t => _ = t.Exception, CancellationToken.None, TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously, TaskScheduler.Default);

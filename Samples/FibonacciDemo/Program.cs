@@ -6,9 +6,12 @@ using System.Threading;
 using System.Threading.Tasks;
 using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
+using RosSharp.Samples.Fibonacci.Ros1;
+using RosSharp.Samples.Fibonacci.Ros2;
 
 var ros = new Option<int>("--ros") { Description = "ROS generation: 1 (actionlib over topics) or 2 (rosbridge action operations)", DefaultValueFactory = _ => 2 };
 ros.AcceptOnlyFromAmong("1", "2");
@@ -35,32 +38,36 @@ root.SetAction(async (parsed, stop) =>
     await clientSocket.ConnectAsync(stop);
 
     var serverLog = new Log(line => Console.WriteLine("[server] " + line));
-    IFibonacciActionServer server = dialect == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(actionName, serverSocket, serverLog)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer(actionName, serverSocket, serverLog);
-    server.StepDelay = delay;
-    server.Initialize();
+    await using IActionServer server = dialect == 1
+        ? Ros1Fibonacci.CreateServer(serverSocket, actionName, delay, serverLog)
+        : Ros2Fibonacci.CreateServer(serverSocket, actionName, delay, serverLog);
+    server.Start();
     // The client's goal must not overtake the server's advertisement on its way through the bridge.
     await serverSocket.PingAsync(cancellationToken: stop);
 
-    Action<string> clientOutput = line => Console.WriteLine("[client] " + line);
-    IFibonacciActionClient client = dialect == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionClient(actionName, clientSocket, clientOutput)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionClient(actionName, clientSocket, clientOutput);
-    client.SendGoal(goalOrder);
+    return dialect == 1
+        ? await RoundTripAsync(Ros1Fibonacci.CreateClient(clientSocket, actionName), Ros1Fibonacci.Messages)
+        : await RoundTripAsync(Ros2Fibonacci.CreateClient(clientSocket, actionName), Ros2Fibonacci.Messages);
 
-    TimeSpan limit = TimeSpan.FromSeconds(10) + TimeSpan.FromTicks(delay.Ticks * Math.Max(goalOrder, 1));
-    Task<FibonacciOutcome> outcome = client.Outcome;
-    if (await Task.WhenAny(outcome, Task.Delay(limit, stop)) != outcome)
+    // The client's half, the same code for either dialect.
+    async Task<int> RoundTripAsync<TGoal, TFeedback, TResult>(IActionClient<TGoal, TFeedback, TResult> client, FibonacciMessages<TGoal, TFeedback, TResult> messages)
+        where TResult : class
     {
-        Console.Error.WriteLine($"error: the goal did not end within {limit.TotalSeconds:0.#} s.");
-        return ProgramRunner.UsageOrConnectionError;
-    }
+        using IActionClient<TGoal, TFeedback, TResult> owned = client;
+        (_, Task<FibonacciOutcome> outcome) = await FibonacciGoals.SendAsync(client, messages, goalOrder, line => Console.WriteLine("[client] " + line), stop);
 
-    FibonacciOutcome result = await outcome;
-    server.Terminate();
-    Console.WriteLine(result.Succeeded ? "Demo finished: the goal succeeded." : $"Demo finished: the goal ended {result.Status}" + (result.Error is null ? "." : $": {result.Error}"));
-    return result.Succeeded ? 0 : 1;
+        TimeSpan limit = TimeSpan.FromSeconds(10) + TimeSpan.FromTicks(delay.Ticks * Math.Max(goalOrder, 1));
+        if (await Task.WhenAny(outcome, Task.Delay(limit, stop)) != outcome)
+        {
+            Console.Error.WriteLine($"error: the goal did not end within {limit.TotalSeconds:0.#} s.");
+            return ProgramRunner.UsageOrConnectionError;
+        }
+
+        FibonacciOutcome result = await outcome;
+        await server.StopAsync();
+        Console.WriteLine(result.Succeeded ? "Demo finished: the goal succeeded." : $"Demo finished: the goal ended {result.Status}" + (result.Error is null ? "." : $": {result.Error}"));
+        return result.Succeeded ? 0 : 1;
+    }
 });
 
 return await ProgramRunner.RunAsync(root, args);

@@ -5,8 +5,11 @@ using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeClient;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.Samples.Fibonacci;
 using RosSharp.Samples.Fibonacci.CommandLine;
+using RosSharp.Samples.Fibonacci.Ros1;
+using RosSharp.Samples.Fibonacci.Ros2;
 
 var connection = new ConnectionOptions();
 var step = new Option<TimeSpan?>("--step")
@@ -41,15 +44,10 @@ root.SetAction(async (parsed, stop) =>
     int ros = parsed.GetValue(connection.Ros);
     string actionName = parsed.GetValue(connection.Action)!;
     var log = new Log(line => Console.WriteLine(line));
-    IFibonacciActionServer server = ros == 1
-        ? new RosSharp.Samples.Fibonacci.Ros1.FibonacciActionServer(actionName, socket, log)
-        : new RosSharp.Samples.Fibonacci.Ros2.FibonacciActionServer(actionName, socket, log);
-    if (parsed.GetValue(step) is { } delay)
-    {
-        server.StepDelay = delay;
-    }
-
-    server.Initialize();
+    await using IActionServer server = ros == 1
+        ? Ros1Fibonacci.CreateServer(socket, actionName, parsed.GetValue(step), log)
+        : Ros2Fibonacci.CreateServer(socket, actionName, parsed.GetValue(step), log);
+    server.Start();
     Console.WriteLine($"Fibonacci action server (ROS {ros}) on {actionName} at {socket.Uri}. Waiting for goals; Ctrl+C stops.");
     var stopped = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
     using (stop.Register(() => stopped.TrySetResult(true)))
@@ -57,7 +55,7 @@ root.SetAction(async (parsed, stop) =>
         await Task.WhenAny(stopped.Task, socket.Completion);
     }
 
-    server.Terminate();
+    await server.StopAsync();
     if (!stop.IsCancellationRequested)
     {
         Console.Error.WriteLine("error: the connection to rosbridge was lost" + (socket.CloseReason is null ? "." : $": {socket.CloseReason.Message}"));

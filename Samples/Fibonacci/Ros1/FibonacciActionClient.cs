@@ -10,7 +10,7 @@ using RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The ROS 1 Fibonacci client of the reference; it also prints feedback and the result as they arrive.</summary>
-public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionClient
+public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
 {
     /// <summary>The order <see cref="GetActionGoal"/> puts into the goal.</summary>
     public int fibonacciOrder;
@@ -42,19 +42,14 @@ public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActi
         goalStatus = new GoalStatus();
     }
 
-    /// <inheritdoc />
+    /// <summary>Completes when the goal sent last has ended, in the words both dialects share.</summary>
     public Task<FibonacciOutcome> Outcome => (Result ?? throw new InvalidOperationException("No goal was sent.")).ContinueWith(
-        t => new FibonacciOutcome(
-            t.Result.Status.ToString(),
-            t.Result.Succeeded,
-            t.Result.Status is ActionStatus.PREEMPTED or ActionStatus.RECALLED,
-            t.Result.Result?.sequence ?? Array.Empty<int>(),
-            t.Result.Error),
+        t => FibonacciOutcome.From(t.Result, r => r.sequence ?? Array.Empty<int>()),
         CancellationToken.None,
         TaskContinuationOptions.ExecuteSynchronously,
         TaskScheduler.Default);
 
-    /// <inheritdoc />
+    /// <summary>Sends a goal of <paramref name="order"/>; its end is <see cref="Outcome"/>.</summary>
     public void SendGoal(int order)
     {
         fibonacciOrder = order;

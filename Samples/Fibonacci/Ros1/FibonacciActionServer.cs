@@ -14,7 +14,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// The ROS 1 Fibonacci server of the reference, with its defects fixed: each goal has its own
 /// cancellation, made before the worker starts, and the result always carries its status and id.
 /// </summary>
-public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionServer
+public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
 {
     private CancellationTokenSource goalCanceled = new();
 

@@ -12,7 +12,7 @@ using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The ROS 2 Fibonacci client of the reference, printing feedback and the result as they arrive.</summary>
-public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionClient
+public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
 {
     private readonly Action<string> output;
 
@@ -45,19 +45,14 @@ public class FibonacciActionClient : ActionClient<FibonacciAction, FibonacciActi
     /// <inheritdoc />
     public override FibonacciActionGoal GetActionGoal() => action.action_goal;
 
-    /// <inheritdoc />
+    /// <summary>Completes when the goal sent last has ended, in the words both dialects share.</summary>
     public Task<FibonacciOutcome> Outcome => (Result ?? throw new InvalidOperationException("No goal was sent.")).ContinueWith(
-        t => new FibonacciOutcome(
-            t.Result.Status.ToString(),
-            t.Result.Succeeded,
-            t.Result.Status == ActionStatus.STATUS_CANCELED,
-            t.Result.Result?.sequence ?? Array.Empty<int>(),
-            t.Result.Error),
+        t => FibonacciOutcome.From(t.Result, r => r.sequence ?? Array.Empty<int>()),
         CancellationToken.None,
         TaskContinuationOptions.ExecuteSynchronously,
         TaskScheduler.Default);
 
-    /// <inheritdoc />
+    /// <summary>Sends a goal of <paramref name="order"/>; its end is <see cref="Outcome"/>.</summary>
     public void SendGoal(int order)
     {
         SetActionGoal(new FibonacciGoal { order = order });

@@ -16,7 +16,7 @@ using ros2::RosSharp.RosBridgeClient.Actionlib;
 /// The ROS 2 Fibonacci server of the reference, with its defects fixed: each goal has its own
 /// cancellation, set before the worker starts, so no cancel is lost; the worker never blocks a hook.
 /// </summary>
-public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>, IFibonacciActionServer
+public class FibonacciActionServer : ActionServer<FibonacciAction, FibonacciActionGoal, FibonacciActionResult, FibonacciActionFeedback, FibonacciGoal, FibonacciResult, FibonacciFeedback>
 {
     private CancellationTokenSource goalCanceled = new();
 

@@ -3,7 +3,6 @@ namespace RosSharp.Samples.Fibonacci.Ros2;
 extern alias ros2;
 
 using System;
-using System.Collections.Generic;
 using System.Threading.Tasks;
 using ros2::RosSharp.RosBridgeClient.Actions.Ros2;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
@@ -22,12 +21,12 @@ using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 /// </example>
 public sealed class FibonacciExecutor
 {
-    private readonly TimeSpan step;
+    private readonly FibonacciWork<FibonacciGoal, FibonacciFeedback, FibonacciResult> work;
 
     /// <summary>An executor pausing <paramref name="step"/> between two terms.</summary>
     public FibonacciExecutor(TimeSpan step)
     {
-        this.step = step;
+        work = new FibonacciWork<FibonacciGoal, FibonacciFeedback, FibonacciResult>(Ros2Fibonacci.Messages, step);
     }
 
     /// <summary>Refuses orders below 1, with the reason; larger orders run until their next term would overflow.</summary>
@@ -37,41 +36,5 @@ public sealed class FibonacciExecutor
     /// Computes the sequence of the goal's order with feedback after each term; a cancel returns
     /// the partial sequence. A term that would overflow <c>int32</c> aborts the goal with the terms so far.
     /// </summary>
-    public async Task<FibonacciResult> ExecuteAsync(GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult> goal)
-    {
-        if (goal is null)
-        {
-            throw new ArgumentNullException(nameof(goal));
-        }
-
-        List<int> sequence = FibonacciSequence.Start();
-        goal.PublishFeedback(new FibonacciFeedback { partial_sequence = sequence.ToArray() });
-        for (int i = 1; i < goal.Goal.order && !goal.CancellationToken.IsCancellationRequested; i++)
-        {
-            if (step > TimeSpan.Zero)
-            {
-                try
-                {
-                    await Task.Delay(step, goal.CancellationToken).ConfigureAwait(false);
-                }
-                catch (OperationCanceledException)
-                {
-                    break;
-                }
-            }
-
-            if (!FibonacciSequence.TryAddNext(sequence))
-            {
-                // Orders above 46 run until here, so a cancel sent meanwhile still cancels them.
-                var partial = new FibonacciResult { sequence = sequence.ToArray() };
-                goal.SetAborted(partial, FibonacciSequence.OrderTooLarge);
-                return partial;
-            }
-
-            goal.PublishFeedback(new FibonacciFeedback { partial_sequence = sequence.ToArray() });
-        }
-
-        // After a cancel the server ends the goal canceled, with this partial sequence.
-        return new FibonacciResult { sequence = sequence.ToArray() };
-    }
+    public Task<FibonacciResult> ExecuteAsync(GoalContext<FibonacciGoal, FibonacciFeedback, FibonacciResult> goal) => work.ExecuteAsync(goal);
 }

@@ -58,16 +58,14 @@ internal sealed class InteropSession : IAsyncDisposable
     }
 
     /// <summary>
-    /// Starts one of our Fibonacci servers (<paramref name="create"/> gets the socket and the log)
-    /// taking <paramref name="step"/> per term, and returns what it logs.
+    /// Starts one of our Fibonacci servers (<paramref name="start"/> gets the socket and the log,
+    /// and starts it), and returns what it logs.
     /// </summary>
-    public async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(Func<RosSocket, Log, IFibonacciActionServer> create, TimeSpan step)
+    public async Task<ConcurrentQueue<string>> StartFibonacciServerAsync(Action<RosSocket, Log> start)
     {
         RosSocket socket = await ConnectAsync();
         var log = new ConcurrentQueue<string>();
-        IFibonacciActionServer server = create(socket, log.Enqueue);
-        server.StepDelay = step;
-        server.Initialize();
+        start(socket, log.Enqueue);
         // roslibjs's goal comes on another connection: it must not overtake what the server set up.
         await socket.PingAsync();
         return log;

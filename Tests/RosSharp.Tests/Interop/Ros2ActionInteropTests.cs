@@ -221,7 +221,7 @@ public class Ros2ActionInteropTests
     }
 
     private static Task<ConcurrentQueue<string>> StartFibonacciServerAsync(InteropSession run, TimeSpan step) =>
-        run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log), step);
+        run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log) { StepDelay = step }.Initialize());
 
     /// <summary>Runs the roslibjs client to its end and returns its events, the last one the action_result as it arrived.</summary>
     private static Task<List<JsonElement>> RunRoslibjsClientAsync(InteropSession run, params string[] arguments) =>

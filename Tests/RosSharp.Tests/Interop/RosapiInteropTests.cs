@@ -26,7 +26,7 @@ public class RosapiInteropTests
     public async Task Roslibjs_getActionServers_lists_the_action_our_server_advertises()
     {
         await using var run = await InteropSession.StartAsync("fibonacci");
-        await run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log), TimeSpan.Zero);
+        await run.StartFibonacciServerAsync((socket, log) => new FibonacciActionServer(run.Name, socket, log) { StepDelay = TimeSpan.Zero }.Initialize());
 
         JsonElement listed = (await run.RunPeerAsync("action-servers.mjs", "listed"))[^1];
 
