@@ -114,8 +114,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
             wire,
             Log,
             Options.Clock,
-            Options.StatusPeriod,
-            Options.StatusRetention);
+            new StatusArray<ActionStatus, GoalEvent>(wire, Options.StatusPeriod, Options.StatusRetention));
         wire.Log = Engine.Log;
     }
 

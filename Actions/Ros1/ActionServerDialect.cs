@@ -26,8 +26,6 @@ internal static class ActionServerDialect
 
         // A goal never taken on is rejected, one taken on is aborted.
         EndOnDrop = status => status is ActionStatus.PENDING or ActionStatus.RECALLING ? Reject : Abort,
-        RemembersCancels = true,
-        PublishesStatus = true,
     };
 
     /// <summary>A ROS 1 stamp as the core orders stamps: nanoseconds since the epoch.</summary>

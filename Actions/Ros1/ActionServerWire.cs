@@ -12,7 +12,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// The actionlib wire under a server core: the result, feedback and status topics. The core
 /// calls it from its loop only, so the sequence numbers and publication ids need no lock.
 /// </summary>
-internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionStatus, GoalEvent>
+internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionStatus, GoalEvent>, IStatusArrayWire<ActionStatus, GoalEvent>
     where TResult : Message, new()
     where TFeedback : Message, new()
 {

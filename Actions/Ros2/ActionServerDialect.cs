@@ -28,11 +28,10 @@ internal static class ActionServerDialect
 
         // Canceled before anyone started it: accepted, canceling, canceled, as rcl_action allows.
         CancelUnhanded = new[] { GoalEvent.Accept, GoalEvent.CancelRequest, GoalEvent.Canceled },
+        // No status of its own (rosbridge carries a goal's status with its feedback and result),
+        // so the server core gets none: it forgets a goal as it ends, and a cancel for an unknown
+        // id is late, not early (goal and cancel travel on one connection, in order).
         EndOnDrop = EndOnDrop,
-
-        // Goal and cancel travel on one connection, in order: a cancel for an unknown id is late, not early.
-        RemembersCancels = false,
-        PublishesStatus = false,
     };
 
     private static IReadOnlyList<GoalEvent> EndOnDrop(ActionStatus status) => status switch

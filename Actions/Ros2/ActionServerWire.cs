@@ -26,8 +26,6 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
     /// <summary>Where this wire's failures are written (off the loop); set once the core exists.</summary>
     public Action<Action<LogSink>> Log { get; set; } = _ => { };
 
-    public bool CanPublishStatus => false;
-
     public void PublishResult(ServerGoal<ActionStatus, GoalEvent> goal, ActionStatus status, object? result)
     {
         // rosbridge (action_result.py) aborts a goal answered result:false and drops its values; a
@@ -60,9 +58,5 @@ internal sealed class ActionServerWire<TResult, TFeedback> : IServerWire<ActionS
         {
             Log(l => l.Warn($"Feedback of goal {goal.Id} of {actionName} could not be sent: {e.Message}"));
         }
-    }
-
-    public void PublishStatus(IReadOnlyList<ServerGoal<ActionStatus, GoalEvent>> goals, IReadOnlyList<RememberedCancel> remembered)
-    {
     }
 }

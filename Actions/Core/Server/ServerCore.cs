@@ -16,19 +16,16 @@ using System.Threading.Tasks;
 /// </summary>
 /// <remarks>
 /// The dialect (<see cref="ServerDialect{TState, TEvent}"/>) gives the transition table and the
-/// events the core fires itself; the wire (<see cref="IServerWire{TState, TEvent}"/>) publishes.
-/// Time comes from the injected <see cref="TimeProvider"/>, so tests step it by hand.
+/// events the core fires itself; the wire (<see cref="IServerWire{TState, TEvent}"/>) publishes
+/// results and feedback; a dialect that publishes more about its goals (actionlib's status
+/// array) gives an <see cref="IServerStatus{TState, TEvent}"/>, which the core tells of each
+/// change and which keeps what that publication needs. Time comes from the injected
+/// <see cref="TimeProvider"/>, so tests step it by hand.
 /// </remarks>
-internal sealed class ServerCore<TState, TEvent>
+internal sealed class ServerCore<TState, TEvent> : IServerStatusHost<TState, TEvent>
     where TState : struct, Enum
     where TEvent : struct, Enum
 {
-    /// <summary>The shortest time between two status arrays published on change.</summary>
-    public static readonly TimeSpan StatusCoalescing = TimeSpan.FromMilliseconds(50);
-
-    // Cancels for goals not seen yet; bounded, because ids that never come would pile up.
-    private const int RememberedCancelLimit = 1024;
-
     private static readonly EqualityComparer<TEvent> Events = EqualityComparer<TEvent>.Default;
 
     private readonly ServerDialect<TState, TEvent> dialect;
@@ -38,20 +35,16 @@ internal sealed class ServerCore<TState, TEvent>
     private readonly LogSink log;
     private readonly SerialQueue userQueue;
     private readonly OwnerLoop<Event> loop;
+    private readonly IServerStatus<TState, TEvent>? status;
 
     // Owned by the loop.
     private readonly List<ServerGoal<TState, TEvent>> goals = new();
     private readonly Dictionary<string, ServerGoal<TState, TEvent>> goalsById = new(StringComparer.Ordinal);
-    private readonly Dictionary<string, RememberedCancel> remembered = new(StringComparer.Ordinal);
-    private readonly Queue<string> rememberedOrder = new();
     private readonly LinkedList<ServerGoal<TState, TEvent>> waiting = new();
     private ServerGoal<TState, TEvent>? current;
     private long lastCancel;
     private bool accepting = true;
     private bool stopped;
-    private Coalescing coalescing;
-    private ITimer? coalesceTimer;
-    private ITimer? periodic;
     private int live;
 
     public ServerCore(
@@ -62,8 +55,7 @@ internal sealed class ServerCore<TState, TEvent>
         IServerWire<TState, TEvent> wire,
         LogSink log,
         TimeProvider? time = null,
-        TimeSpan? statusPeriod = null,
-        TimeSpan? statusRetention = null)
+        IServerStatus<TState, TEvent>? status = null)
     {
         Name = name;
         this.dialect = dialect;
@@ -72,19 +64,15 @@ internal sealed class ServerCore<TState, TEvent>
         this.wire = wire;
         this.log = log;
         this.time = time ?? TimeProvider.System;
-        StatusPeriod = statusPeriod ?? TimeSpan.FromMilliseconds(200);
-        StatusRetention = statusRetention ?? TimeSpan.Zero;
+        this.status = status;
         userQueue = new SerialQueue(log, $"action server {name}");
         loop = new OwnerLoop<Event>(HandleAsync, (e, x) => log.Error($"{Name}: the server could not handle {e.GetType().Name}.", x));
+        status?.Attach(this);
     }
 
     public string Name { get; }
 
     public ServerPolicy Policy { get; }
-
-    public TimeSpan StatusPeriod { get; }
-
-    public TimeSpan StatusRetention { get; }
 
     public ServerDialect<TState, TEvent> Dialect => dialect;
 
@@ -96,7 +84,10 @@ internal sealed class ServerCore<TState, TEvent>
     /// <summary>Ends once the server stopped and every event before the stop was handled.</summary>
     public Task Completion => loop.Completion;
 
-    /// <summary>Starts the periodic status array, if the dialect has one.</summary>
+    /// <inheritdoc />
+    IReadOnlyList<ServerGoal<TState, TEvent>> IServerStatusHost<TState, TEvent>.Goals => goals;
+
+    /// <summary>Starts the dialect's status publication, if it has one.</summary>
     public void Start() => loop.Post(new StartTimers());
 
     /// <summary>A goal from the wire. <paramref name="duplicate"/> runs (on the user queue) if its id is already tracked.</summary>
@@ -133,19 +124,19 @@ internal sealed class ServerCore<TState, TEvent>
     /// </summary>
     public bool Feedback(ServerGoal<TState, TEvent> goal, object feedback) => loop.Post(new FeedbackArrived(goal, feedback));
 
-    /// <summary>Publishes the status array now.</summary>
+    /// <summary>Publishes the dialect's status now, if it has one.</summary>
     public void PublishStatus() => loop.Post(new StatusNow());
 
     /// <summary>The connection was lost: every goal under way ends (<see cref="ServerDialect{TState, TEvent}.EndOnDrop"/>), its token fired; the server goes on taking goals.</summary>
     public void ConnectionLost(string reason) => loop.Post(new Lost(reason));
 
-    /// <summary>The connection is back: the status array goes out at once, so clients see the goals ended by the drop.</summary>
+    /// <summary>The connection is back: the dialect's status goes out at once, so clients see the goals ended by the drop.</summary>
     public void Reconnected() => loop.Post(new StatusNow());
 
     /// <summary>The socket is gone for good: the timers stop.</summary>
     public void StopTimers() => loop.Post(new Quiet());
 
-    /// <summary>Stops taking goals, ends every goal under way with <paramref name="reason"/>, publishes the last status array and ends the loop.</summary>
+    /// <summary>Stops taking goals, ends every goal under way with <paramref name="reason"/>, publishes the last status (if the dialect has one) and ends the loop.</summary>
     public Task StopAsync(string reason)
     {
         var reply = new TaskCompletionSource<bool>(TaskCreationOptions.RunContinuationsAsynchronously);
@@ -157,6 +148,22 @@ internal sealed class ServerCore<TState, TEvent>
 
     /// <summary>Writes a log line off the loop (the log may be the user's delegate).</summary>
     public void Log(Action<LogSink> write) => userQueue.Post(() => write(log));
+
+    /// <inheritdoc />
+    bool IServerStatusHost<TState, TEvent>.Post(Action onLoop) => loop.Post(new OnLoop(onLoop));
+
+    /// <inheritdoc />
+    void IServerStatusHost<TState, TEvent>.Forget(Predicate<ServerGoal<TState, TEvent>> expired) =>
+        goals.RemoveAll(goal =>
+        {
+            if (!expired(goal))
+            {
+                return false;
+            }
+
+            goalsById.Remove(goal.Id);
+            return true;
+        });
 
     private ValueTask HandleAsync(Event e)
     {
@@ -185,29 +192,24 @@ internal sealed class ServerCore<TState, TEvent>
                 }
 
                 break;
-            case Tick:
-                OnTick();
-                break;
-            case CoalesceDue:
-                OnCoalesceDue();
+            case OnLoop run:
+                run.Run();
                 break;
             case StatusNow:
-                PublishStatusArray();
+                status?.PublishNow();
                 break;
             case Lost l:
                 OnLost(l.Reason);
                 break;
             case StartTimers:
-                if (dialect.PublishesStatus && !stopped && periodic is null)
+                if (!stopped)
                 {
-                    // The first array at once, here, so it is in order with what follows the start.
-                    periodic = time.CreateTimer(static s => ((ServerCore<TState, TEvent>)s!).loop.Post(new Tick()), this, StatusPeriod, StatusPeriod);
-                    PublishStatusArray();
+                    status?.Start();
                 }
 
                 break;
             case Quiet:
-                DisposeTimers();
+                status?.Quiet();
                 break;
             case Stop s:
                 OnStop(s.Reason);
@@ -235,7 +237,7 @@ internal sealed class ServerCore<TState, TEvent>
         goalsById.Add(goal.Id, goal);
         live++;
         Volatile.Write(ref live, live);
-        if (dialect.RemembersCancels && remembered.Remove(goal.Id))
+        if (status is not null && status.TakeCancelFor(goal.Id))
         {
             Apply(goal, new[] { dialect.Canceled }, "canceled before it arrived", null, notify: false);
             return;
@@ -535,16 +537,9 @@ internal sealed class ServerCore<TState, TEvent>
             }
         }
 
-        if (id.Length > 0 && !goalsById.ContainsKey(id))
+        if (id.Length > 0 && !goalsById.ContainsKey(id) && (status is null || !status.KeepCancel(id, stamp)))
         {
-            if (dialect.RemembersCancels)
-            {
-                Remember(id, stamp);
-            }
-            else
-            {
-                Log(l => l.Debug($"Ignored a cancel for goal {id} of {Name}, which is not under way."));
-            }
+            Log(l => l.Debug($"Ignored a cancel for goal {id} of {Name}, which is not under way."));
         }
 
         if (stamp > lastCancel)
@@ -553,22 +548,6 @@ internal sealed class ServerCore<TState, TEvent>
         }
 
         RequestStatus();
-    }
-
-    private void Remember(string id, long stamp)
-    {
-        if (remembered.ContainsKey(id))
-        {
-            return;
-        }
-
-        while (rememberedOrder.Count >= RememberedCancelLimit)
-        {
-            remembered.Remove(rememberedOrder.Dequeue());
-        }
-
-        remembered.Add(id, new RememberedCancel(id, stamp, time.GetTimestamp()));
-        rememberedOrder.Enqueue(id);
     }
 
     /// <summary>
@@ -624,7 +603,7 @@ internal sealed class ServerCore<TState, TEvent>
         waiting.Remove(goal);
         wire.PublishResult(goal, terminal, result);
         RequestStatus();
-        if (!dialect.PublishesStatus || StatusRetention <= TimeSpan.Zero)
+        if (status is null || !status.KeepsEnded)
         {
             Forget(goal);
         }
@@ -695,105 +674,18 @@ internal sealed class ServerCore<TState, TEvent>
         waiting.Clear();
         current = null;
         EndAll(reason);
-        DisposeTimers();
-        PublishStatusArray();
+        status?.Stopped();
         stopped = true;
         loop.Complete();
     }
 
-    private void DisposeTimers()
-    {
-        periodic?.Dispose();
-        coalesceTimer?.Dispose();
-        periodic = null;
-        coalesceTimer = null;
-        coalescing = Coalescing.Idle;
-    }
-
-    private void OnTick()
-    {
-        if (stopped || periodic is null)
-        {
-            return;
-        }
-
-        long now = time.GetTimestamp();
-
-        // One pass: removing each expired goal by itself is quadratic in a burst's thousands.
-        goals.RemoveAll(goal =>
-        {
-            bool expired = goal.EndedAt != 0 && time.GetElapsedTime(goal.EndedAt, now) >= StatusRetention;
-            if (expired)
-            {
-                goalsById.Remove(goal.Id);
-            }
-
-            return expired;
-        });
-
-        // A remembered cancel is listed (as recalling) for as long as an ended goal.
-        while (rememberedOrder.Count > 0
-            && (!remembered.TryGetValue(rememberedOrder.Peek(), out RememberedCancel? oldest) || time.GetElapsedTime(oldest.At, now) >= StatusRetention))
-        {
-            remembered.Remove(rememberedOrder.Dequeue());
-        }
-
-        PublishStatusArray();
-    }
-
-    /// <summary>
-    /// On change, at most one array per <see cref="StatusCoalescing"/>: the first change after a
-    /// quiet interval at once, the rest folded into one at its end. Each array is read when it is
-    /// published, so it never shows a goal older than what went out before it.
-    /// </summary>
+    /// <summary>Tells the dialect's status of a change, while the server takes goals (a stop publishes once, at its end).</summary>
     private void RequestStatus()
     {
-        if (!dialect.PublishesStatus || !accepting)
+        if (accepting)
         {
-            return;
+            status?.Changed();
         }
-
-        switch (coalescing)
-        {
-            case Coalescing.Idle:
-                PublishStatusArray();
-                coalescing = Coalescing.Waiting;
-                coalesceTimer ??= time.CreateTimer(static s => ((ServerCore<TState, TEvent>)s!).loop.Post(new CoalesceDue()), this, Timeout.InfiniteTimeSpan, Timeout.InfiniteTimeSpan);
-                coalesceTimer.Change(StatusCoalescing, Timeout.InfiniteTimeSpan);
-                break;
-            case Coalescing.Waiting:
-                coalescing = Coalescing.Changed;
-                break;
-        }
-    }
-
-    private void OnCoalesceDue()
-    {
-        if (coalescing == Coalescing.Changed && coalesceTimer is not null)
-        {
-            PublishStatusArray();
-            coalescing = Coalescing.Waiting;
-            coalesceTimer.Change(StatusCoalescing, Timeout.InfiniteTimeSpan);
-        }
-        else
-        {
-            coalescing = Coalescing.Idle;
-        }
-    }
-
-    private void PublishStatusArray()
-    {
-        if (dialect.PublishesStatus && wire.CanPublishStatus)
-        {
-            wire.PublishStatus(goals, remembered.Values.ToArray());
-        }
-    }
-
-    private enum Coalescing
-    {
-        Idle,
-        Waiting,
-        Changed,
     }
 
     /// <summary>Events in the loop's charge to apply, and the text their transitions carry (<c>null</c>: unchanged).</summary>
@@ -819,9 +711,7 @@ internal sealed class ServerCore<TState, TEvent>
 
     private sealed record FeedbackArrived(ServerGoal<TState, TEvent> Goal, object Feedback) : Event;
 
-    private sealed record Tick : Event;
-
-    private sealed record CoalesceDue : Event;
+    private sealed record OnLoop(Action Run) : Event;
 
     private sealed record StatusNow : Event;
 

@@ -5,7 +5,8 @@ using System.Collections.Generic;
 
 /// <summary>
 /// What a server core needs to know of one dialect's goals: its transition table and the events
-/// the core itself fires. Everything else a dialect differs in goes through its wire.
+/// the core itself fires. Everything else a dialect differs in goes through its wire, and what it
+/// publishes about its goals besides results and feedback through its <see cref="IServerStatus{TState, TEvent}"/>.
 /// </summary>
 internal sealed class ServerDialect<TState, TEvent>
     where TState : struct, Enum
@@ -46,13 +47,4 @@ internal sealed class ServerDialect<TState, TEvent>
 
     /// <summary>What ends a goal in a given state when it can no longer go on (a drop, a stop).</summary>
     public Func<TState, IReadOnlyList<TEvent>> EndOnDrop { get; init; } = default!;
-
-    /// <summary>
-    /// Whether a cancel for a goal not seen yet is kept for it (actionlib: goal and cancel travel
-    /// on different topics); otherwise it is ignored (ROS 2: both travel on one connection, in order).
-    /// </summary>
-    public bool RemembersCancels { get; init; }
-
-    /// <summary>Whether the dialect publishes a status array (actionlib), periodically and on change.</summary>
-    public bool PublishesStatus { get; init; }
 }

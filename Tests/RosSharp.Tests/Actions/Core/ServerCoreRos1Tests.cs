@@ -14,7 +14,7 @@ using Harness = ServerHarness<RosSharp.RosBridgeClient.Actionlib.ActionStatus, R
 /// <summary>The server core under actionlib's dialect, with a fake wire and a fake clock.</summary>
 public sealed class ServerCoreRos1Tests
 {
-    private static readonly TimeSpan Coalescing = ServerCore<ActionStatus, GoalEvent>.StatusCoalescing;
+    private static readonly TimeSpan Coalescing = StatusArray<ActionStatus, GoalEvent>.Coalescing;
 
     public static IEnumerable<object[]> Pairs => ServerPairs.All(ActionServerDialect.Instance);
 

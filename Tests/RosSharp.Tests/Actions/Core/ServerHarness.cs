@@ -9,10 +9,12 @@ using System.Threading.Tasks;
 using Microsoft.Extensions.Time.Testing;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Actions.Core;
+using RosSharp.RosBridgeClient.Actions.Ros1;
 
 /// <summary>
 /// A server core of one dialect with a fake wire (no socket) and a fake clock: tests post events,
-/// step the clock, wait for the loop to be idle and read what was published, in order.
+/// step the clock, wait for the loop to be idle and read what was published, in order. A ROS 1
+/// core gets actionlib's status array, as the ROS 1 server gives it one; a ROS 2 core gets none.
 /// </summary>
 internal sealed class ServerHarness<TState, TEvent> : IAsyncDisposable
     where TState : struct, Enum
@@ -26,6 +28,7 @@ internal sealed class ServerHarness<TState, TEvent> : IAsyncDisposable
     public ServerHarness(ServerDialect<TState, TEvent> dialect, ServerPolicy policy = ServerPolicy.Concurrent, TimeSpan? retention = null)
     {
         Dialect = dialect;
+        PublishesStatus = typeof(TEvent) == typeof(GoalEvent);
         Core = new ServerCore<TState, TEvent>(
             "/harness",
             dialect,
@@ -38,9 +41,11 @@ internal sealed class ServerHarness<TState, TEvent> : IAsyncDisposable
             Wire,
             new LogSink(null, null),
             Clock,
-            TimeSpan.FromMilliseconds(200),
-            retention ?? TimeSpan.FromSeconds(5));
+            PublishesStatus ? new StatusArray<TState, TEvent>(Wire, TimeSpan.FromMilliseconds(200), retention ?? TimeSpan.FromSeconds(5)) : null);
     }
+
+    /// <summary>Whether the dialect publishes a status array (ROS 1's actionlib).</summary>
+    public bool PublishesStatus { get; }
 
     public FakeTimeProvider Clock { get; } = new();
 
@@ -100,7 +105,7 @@ internal sealed class ServerHarness<TState, TEvent> : IAsyncDisposable
     {
         for (int i = 0; i < 3; i++)
         {
-            Clock.Advance(ServerCore<TState, TEvent>.StatusCoalescing);
+            Clock.Advance(StatusArray<TState, TEvent>.Coalescing);
             await IdleAsync();
         }
     }
@@ -116,7 +121,7 @@ internal sealed class ServerHarness<TState, TEvent> : IAsyncDisposable
     public async ValueTask DisposeAsync() => await Core.StopAsync("the test ended").WaitAsync(Timeout);
 
     /// <summary>What the core published, in order, as text: <c>result id STATE</c>, <c>feedback id STATE</c>, <c>status id=STATE,…</c>.</summary>
-    internal sealed class FakeWire : IServerWire<TState, TEvent>
+    internal sealed class FakeWire : IServerWire<TState, TEvent>, IStatusArrayWire<TState, TEvent>
     {
         private readonly ConcurrentQueue<Publication> published = new();
 

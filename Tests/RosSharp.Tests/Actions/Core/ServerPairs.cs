@@ -69,7 +69,7 @@ internal static class ServerPairs
                 Assert.False(goal.Completion.IsCompleted);
             }
 
-            if (dialect.PublishesStatus)
+            if (server.PublishesStatus)
             {
                 // One array on the change, at once, listing the state reached — after the result, if any.
                 ServerHarness<TState, TEvent>.Publication array = Assert.Single(published, p => p.Kind == "status");
