@@ -5,6 +5,7 @@ using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
 using RosSharp.RosBridgeClient.Actions.Ros1;
+using RosSharp.RosBridgeClient.Actions.Core;
 
 /// <summary>
 /// ROS#'s actionlib client, for porting ROS# code: subclass it for one action, set
@@ -147,11 +148,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
     {
         if (Volatile.Read(ref current) is { } handle)
         {
-            _ = handle.CancelAsync().ContinueWith(
-                static t => _ = t.Exception,
-                CancellationToken.None,
-                System.Threading.Tasks.TaskContinuationOptions.OnlyOnFaulted | System.Threading.Tasks.TaskContinuationOptions.ExecuteSynchronously,
-                System.Threading.Tasks.TaskScheduler.Default);
+            Unawaited.Observe(handle.CancelAsync());
         }
     }
 

@@ -185,10 +185,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoa
     public void Start() => engine.Start();
 
     /// <summary>Asks the server to cancel every goal, of any client (a <c>GoalID</c> with an empty id and a zero stamp).</summary>
-    public void CancelAllGoals() => Observe(Cancel(CancelRequest.All));
+    public void CancelAllGoals() => Unawaited.Observe(Cancel(CancelRequest.All));
 
     /// <summary>Asks the server to cancel every goal, of any client, stamped at or before <paramref name="utc"/>.</summary>
-    public void CancelGoalsAtAndBefore(DateTime utc) => Observe(Cancel(new CancelRequest(null, utc)));
+    public void CancelGoalsAtAndBefore(DateTime utc) => Unawaited.Observe(Cancel(new CancelRequest(null, utc)));
 
     /// <summary>Stops listening; goals still under way end <see cref="ActionStatus.LOST"/> (the server is not told).</summary>
     public void Dispose() => engine.Dispose();
@@ -212,7 +212,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoa
 
         // A copy, as the goal is when sent: it may be published later, and the caller may reuse
         // its object for the next goal meanwhile (the reference API does).
-        TGoal snapshot = socket.Serializer.Deserialize<TGoal>(socket.Serializer.Serialize(goal));
+        TGoal snapshot = MessageCopy.Of(socket, goal);
         engine.Start();
         DateTime now = engine.Time.GetUtcNow().UtcDateTime;
         string id = Ids.Next(now);
@@ -241,8 +241,4 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoa
 #else
         engine.Time.Delay(timeout, cancellationToken);
 #endif
-
-    // A cancel nobody awaits: its failure (a closed socket) is the socket's news, already told.
-    private static void Observe(Task task) =>
-        _ = task.ContinueWith(static t => _ = t.Exception, CancellationToken.None, TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously, TaskScheduler.Default);
 }

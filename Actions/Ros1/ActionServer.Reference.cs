@@ -5,6 +5,7 @@ using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
 using RosSharp.RosBridgeClient.Actions.Ros1;
+using RosSharp.RosBridgeClient.Actions.Core;
 
 /// <summary>
 /// ROS#'s actionlib server, for porting ROS# code: subclass it for one action, set
@@ -98,20 +99,12 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         };
         var created = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnHandedOver, OnCancelRequested, options);
 
-        // A second Initialize racing this one keeps the first server; the spare was never started.
-        if (Interlocked.CompareExchange(ref engine, created, null) is null)
-        {
-            created.Start();
-        }
-        else
-        {
-            created.StopAsync().GetAwaiter().GetResult();
-        }
+        // A second Initialize racing this one keeps the first server; the spare is never started.
+        ServerSlot.Install(ref engine, created);
     }
 
     /// <summary>Stops taking goals; a goal under way ends (aborted, or rejected if never accepted) and the topics are withdrawn. No hooks run.</summary>
-    public void Terminate() =>
-        Interlocked.Exchange(ref engine, null)?.StopAsync().GetAwaiter().GetResult();
+    public void Terminate() => ServerSlot.Terminate(ref engine);
 
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/>, or <see cref="ActionStatus.NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => current?.Status ?? ActionStatus.NO_GOAL;

@@ -133,8 +133,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
     internal LogSink Log { get; }
 
     /// <summary>A copy of <paramref name="feedback"/> as it is now (through the socket's serializer), for the owner to publish later.</summary>
-    internal TFeedback Snapshot(TFeedback feedback) =>
-        socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
+    internal TFeedback Snapshot(TFeedback feedback) => MessageCopy.Of(socket, feedback);
 
     // A stopped server's owner loop has ended: a Start then would advertise topics nobody serves.
     private void ThrowIfStopped()

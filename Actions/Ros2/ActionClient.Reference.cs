@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actionlib;
 using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actions.Ros2;
+using RosSharp.RosBridgeClient.Actions.Core;
 
 /// <summary>
 /// The ROS 2 action client of ROS#'s API: subclass it, override the hooks, call
@@ -140,11 +141,7 @@ public abstract class ActionClient<TAction, TActionGoal, TActionResult, TActionF
         if (Volatile.Read(ref current) is { } handle && !handle.Result.IsCompleted)
         {
             // The handle is canceling from now on; goalStatus shows what the handle says.
-            _ = handle.CancelAsync().ContinueWith(
-                static t => _ = t.Exception,
-                CancellationToken.None,
-                System.Threading.Tasks.TaskContinuationOptions.OnlyOnFaulted | System.Threading.Tasks.TaskContinuationOptions.ExecuteSynchronously,
-                System.Threading.Tasks.TaskScheduler.Default);
+            Unawaited.Observe(handle.CancelAsync());
             if (WhileCurrent(() => handle, ReportStatus))
             {
                 OnStatusUpdated();

@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actionlib;
 using System.Threading;
 using RosSharp.RosBridgeClient.MessageTypes.Action;
 using RosSharp.RosBridgeClient.Actions.Ros2;
+using RosSharp.RosBridgeClient.Actions.Core;
 
 /// <summary>
 /// The ROS 2 action server of ROS#'s API: subclass it, override the hooks, and move each goal
@@ -74,20 +75,12 @@ public abstract class ActionServer<TAction, TActionGoal, TActionResult, TActionF
         var options = new ActionServerOptions { Policy = GoalPolicy.Queued, ActionType = Message.GetRosMessageName<TAction>(), Log = log };
         var created = new ActionServer<TGoal, TFeedback, TResult>(rosSocket, actionName, OnGoalHandedOver, OnCancelRequested, options);
 
-        // A second Initialize racing this one keeps the first server; the spare was never started.
-        if (Interlocked.CompareExchange(ref engine, created, null) is null)
-        {
-            created.Start();
-        }
-        else
-        {
-            created.StopAsync().GetAwaiter().GetResult();
-        }
+        // A second Initialize racing this one keeps the first server; the spare is never started.
+        ServerSlot.Install(ref engine, created);
     }
 
     /// <summary>Withdraws the action; goals still under way end as aborted.</summary>
-    public void Terminate() =>
-        Interlocked.Exchange(ref engine, null)?.StopAsync().GetAwaiter().GetResult();
+    public void Terminate() => ServerSlot.Terminate(ref engine);
 
     /// <summary>The status of the goal last handed to <see cref="OnGoalReceived"/> (its end, once it ended), or <see cref="ActionStatus.STATUS_NO_GOAL"/>.</summary>
     public ActionStatus GetStatus() => Current()?.Status ?? ActionStatus.STATUS_NO_GOAL;

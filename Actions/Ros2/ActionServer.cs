@@ -140,8 +140,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
     internal LogSink Log { get; }
 
     /// <summary>A copy of <paramref name="feedback"/> as it is now (through the socket's serializer), for the owner to send later.</summary>
-    internal TFeedback Snapshot(TFeedback feedback) =>
-        socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
+    internal TFeedback Snapshot(TFeedback feedback) => MessageCopy.Of(socket, feedback);
 
     /// <summary>The owner of this server's goals.</summary>
     internal ServerCore<ActionStatus, GoalEvent> Engine { get; }
