@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros1;
 
 using RosSharp.RosBridgeClient.Actions;
+using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>actionlib's ten states in the words both dialects share (<see cref="GoalState"/>, <see cref="GoalOutcome"/>).</summary>
@@ -20,5 +21,5 @@ internal static class NeutralStatus
 
     /// <summary>The outcome of a terminal status; a status that is not one (never a result's) reads as lost.</summary>
     public static GoalOutcome Outcome(ActionStatus status) =>
-        State(status) is var state and >= GoalState.Succeeded ? (GoalOutcome)state : GoalOutcome.Lost;
+        Outcomes.Of(State(status), GoalOutcome.Lost);
 }

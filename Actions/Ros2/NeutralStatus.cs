@@ -1,6 +1,7 @@
 namespace RosSharp.RosBridgeClient.Actions.Ros2;
 
 using RosSharp.RosBridgeClient.Actions;
+using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.Actionlib;
 
 /// <summary>The seven states of a ROS 2 goal in the words both dialects share (<see cref="GoalState"/>, <see cref="GoalOutcome"/>).</summary>
@@ -18,5 +19,5 @@ internal static class NeutralStatus
 
     /// <summary>The outcome of a terminal status; a status that is not one (never a result's) reads as aborted, as rosbridge reports a goal that could not go on.</summary>
     public static GoalOutcome Outcome(ActionStatus status) =>
-        State(status) is var state and >= GoalState.Succeeded ? (GoalOutcome)state : GoalOutcome.Aborted;
+        Outcomes.Of(State(status), GoalOutcome.Aborted);
 }
