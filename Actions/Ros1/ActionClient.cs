@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.Actionlib;
@@ -31,7 +32,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyncDisposable
+public sealed class ActionClient<TGoal, TFeedback, TResult> : IActionClient<TGoal, TFeedback, TResult>
     where TGoal : Message, new()
     where TFeedback : Message, new()
     where TResult : Message, new()
@@ -131,6 +132,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
         return false;
     }
 
+    /// <inheritdoc />
+    async Task<IGoalHandle<TFeedback, TResult>> IActionClient<TGoal, TFeedback, TResult>.SendGoalAsync(TGoal goal, CancellationToken cancellationToken) =>
+        await SendGoalAsync(goal, cancellationToken).ConfigureAwait(false);
+
     /// <summary>Waits for the connection, then sends <paramref name="goal"/> as <see cref="SendGoal(TGoal, Action{TFeedback}?, Action{GoalResult{TResult}}?, Action{ActionStatus}?)"/> does.</summary>
     /// <exception cref="RosConnectionException">The connection cannot be opened or is closed.</exception>
     public async Task<GoalHandle<TFeedback, TResult>> SendGoalAsync(TGoal goal, CancellationToken cancellationToken = default)
@@ -180,10 +185,10 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
     public void Start() => engine.Start();
 
     /// <summary>Asks the server to cancel every goal, of any client (a <c>GoalID</c> with an empty id and a zero stamp).</summary>
-    public void CancelAllGoals() => Observe(Cancel(CancelRequest.All));
+    public void CancelAllGoals() => Unawaited.Observe(Cancel(CancelRequest.All));
 
     /// <summary>Asks the server to cancel every goal, of any client, stamped at or before <paramref name="utc"/>.</summary>
-    public void CancelGoalsAtAndBefore(DateTime utc) => Observe(Cancel(new CancelRequest(null, utc)));
+    public void CancelGoalsAtAndBefore(DateTime utc) => Unawaited.Observe(Cancel(new CancelRequest(null, utc)));
 
     /// <summary>Stops listening; goals still under way end <see cref="ActionStatus.LOST"/> (the server is not told).</summary>
     public void Dispose() => engine.Dispose();
@@ -207,7 +212,7 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 
         // A copy, as the goal is when sent: it may be published later, and the caller may reuse
         // its object for the next goal meanwhile (the reference API does).
-        TGoal snapshot = socket.Serializer.Deserialize<TGoal>(socket.Serializer.Serialize(goal));
+        TGoal snapshot = MessageCopy.Of(socket, goal);
         engine.Start();
         DateTime now = engine.Time.GetUtcNow().UtcDateTime;
         string id = Ids.Next(now);
@@ -236,8 +241,4 @@ public sealed class ActionClient<TGoal, TFeedback, TResult> : IDisposable, IAsyn
 #else
         engine.Time.Delay(timeout, cancellationToken);
 #endif
-
-    // A cancel nobody awaits: its failure (a closed socket) is the socket's news, already told.
-    private static void Observe(Task task) =>
-        _ = task.ContinueWith(static t => _ = t.Exception, CancellationToken.None, TaskContinuationOptions.OnlyOnFaulted | TaskContinuationOptions.ExecuteSynchronously, TaskScheduler.Default);
 }

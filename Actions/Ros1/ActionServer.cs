@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Actions.Ros1;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Actions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using RosSharp.RosBridgeClient.MessageTypes.Std;
@@ -33,7 +34,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <typeparam name="TGoal">The goal message type (<c>pkg/FooGoal</c>).</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
 /// <typeparam name="TResult">The result message type.</typeparam>
-public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
+public sealed class ActionServer<TGoal, TFeedback, TResult> : IActionServer
     where TGoal : Message, new()
     where TFeedback : Message, new()
     where TResult : Message, new()
@@ -113,8 +114,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
             wire,
             Log,
             Options.Clock,
-            Options.StatusPeriod,
-            Options.StatusRetention);
+            new StatusArray<ActionStatus, GoalEvent>(wire, Options.StatusPeriod, Options.StatusRetention));
         wire.Log = Engine.Log;
     }
 
@@ -133,8 +133,7 @@ public sealed class ActionServer<TGoal, TFeedback, TResult> : IAsyncDisposable
     internal LogSink Log { get; }
 
     /// <summary>A copy of <paramref name="feedback"/> as it is now (through the socket's serializer), for the owner to publish later.</summary>
-    internal TFeedback Snapshot(TFeedback feedback) =>
-        socket.Serializer.Deserialize<TFeedback>(socket.Serializer.Serialize(feedback));
+    internal TFeedback Snapshot(TFeedback feedback) => MessageCopy.Of(socket, feedback);
 
     // A stopped server's owner loop has ended: a Start then would advertise topics nobody serves.
     private void ThrowIfStopped()
