@@ -17,6 +17,7 @@ using Ros2Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInter
 using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 
 /// <summary>The two dialects' async faces have one shape: the same members on results and handles, and both clients disposable.</summary>
+[TestKind(Kind.Integration)]
 public class AsyncFaceShapeTests : LoopbackSocketTest
 {
     public AsyncFaceShapeTests(ITestOutputHelper output)

@@ -5,6 +5,7 @@ using System.Text.RegularExpressions;
 using RosSharp.RosBridgeClient.Actions.Core;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class GoalIdsTests
 {
     [Fact]

@@ -11,6 +11,7 @@ using Xunit;
 // are the benchmark's business, never a test's: only that it ran, wrote its table and lost no goal.
 // It runs alone, after the parallel tests: it loads both cores, which would slow them and itself.
 [Collection(Name)]
+[TestKind(Kind.Programs)]
 public class QuickBenchmarkTests
 {
     public const string Name = "Benchmarks, alone";

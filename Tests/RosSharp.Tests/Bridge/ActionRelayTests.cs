@@ -13,6 +13,7 @@ using RosSharp.RosBridgeClient.Actions;
 using ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 using Xunit;
 
+[TestKind(Kind.Integration)]
 public class ActionRelayTests : IClassFixture<BridgeFixture>
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";

@@ -11,6 +11,7 @@ using Xunit;
 /// The bridge's memory of accepted auths, on a clock the test moves: an auth is good once, it is
 /// forgotten when it would be refused anyway, and a full table refuses new auths.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class AuthenticationReplayTests
 {
     private const string Secret = "a secret only the tests share";

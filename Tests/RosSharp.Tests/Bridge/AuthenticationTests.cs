@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient.Operations;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
+[TestKind(Kind.Integration)]
 public class AuthenticationTests
 {
     private const string Secret = "a secret only the tests share";

@@ -14,6 +14,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 // more from the publisher whose message put it there, so TCP slows a plain publish loop to the
 // subscriber's pace instead of letting it outrun the subscriber into drops.
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class BackpressureTests
 {
     private const long QueueBytes = 1024 * 1024;

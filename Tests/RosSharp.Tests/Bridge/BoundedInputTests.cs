@@ -13,6 +13,7 @@ using Xunit;
 /// process's allocations.
 /// </summary>
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class BoundedInputTests
 {
     [Fact]

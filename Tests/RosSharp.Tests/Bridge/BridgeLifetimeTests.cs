@@ -8,6 +8,7 @@ using RosSharp.Bridge;
 using RosSharp.RosBridgeClient;
 using Xunit;
 
+[TestKind(Kind.Integration)]
 public class BridgeLifetimeTests
 {
     [Fact]

@@ -12,6 +12,7 @@ using RosSharp.RosBridgeClient;
 using Xunit;
 
 /// <summary>The console program, run as users run it: <c>dotnet RosSharp.Bridge.dll …</c>.</summary>
+[TestKind(Kind.Programs)]
 public class BridgeProgramTests
 {
     [Fact]

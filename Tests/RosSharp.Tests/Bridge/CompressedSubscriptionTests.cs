@@ -20,6 +20,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// transports and with both serializers, gets the same messages as without compression, and the
 /// bridge sends them in the real rosbridge's shapes (binary CBOR frames, op <c>png</c>).
 /// </summary>
+[TestKind(Kind.Integration)]
 public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
 {
     private static readonly TimeSpan Generous = TimeSpan.FromSeconds(30);

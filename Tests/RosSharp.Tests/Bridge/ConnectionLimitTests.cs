@@ -12,6 +12,7 @@ using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class ConnectionLimitTests
 {
     [Fact]

@@ -20,6 +20,7 @@ using Xunit;
 /// and only until their deadline, idle ones can be timed out, one address gets a bounded share,
 /// and Kestrel cuts off half-sent requests and caps the connections it keeps.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class ConnectionSlotTests
 {
     private const string Secret = "a secret only the tests share";

@@ -17,6 +17,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// <c>fragment</c>s both ways, in the shapes rosbridge_library's protocol.py, fragmentation.py
 /// and defragmentation.py give them.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class FragmentTests
 {
     [Fact]

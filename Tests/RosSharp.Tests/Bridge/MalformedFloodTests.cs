@@ -11,6 +11,7 @@ using Xunit;
 // 1,000 malformed frames of many kinds, made by a generator with a fixed seed, at one client's
 // connection: the bridge answers, crashes on none, hangs on none, and every connection — the
 // sender's and a bystander's — still works afterwards.
+[TestKind(Kind.Integration)]
 public class MalformedFloodTests : IClassFixture<BridgeFixture>
 {
     private const int Frames = 1_000;

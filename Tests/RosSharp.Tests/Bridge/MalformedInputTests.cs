@@ -7,6 +7,7 @@ using System.Text.Json;
 using System.Threading.Tasks;
 using Xunit;
 
+[TestKind(Kind.Integration)]
 public class MalformedInputTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

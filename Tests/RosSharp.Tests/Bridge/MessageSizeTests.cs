@@ -9,6 +9,7 @@ using RosSharp.RosBridgeClient;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
+[TestKind(Kind.Integration)]
 public class MessageSizeTests
 {
     private const int Limit = 4096;

@@ -12,6 +12,7 @@ using Xunit;
 /// JSON type is refused with a status naming the field's path and is not relayed; missing fields
 /// get their defaults. Types the bridge has no definition for pass untouched.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class MessageTypeCheckTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

@@ -13,6 +13,7 @@ using Xunit;
 /// NaN and ±Infinity through the bridge: JSON has no such numbers, and rosbridge's
 /// message_conversion.py writes a float that is one of them as <c>null</c>.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class NonFiniteNumberTests
 {
     [Theory]

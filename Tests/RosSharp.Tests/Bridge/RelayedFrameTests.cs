@@ -13,6 +13,7 @@ using Xunit;
 /// the same envelope, escaped ids and names included, conformed or relayed as received; and the
 /// serializer's stack path for short plain strings must write what its literal path writes.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class RelayedFrameTests
 {
     public static TheoryData<string> Names() => new()

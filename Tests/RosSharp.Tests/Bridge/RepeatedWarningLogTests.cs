@@ -10,6 +10,7 @@ using Xunit;
 
 // A client repeating bad input without bound costs the bridge's log one line per kind and
 // interval, and the count of those held back is logged, exactly, when the client goes.
+[TestKind(Kind.Integration)]
 public class RepeatedWarningLogTests
 {
     private const int Frames = 10_000;

@@ -11,6 +11,7 @@ using Xunit;
 // The bridge answers rosapi's /rosapi/action_servers (rosapi_msgs/srv/GetActionServers) as the
 // rosapi node beside a real rosbridge does: service_response {values: {action_servers: [...]},
 // result: true}, names fully qualified and sorted (rosapi/scripts/rosapi_node, proxy.py).
+[TestKind(Kind.Integration)]
 public class RosapiTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

@@ -17,6 +17,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 // stops reading loses topic messages by its subscriptions' queue_length, is told how many, and
 // never loses a reply or a result.
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class SendQueueDropTests
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";

@@ -9,6 +9,7 @@ using Xunit;
 
 // The send queue's side of backpressure: past half its bound it asks senders to wait until its
 // writer has brought it back down, and gives up on a writer that does not do so in time.
+[TestKind(Kind.Unit)]
 public class SendQueuePacingTests
 {
     private static readonly TimeSpan Bound = TimeSpan.FromSeconds(1);

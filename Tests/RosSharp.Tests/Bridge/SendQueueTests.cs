@@ -7,6 +7,7 @@ using System.Threading.Tasks;
 using RosSharp.Bridge;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class SendQueueTests
 {
     [Fact]

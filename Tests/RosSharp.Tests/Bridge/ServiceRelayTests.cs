@@ -9,6 +9,7 @@ using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
 using Xunit;
 
+[TestKind(Kind.Integration)]
 public class ServiceRelayTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

@@ -13,6 +13,7 @@ using RosSharp.Tests.Packaging;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
+[TestKind(Kind.Integration)]
 public sealed class TlsTests : IDisposable
 {
     private const string Password = "test-only password";

@@ -12,6 +12,7 @@ using RosSharp.RosBridgeClient;
 using Xunit;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
+[TestKind(Kind.Integration)]
 public class TopicRelayTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

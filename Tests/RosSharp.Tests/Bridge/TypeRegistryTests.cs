@@ -11,6 +11,7 @@ using Xunit;
 /// The bridge's registry over every vendored definition: each type of each dialect resolves,
 /// nested types included, and a message of defaults passes its own check unchanged.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class TypeRegistryTests
 {
     [Theory]

@@ -12,6 +12,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// capabilities/advertise.py): no id withdraws all of the client's advertisements of the topic,
 /// an id withdraws only the advertisement made under it, and any other id leaves it in place.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class UnadvertiseTests : IClassFixture<BridgeFixture>
 {
     private readonly BridgeFixture bridge;

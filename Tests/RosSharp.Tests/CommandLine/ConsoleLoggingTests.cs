@@ -9,6 +9,7 @@ using Microsoft.Extensions.Options;
 using RosSharp.Samples.Fibonacci.CommandLine;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class ConsoleLoggingTests
 {
     [Fact]

@@ -4,6 +4,7 @@ using System.IO;
 using RosSharp.Samples.Fibonacci.CommandLine;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class FeedbackProgressTests
 {
     private static readonly string[] ClientLines =

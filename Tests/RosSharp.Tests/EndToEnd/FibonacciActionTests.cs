@@ -16,6 +16,7 @@ using Xunit;
 // the two behave alike: our reference-face server and an async-face client. What differs by
 // generation (the status a cancel or a lost server ends with, how soon a loss is noticed) is the
 // dialect's to say; what only one generation does stays in Ros1ActionTests and Ros2ActionTests.
+[TestKind(Kind.Integration)]
 public class FibonacciActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

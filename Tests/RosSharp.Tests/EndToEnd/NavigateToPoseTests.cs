@@ -21,6 +21,7 @@ using Ros2Action = ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
 // nested PoseStamped through the embedded bridge, between the generated classes on both ends.
 // Fibonacci carries int arrays only; this carries headers, builtin_interfaces/Time and Duration,
 // float64 and float32, int16 and a string full of characters JSON must escape.
+[TestKind(Kind.Integration)]
 public class NavigateToPoseTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

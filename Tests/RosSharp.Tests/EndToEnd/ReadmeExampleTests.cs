@@ -16,6 +16,7 @@ using Xunit;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 // The README's code, as written there, so the documentation cannot drift from the library.
+[TestKind(Kind.Integration)]
 public class ReadmeExampleTests
 {
     [Fact]

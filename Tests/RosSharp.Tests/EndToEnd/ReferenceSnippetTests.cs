@@ -16,6 +16,7 @@ using ReferenceServer = RosSharp.RosBridgeClient.ReferenceSnippets.Ros2.Fibonacc
 // The reference's own ROS 2 classes, compiled verbatim, working through the embedded bridge —
 // including the parts where its engine failed: a hook that blocks (OnGoalCanceling Joins the
 // worker) and an invalid goal.
+[TestKind(Kind.Integration)]
 public class ReferenceSnippetTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(15);

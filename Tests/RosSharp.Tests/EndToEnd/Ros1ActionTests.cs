@@ -19,6 +19,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionSer
 
 // ROS 1 goals over actionlib's topics through the embedded bridge, over real WebSockets: our
 // reference-face Fibonacci server and clients of both faces.
+[TestKind(Kind.Integration)]
 public class Ros1ActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

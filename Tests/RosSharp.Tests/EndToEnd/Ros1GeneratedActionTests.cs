@@ -19,6 +19,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 // actionlib's topics through the embedded bridge with the async faces: nav_msgs/GetMap (a result
 // of nested messages, ROS 1 time, int8 cells) and moveit_msgs/ExecuteTrajectory (a goal with
 // durations, string feedback).
+[TestKind(Kind.Integration)]
 public class Ros1GeneratedActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

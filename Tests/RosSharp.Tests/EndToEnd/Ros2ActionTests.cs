@@ -21,6 +21,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 
 // ROS 2 goals through the embedded bridge over real WebSockets: our reference-face Fibonacci
 // server and clients of both faces.
+[TestKind(Kind.Integration)]
 public class Ros2ActionTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

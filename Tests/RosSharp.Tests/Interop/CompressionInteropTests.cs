@@ -17,6 +17,7 @@ using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 // (cbor2 for the binary CBOR frames, fast-png for op png) must read what our bridge sends as
 // the same messages it gets without compression.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class CompressionInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

@@ -14,6 +14,7 @@ using Xunit;
 // generation, through the embedded bridge, where the two behave alike. What only one generation
 // does stays in Ros1ActionInteropTests and Ros2ActionInteropTests.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class FibonacciActionInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

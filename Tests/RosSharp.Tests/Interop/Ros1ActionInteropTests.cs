@@ -21,6 +21,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionSer
 // roslibjs ActionClient and Goal against our reference-face Fibonacci server, and both our
 // client faces against a roslibjs SimpleActionServer.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class Ros1ActionInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

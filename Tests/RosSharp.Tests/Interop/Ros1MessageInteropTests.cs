@@ -16,6 +16,7 @@ using Ros1Time = RosSharp.RosBridgeClient.MessageTypes.Std.Time;
 // message classes, and what they write must be what roslibjs reads. (The ROS 1 action engine
 // is tested against the same peers where it lives.)
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class Ros1MessageInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

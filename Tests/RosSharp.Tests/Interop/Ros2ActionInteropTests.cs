@@ -23,6 +23,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 // roslibjs client against our reference-face Fibonacci server, and both our client faces against
 // a roslibjs Action.advertise server.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class Ros2ActionInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

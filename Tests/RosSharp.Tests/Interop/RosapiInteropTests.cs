@@ -18,6 +18,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 // asks it as it asks a real rosapi (relative name, type rosapi/GetActionServers), and our ROS 2
 // client's wait for a server sees a roslibjs server.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class RosapiInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

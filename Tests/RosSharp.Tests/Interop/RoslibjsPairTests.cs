@@ -16,6 +16,7 @@ using Ros1Status = RosSharp.RosBridgeClient.MessageTypes.Actionlib.GoalStatus;
 // roslibjs on both ends, our bridge between: it relays what roslibjs's clients and servers
 // expect of rosbridge. This also proves the ROS 1 peers that the tests against our ROS 1 dialect use.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class RoslibjsPairTests
 {
     [Fact]

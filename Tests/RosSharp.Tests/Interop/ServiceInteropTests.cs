@@ -11,6 +11,7 @@ using Xunit;
 // Services both ways between roslibjs's Service and our RosSocket, through the embedded bridge,
 // with non-ASCII text in the request and the response, and refusals both ways.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class ServiceInteropTests
 {
     private static readonly TimeSpan Limit = NodePeer.Limit;

@@ -15,6 +15,7 @@ using Ros2String = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.String;
 // Topics both ways between roslibjs's Topic and our RosSocket, through the embedded bridge:
 // non-ASCII text, and a 1 MiB uint8[] (an image's data), which roslibjs sees as base64 text.
 [Collection(InteropCollection.Name)]
+[TestKind(Kind.Interop)]
 public class TopicInteropTests
 {
     private const string Ros1ImageType = "sensor_msgs/Image";

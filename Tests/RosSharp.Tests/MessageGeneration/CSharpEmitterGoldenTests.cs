@@ -12,6 +12,7 @@ using Xunit;
 /// The emitter's output, file by file, against the expected text in <c>MessageGeneration/Golden/&lt;case&gt;/</c>.
 /// After an intended change to the output, rewrite them with <c>-e ROSSHARP_APPROVE_GOLDEN=1</c> and review the diff.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class CSharpEmitterGoldenTests
 {
     private const string ApproveVariable = "ROSSHARP_APPROVE_GOLDEN";

@@ -6,6 +6,7 @@ using System.Collections.Generic;
 using RosSharp.MessageGeneration;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class CSharpEmitterOptionsTests
 {
     [Theory]

@@ -14,6 +14,7 @@ using RosSharp.RosBridgeClient.Serializers;
 using Xunit;
 
 /// <summary>The emitted code compiled against the real RosBridgeClient and MessageTypes assemblies, then used.</summary>
+[TestKind(Kind.Unit)]
 public class GeneratedCodeTests
 {
     private const string Space = "RosSharp.RosBridgeClient.MessageTypes.";

@@ -5,6 +5,7 @@ using RosSharp.MessageGeneration;
 using Xunit;
 
 /// <summary>Each kind of bad definition is refused with the file, the line and what is wrong.</summary>
+[TestKind(Kind.Unit)]
 public class InterfaceParserErrorTests
 {
     public static TheoryData<string, string, RosDialect, int, string> BadDefinitions() => new()

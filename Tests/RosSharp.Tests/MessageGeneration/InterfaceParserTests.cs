@@ -5,6 +5,7 @@ using System.Linq;
 using RosSharp.MessageGeneration;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class InterfaceParserTests
 {
     private static MessageDefinition Ros2(string text) => Definitions.Parse("Probe.msg", text, RosDialect.Ros2).Messages.Single();

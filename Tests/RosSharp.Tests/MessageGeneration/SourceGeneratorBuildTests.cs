@@ -10,6 +10,7 @@ using Xunit;
 using RosMessageGenerator = SourceGenerator::RosSharp.MessageGeneration.SourceGenerator.RosMessageGenerator;
 
 /// <summary>The generator in a real <c>dotnet build</c>, where the props carry the metadata and its errors fail the build.</summary>
+[TestKind(Kind.Programs)]
 public class SourceGeneratorBuildTests
 {
     [Fact(Timeout = 240_000)]

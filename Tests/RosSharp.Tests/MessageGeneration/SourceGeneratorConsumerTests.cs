@@ -12,6 +12,7 @@ using Xunit;
 /// Tests/SourceGeneratorConsumer uses the generator as a project does (an analyzer reference, the
 /// props, its definitions as AdditionalFiles); its classes were written by the compiler at its build.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class SourceGeneratorConsumerTests
 {
     // In memory, no I/O: no timeout, as the parser's tests.

@@ -18,6 +18,7 @@ using Xunit;
 using RosMessageGenerator = SourceGenerator::RosSharp.MessageGeneration.SourceGenerator.RosMessageGenerator;
 
 /// <summary>The source generator run by Roslyn's own driver, as a build runs it, on additional files with their metadata.</summary>
+[TestKind(Kind.Unit)]
 public class SourceGeneratorTests
 {
     private const string Space = "RosSharp.RosBridgeClient.MessageTypes.";

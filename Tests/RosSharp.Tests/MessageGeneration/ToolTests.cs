@@ -10,6 +10,7 @@ using RosSharp.Tests.Programs;
 using Xunit;
 
 // rossharp-msggen as a user runs it: a separate process over folders on disk.
+[TestKind(Kind.Programs)]
 public class ToolTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(60);

@@ -10,6 +10,7 @@ using Xunit;
 
 // The vendored standard definitions (MessageTypes/Definitions/) and the generator meet here: every
 // file must parse in its dialect and emit, so the data and the parser cannot drift apart.
+[TestKind(Kind.Unit)]
 public class VendoredDefinitionTests
 {
     /// <summary>

@@ -25,6 +25,7 @@ using Ros2Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInter
 /// and ROS#'s own Fibonacci files unmodified), built and run against the embedded bridge.
 /// Slow (pack, restore and three builds: a minute or two), so it is one test.
 /// </summary>
+[TestKind(Kind.Packaging)]
 public class ConsumerPackageTests
 {
     /// <summary>Each package and the RosSharp packages it depends on.</summary>

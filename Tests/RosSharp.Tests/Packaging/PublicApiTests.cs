@@ -20,6 +20,7 @@ using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 /// Each package's public API against the listing approved in <c>Packaging/Api/</c>, so that a
 /// change to what consumers compile against is a reviewed diff and never an accident.
 /// </summary>
+[TestKind(Kind.Packaging)]
 public class PublicApiTests
 {
     /// <summary>Set to <c>1</c> to rewrite the approved listings from the current build.</summary>

@@ -21,6 +21,7 @@ using Ros2Header = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header;
 /// have the same names and types in the same order, base class members first, and whose constants
 /// have the same names and types. Code written against ROS#'s class compiles against its twin.
 /// </summary>
+[TestKind(Kind.Packaging)]
 public class RosSharpTwinTests
 {
     /// <summary>The share of ROS#'s classes that must have a twin (issue 12).</summary>

@@ -9,6 +9,7 @@ using RosSharp.Tests.EndToEnd;
 using Xunit;
 
 // The three programs as a user runs them: separate processes, the console bridge between them.
+[TestKind(Kind.Programs)]
 public class ConsoleProgramTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(60);

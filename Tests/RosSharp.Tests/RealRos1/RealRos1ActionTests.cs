@@ -21,6 +21,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros1.FibonacciActionSer
 // ROS 1 actions through the real rosbridge_server, each side against real actionlib: our clients
 // against the rig's SimpleActionServer at /fibonacci, and the rig's SimpleActionClient against our
 // server under a name of its own.
+[TestKind(Kind.RealRos)]
 public class RealRos1ActionTests
 {
     /// <summary>The real actionlib server the rig starts.</summary>

@@ -24,6 +24,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 // compression: "cbor" from the real ROS 1 rosbridge: its frame of a message must be the one our
 // bridge makes of the same message (byte for byte), and the client must read it straight into
 // the message class, equal to what it reads from the real bridge's JSON of the same message.
+[TestKind(Kind.RealRos)]
 public class RealRos1CborTests
 {
     private readonly ITestOutputHelper output;

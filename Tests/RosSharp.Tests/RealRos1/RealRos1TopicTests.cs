@@ -15,6 +15,7 @@ using StdString = RosSharp.RosBridgeClient.MessageTypes.Std.String;
 // Topics through the real ROS 1 rosbridge_server: each test is a row of the table in which our
 // embedded bridge was more lenient than the real one. Publisher and subscriber are both ours, on
 // separate connections, so every message crosses a real ROS publisher and subscriber.
+[TestKind(Kind.RealRos)]
 public class RealRos1TopicTests
 {
     private static readonly TimeSpan Connected = TimeSpan.FromSeconds(15);

@@ -8,6 +8,7 @@ using RosSharp.Tests.Support;
 using Xunit;
 
 /// <summary>A connect the caller gave up on, which websocket-sharp cannot interrupt, ending after the next connect has succeeded.</summary>
+[TestKind(Kind.Integration)]
 public class AbandonedConnectTests
 {
     private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);

@@ -16,6 +16,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// What a reconnecting socket writes first on a new connection, and how it tells a refused
 /// authentication from a lost connection, against a scripted bridge that answers pings.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class AuthenticationAfterReconnectTests : LoopbackSocketTest
 {
     private static readonly ReconnectOptions Fast = ReconnectOptions.On with { InitialDelay = TimeSpan.FromMilliseconds(20), MaxDelay = TimeSpan.FromMilliseconds(200) };

@@ -23,6 +23,7 @@ using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 /// server, both with reconnect on: the goal in flight ends saying why, and the next one succeeds
 /// with neither program restarted.
 /// </summary>
+[TestKind(Kind.Integration)]
 public sealed class BridgeRestartTests : IAsyncDisposable
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(15);

@@ -17,6 +17,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// skipped like malformed JSON; where the WebSocket layer itself ends the connection (RFC 6455
 /// §8.1), the reason says so instead of passing for an ordinary close.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class InvalidUtf8FrameTests : LoopbackSocketTest
 {
     public InvalidUtf8FrameTests(ITestOutputHelper output)

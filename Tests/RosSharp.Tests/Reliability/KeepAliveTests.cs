@@ -16,6 +16,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// <see cref="RosSocketOptions.KeepAlive"/>: a server that completes the handshake and then sends
 /// nothing, nor answers pings or probes, is declared lost; a live one, busy or idle, is not.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class KeepAliveTests : LoopbackSocketTest
 {
     private static readonly KeepAliveOptions Quick = new() { Interval = TimeSpan.FromMilliseconds(300), Timeout = TimeSpan.FromMilliseconds(600) };

@@ -16,6 +16,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// Property-style: a seeded generator of broken input from the bridge, of many kinds, against a
 /// client whose subscriptions must all keep working on the same connection.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class MalformedFrameTests : LoopbackSocketTest
 {
     private const int Seed = 20261213;

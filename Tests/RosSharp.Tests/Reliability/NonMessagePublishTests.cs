@@ -15,6 +15,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// an object or not of the subscribed type reaches no handler, and the log names the
 /// subscription, the topic and why — not "a handler threw".
 /// </summary>
+[TestKind(Kind.Integration)]
 public class NonMessagePublishTests : LoopbackSocketTest
 {
     public NonMessagePublishTests(ITestOutputHelper output)

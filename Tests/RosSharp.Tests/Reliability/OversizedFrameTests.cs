@@ -19,6 +19,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// measures the process's allocations.
 /// </summary>
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class OversizedFrameTests : LoopbackSocketTest
 {
     private const long Limit = 1024 * 1024;

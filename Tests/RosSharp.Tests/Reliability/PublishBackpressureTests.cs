@@ -25,6 +25,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// collection, because it measures the managed heap.
 /// </summary>
 [Collection(HeavyLoadCollection.Name)]
+[TestKind(Kind.Integration)]
 public class PublishBackpressureTests : LoopbackSocketTest
 {
     private const long QueueBound = 1024 * 1024;

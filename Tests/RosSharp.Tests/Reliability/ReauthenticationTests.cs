@@ -18,6 +18,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// connection on its own, so the socket authenticates every new connection first, before it
 /// replays its subscriptions, advertisements and services.
 /// </summary>
+[TestKind(Kind.Integration)]
 public sealed class ReauthenticationTests : IAsyncDisposable
 {
     private const string Secret = "a secret only the tests share";

@@ -14,6 +14,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// A bridge repeating bad input without bound (a fragment bomb) costs the client's log a few
 /// lines per kind, not one per frame, and the count of those held back is logged, exactly.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class RepeatedWarningTests : LoopbackSocketTest
 {
     private const int Fragments = 10_000;

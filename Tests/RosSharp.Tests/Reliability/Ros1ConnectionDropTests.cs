@@ -23,6 +23,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// again on its port: a server's running goals end there, and a client's goal that had not gone
 /// out by the drop ends LOST and never reaches a server after the reconnect.
 /// </summary>
+[TestKind(Kind.Integration)]
 public sealed class Ros1ConnectionDropTests : IAsyncDisposable
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(15);

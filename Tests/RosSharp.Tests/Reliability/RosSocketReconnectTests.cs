@@ -19,6 +19,7 @@ using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
 /// <summary>A socket with reconnect on, against a scripted bridge that drops, stops and restarts.</summary>
+[TestKind(Kind.Integration)]
 public class RosSocketReconnectTests : LoopbackSocketTest
 {
     private static readonly ReconnectOptions Fast = ReconnectOptions.On with { InitialDelay = TimeSpan.FromMilliseconds(20), MaxDelay = TimeSpan.FromMilliseconds(200) };

@@ -22,6 +22,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// JSON and deserialized, as the client read it before — except for NaN and ±Infinity, which the
 /// direct reading keeps where JSON could only say null.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class CborDirectDecodingTests
 {
     public static TheoryData<string> Serializers => SerializerCases.Names;

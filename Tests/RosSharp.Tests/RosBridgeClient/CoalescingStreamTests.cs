@@ -14,6 +14,7 @@ using Xunit;
 /// outside the WebSocket's send lock while the WebSocket may write a frame of its own, so the
 /// connection must still get one write at a time and every byte once, in order.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class CoalescingStreamTests
 {
     [Fact]

@@ -19,6 +19,7 @@ using Sensor = RosSharp.RosBridgeClient.MessageTypes.Sensor;
 /// (<c>outgoing_message.py</c>, <c>cbor_conversion.py</c>, <c>pngcompression.py</c>), including
 /// forms our own bridge never produces: big-endian and half-precision typed arrays, PNG row filters.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class CompressedFrameDecodingTests
 {
     // Made by rosbridge's own encoders (ros2 branch): pngcompression.encode with Pillow 9.4, which

@@ -8,6 +8,7 @@ using System.Text;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class FragmentAssemblerTests
 {
     private static readonly string[] Slices = { "{\"op\":\"publish\",", "\"topic\":\"/t\",", "\"msg\":{\"data\":", "\"héllo ✓\"}}" };

@@ -5,6 +5,7 @@ using System.Linq;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class FragmentSlicerTests
 {
     [Fact]

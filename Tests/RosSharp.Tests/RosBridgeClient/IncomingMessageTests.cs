@@ -12,6 +12,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// input is refused with a <see cref="RosSerializationException"/>, and every accessor answers
 /// the same in both serializers, so the receive loop routes a message alike whichever is in use.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class IncomingMessageTests
 {
     /// <summary>An envelope with a field of every JSON shape, and the values each accessor must give.</summary>

@@ -20,6 +20,7 @@ using Xunit;
 /// client straight into the class, must be the sample again, and the same object the JSON route
 /// (the frame converted to JSON, then deserialized) makes of it.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class MessageCborTests
 {
     [Theory]

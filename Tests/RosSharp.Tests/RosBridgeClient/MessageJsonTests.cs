@@ -20,6 +20,7 @@ using Xunit;
 /// its golden JSON (field names and order as ROS defines them, ROS 1 and ROS 2 time and header
 /// shapes), the same bytes from both serializers, and each serializer reading the other's JSON.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class MessageJsonTests
 {
     /// <summary>The JSON literal of <see cref="SampleMessages.Text"/>: non-ASCII characters travel as UTF-8, unescaped.</summary>

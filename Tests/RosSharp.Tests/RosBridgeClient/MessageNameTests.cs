@@ -8,6 +8,7 @@ using Xunit;
 using Ros1Fibonacci = RosSharp.RosBridgeClient.MessageTypes.ActionlibTutorials;
 using Ros2Fibonacci = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
+[TestKind(Kind.Unit)]
 public class MessageNameTests
 {
     [Fact]

@@ -21,6 +21,7 @@ using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 /// every raw text, also for JSON that only looks unusual, and the fallbacks for what
 /// System.Text.Json's reader will not take.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class NewtonsoftReceiveTests
 {
     private static readonly string[] Fields = { "op", "id", "topic", "msg", "n", "x", "missing" };

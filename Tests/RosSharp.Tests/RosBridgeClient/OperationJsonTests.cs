@@ -16,6 +16,7 @@ using StdString = RosSharp.RosBridgeClient.MessageTypes.Std.String;
 /// Every envelope in <c>Operations</c> against the wire format of ROSBRIDGE-NOTES.md §2: field
 /// names, order, and which optional fields are left out when unset.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class OperationJsonTests
 {
     /// <summary>

@@ -16,6 +16,7 @@ using Xunit;
 /// leaves no large-object garbage; what goes on the wire must be exactly what
 /// <see cref="MicrosoftSerializer.Serialize{T}"/> (or <see cref="NewtonsoftSerializer.Serialize{T}"/>) writes.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class PooledSerializationTests
 {
     [Theory]

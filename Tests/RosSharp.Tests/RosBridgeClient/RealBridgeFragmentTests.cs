@@ -19,6 +19,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// <c>fragment</c>s between RosSocket and a raw server, in exactly the shapes rosbridge_library's
 /// fragmentation.py and defragmentation.py give and take.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class RealBridgeFragmentTests : LoopbackSocketTest
 {
     private const string Robot = "🤖";

@@ -24,6 +24,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// frame is handled, and never while a reader queued off the receive loop has still to read it:
 /// each consumer is blocked on its first message while later frames arrive, then reads the rest.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class ReceivedDocumentLifetimeTests : LoopbackSocketTest
 {
     private const int Count = 20;

@@ -4,6 +4,7 @@ using System;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public class RepeatLimiterTests
 {
     private static readonly TimeSpan Interval = TimeSpan.FromSeconds(10);

@@ -15,6 +15,7 @@ using Xunit.Abstractions;
 using Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInterfaces;
 
 /// <summary>rosbridge's ROS 2 action operations as RosSocket speaks them (ROSBRIDGE-NOTES.md §3), over real WebSockets.</summary>
+[TestKind(Kind.Integration)]
 public class RosSocketActionTests : LoopbackSocketTest
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";

@@ -14,6 +14,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Many threads publishing at once through one socket.</summary>
 /// <remarks>A class of its own so that xUnit runs it beside the other socket tests.</remarks>
+[TestKind(Kind.Integration)]
 public class RosSocketConcurrencyTests : LoopbackSocketTest
 {
     // Generous: these tests move megabytes, and a shared two-core machine can be slow; a pass takes a few seconds.

@@ -16,6 +16,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Opening and losing the connection, on both transports, against real sockets.</summary>
+[TestKind(Kind.Integration)]
 public class RosSocketConnectionTests : LoopbackSocketTest
 {
     public RosSocketConnectionTests(ITestOutputHelper output)

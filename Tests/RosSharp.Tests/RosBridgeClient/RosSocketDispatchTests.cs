@@ -15,6 +15,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 /// Where user code runs: never on the receive loop, and each consumer on its own queue, so a
 /// handler that throws or blocks holds up nobody else.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class RosSocketDispatchTests : LoopbackSocketTest
 {
     public RosSocketDispatchTests(ITestOutputHelper output)

@@ -12,6 +12,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>A message far larger than one WebSocket frame, on both transports and with both serializers.</summary>
 /// <remarks>A class of its own so that xUnit runs it beside the other socket tests.</remarks>
+[TestKind(Kind.Integration)]
 public class RosSocketLargeMessageTests : LoopbackSocketTest
 {
     // Generous: these tests move megabytes, and a shared two-core machine can be slow; a pass takes a few seconds.

@@ -13,6 +13,7 @@ using Xunit.Abstractions;
 /// The lifecycle's waits all end: a connect whose transport ignores its token still times out, and
 /// a close or dispose while connecting or reconnecting returns at once.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class RosSocketLifecycleTests : LoopbackSocketTest
 {
     public RosSocketLifecycleTests(ITestOutputHelper output)

@@ -16,6 +16,7 @@ using M = RosSharp.RosBridgeClient.MessageTypes;
 using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Messages over real WebSockets, on both transports and with both serializers.</summary>
+[TestKind(Kind.Integration)]
 public class RosSocketMessagingTests : LoopbackSocketTest
 {
     private const string NonAscii = "héllo wörld ✓ 日本語 🤖";

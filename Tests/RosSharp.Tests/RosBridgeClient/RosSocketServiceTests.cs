@@ -12,6 +12,7 @@ using Xunit.Abstractions;
 using M = RosSharp.RosBridgeClient.MessageTypes;
 
 /// <summary>Service calls made from a socket and services offered by one, over real WebSockets.</summary>
+[TestKind(Kind.Integration)]
 public class RosSocketServiceTests : LoopbackSocketTest
 {
     public RosSocketServiceTests(ITestOutputHelper output)

@@ -18,6 +18,7 @@ using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 /// The frames a socket sends by default, as a real rosbridge_server reads them: seen by a
 /// <see cref="LoopbackBridge"/>, which records every frame over a real loopback WebSocket.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class RosSocketWireDefaultsTests : LoopbackSocketTest
 {
     public RosSocketWireDefaultsTests(ITestOutputHelper output)

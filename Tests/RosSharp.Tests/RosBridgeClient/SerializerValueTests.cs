@@ -18,6 +18,7 @@ using M2 = ros2::RosSharp.RosBridgeClient.MessageTypes;
 /// base64 (a number list accepted on input), text as UTF-8, and mistyped JSON refused with a
 /// <see cref="RosSerializationException"/> rather than any other exception.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class SerializerValueTests
 {
     public static TheoryData<string, string, string> MalformedFields()

@@ -9,6 +9,7 @@ using WebSocketSharp;
 using Xunit;
 
 /// <summary>A websocket-sharp message's bytes are taken as received: not copied, and not decoded into the string websocket-sharp would cache.</summary>
+[TestKind(Kind.Unit)]
 public class WebSocketSharpMessageTests
 {
     private static readonly FieldInfo CachedText = typeof(MessageEventArgs).GetField("_data", BindingFlags.Instance | BindingFlags.NonPublic)!;

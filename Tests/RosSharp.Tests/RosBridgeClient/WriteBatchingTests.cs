@@ -20,6 +20,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// sends, so small ones share a socket write; whatever is held goes out before the writer waits,
 /// and before a message that was asked to be known as sent counts as sent.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class WriteBatchingTests : LoopbackSocketTest
 {
     public WriteBatchingTests(ITestOutputHelper output)

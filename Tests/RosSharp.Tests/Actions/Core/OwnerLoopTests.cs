@@ -9,6 +9,7 @@ using System.Threading.Tasks;
 using RosSharp.RosBridgeClient.Actions.Core;
 using Xunit;
 
+[TestKind(Kind.Unit)]
 public sealed class OwnerLoopTests
 {
     private static readonly TimeSpan Timeout = TimeSpan.FromSeconds(10);

@@ -17,6 +17,7 @@ using Harness = ClientEngineHarness<RosSharp.RosBridgeClient.Actionlib.ActionSta
 /// the watchdog, a drop and its reconnect, and disposal. The states and statuses come from the
 /// dialect and the enum, so a new one is covered without a new test.
 /// </summary>
+[TestKind(Kind.Unit)]
 public sealed class Ros1ClientEngineTests
 {
     private static readonly ClientDialect<ActionStatus> Dialect =

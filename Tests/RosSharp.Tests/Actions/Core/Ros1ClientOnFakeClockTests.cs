@@ -16,6 +16,7 @@ using Xunit.Abstractions;
 /// on a fake clock: the waits for a server are the engine's decisions on that clock, not on the
 /// machine's, so they hold to the millisecond however loaded the machine is.
 /// </summary>
+[TestKind(Kind.Integration)]
 public sealed class Ros1ClientOnFakeClockTests : LoopbackSocketTest
 {
     public Ros1ClientOnFakeClockTests(ITestOutputHelper output)

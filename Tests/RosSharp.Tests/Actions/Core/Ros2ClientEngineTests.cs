@@ -18,6 +18,7 @@ using Harness = ClientEngineHarness<ros2::RosSharp.RosBridgeClient.Actionlib.Act
 /// feedback, canceling after a cancel — against a feedback, each result, a cancel, a drop and
 /// disposal. The states come from the dialect, so a new one is covered without a new test.
 /// </summary>
+[TestKind(Kind.Unit)]
 public sealed class Ros2ClientEngineTests
 {
     private static readonly ClientDialect<ActionStatus> Dialect = Dialects.Instance;

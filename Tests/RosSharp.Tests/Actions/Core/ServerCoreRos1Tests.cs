@@ -12,6 +12,7 @@ using Xunit;
 using Harness = ServerHarness<RosSharp.RosBridgeClient.Actionlib.ActionStatus, RosSharp.RosBridgeClient.Actions.Ros1.GoalEvent>;
 
 /// <summary>The server core under actionlib's dialect, with a fake wire and a fake clock.</summary>
+[TestKind(Kind.Unit)]
 public sealed class ServerCoreRos1Tests
 {
     private static readonly TimeSpan Coalescing = ServerCore<ActionStatus, GoalEvent>.StatusCoalescing;

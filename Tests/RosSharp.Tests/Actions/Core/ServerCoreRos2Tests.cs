@@ -13,6 +13,7 @@ using Xunit;
 using Harness = ServerHarness<ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus, ros2::RosSharp.RosBridgeClient.Actions.Ros2.GoalEvent>;
 
 /// <summary>The server core under the ROS 2 dialect (rosbridge's action operations), with a fake wire and a fake clock.</summary>
+[TestKind(Kind.Unit)]
 public sealed class ServerCoreRos2Tests
 {
     // The ROS 2 event enum is internal: the theory takes its number.

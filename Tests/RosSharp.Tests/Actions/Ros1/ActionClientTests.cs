@@ -14,6 +14,7 @@ using Xunit;
 using RosSharp.RosBridgeClient.Actionlib;
 using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
+[TestKind(Kind.Integration)]
 public class ActionClientTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
     [Fact]

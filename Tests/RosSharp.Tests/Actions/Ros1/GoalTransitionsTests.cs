@@ -9,6 +9,7 @@ using RosSharp.RosBridgeClient.MessageTypes.Actionlib;
 using Xunit;
 using RosSharp.RosBridgeClient.Actionlib;
 
+[TestKind(Kind.Unit)]
 public class GoalTransitionsTests
 {
     // actionlib's ServerGoalHandle, written out once more by hand so the table is checked against

@@ -11,6 +11,7 @@ using RosSharp.RosBridgeClient.Actionlib;
 using SeedClient = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionClient;
 using SeedServer = RosSharp.RosBridgeClient.ReferenceSnippets.Ros1.FibonacciActionServer;
 
+[TestKind(Kind.Integration)]
 public class ReferenceApiTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
     [Fact]

@@ -13,6 +13,7 @@ using Xunit;
 using RosSharp.RosBridgeClient.Actionlib;
 using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 
+[TestKind(Kind.Integration)]
 public class SimpleActionServerTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
     [Fact]

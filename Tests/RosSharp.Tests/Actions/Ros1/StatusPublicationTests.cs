@@ -19,6 +19,7 @@ using static RosSharp.Tests.Support.Ros1.FibonacciActions;
 /// in arrival order with the results: folded into few arrays, and never a goal's older state after
 /// its end.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class StatusPublicationTests(RelayFixture fixture) : IClassFixture<RelayFixture>
 {
     private const string ActionType = "actionlib_tutorials/FibonacciAction";

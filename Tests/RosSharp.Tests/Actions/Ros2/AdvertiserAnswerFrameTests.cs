@@ -20,6 +20,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 // ROS 2 bridge (capabilities/action_result.py) type-checks values as a dict and silently drops the
 // whole message otherwise, so the ROS caller's goal would never end; with result:false it aborts
 // the goal and ignores values; with result:true and status 6 it aborts the goal with the result.
+[TestKind(Kind.Integration)]
 public class AdvertiserAnswerFrameTests : LoopbackSocketTest
 {
     private const string FibonacciType = "action_tutorials_interfaces/action/Fibonacci";

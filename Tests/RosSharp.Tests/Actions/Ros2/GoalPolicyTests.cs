@@ -17,6 +17,7 @@ using Xunit;
 // The ROS 2 server's goal policies (ActionServerOptions.Policy) through the embedded bridge:
 // concurrent goals run side by side; queued ones (ROS#'s ROS 2 server) one at a time, in order,
 // and one canceled while it waits ends canceled without reaching the handler.
+[TestKind(Kind.Integration)]
 public class GoalPolicyTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

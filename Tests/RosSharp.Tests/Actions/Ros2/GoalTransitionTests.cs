@@ -11,6 +11,7 @@ using ros2::RosSharp.RosBridgeClient.MessageTypes.Action;
 using Xunit;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 
+[TestKind(Kind.Unit)]
 public class GoalTransitionTests
 {
     // Written from action_msgs/GoalStatus and rcl_action, independently of the library's table:

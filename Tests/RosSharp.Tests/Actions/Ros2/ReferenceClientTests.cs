@@ -16,6 +16,7 @@ using Xunit;
 
 // The ROS 2 reference (ROS#) client over the public async API: its status is the goal handle's,
 // and only the latest goal's handle updates the shared fields.
+[TestKind(Kind.Integration)]
 public class ReferenceClientTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

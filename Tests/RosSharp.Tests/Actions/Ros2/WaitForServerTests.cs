@@ -19,6 +19,7 @@ using FibonacciActionServer = RosSharp.Samples.Fibonacci.Ros2.FibonacciActionSer
 // The ROS 2 client asks rosapi (/rosapi/action_servers) whether an action has a server, because
 // the real ROS 2 bridge never answers a goal to an action nobody serves. Against the embedded
 // bridge, which answers that service from the actions its clients advertise, or does not.
+[TestKind(Kind.Integration)]
 public class WaitForServerTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);
