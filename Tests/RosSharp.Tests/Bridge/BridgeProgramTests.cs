@@ -62,59 +62,6 @@ public class BridgeProgramTests
     }
 
     [Fact]
-    public void The_command_line_reads_host_and_port_in_both_spellings()
-    {
-        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--host", "0.0.0.0", "--port=9191" }, out string? error);
-
-        Assert.Null(error);
-        Assert.Equal("0.0.0.0", parsed!.Options.Host);
-        Assert.Equal(9191, parsed.Options.Port);
-        Assert.False(parsed.ShowHelp);
-    }
-
-    [Fact]
-    public void The_command_line_turns_rosapi_off_only_when_asked()
-    {
-        BridgeCommandLine? plain = BridgeCommandLine.Parse(new[] { "--port", "0" }, out _);
-        BridgeCommandLine? withoutRosapi = BridgeCommandLine.Parse(new[] { "--no-rosapi", "--port", "0" }, out string? error);
-
-        Assert.Null(error);
-        Assert.True(plain!.Options.Rosapi);
-        Assert.False(withoutRosapi!.Options.Rosapi);
-        Assert.Equal(0, withoutRosapi.Options.Port);
-    }
-
-    [Fact]
-    public void The_command_line_reads_limits_secret_and_certificate_and_takes_secrets_from_the_environment()
-    {
-        BridgeCommandLine? parsed = BridgeCommandLine.Parse(new[] { "--max-clients", "3", "--fragment-size", "4096", "--send-queue-bytes", "5000000000", "--cert", "bridge.pfx" }, out string? error, name => name switch
-        {
-            BridgeCommandLine.SecretVariable => "from the environment",
-            BridgeCommandLine.CertificatePasswordVariable => "pfx password",
-            _ => null,
-        });
-        BridgeCommandLine? overridden = BridgeCommandLine.Parse(new[] { "--auth-secret=given", "--cert-password", "p" }, out _, _ => "ignored");
-
-        Assert.Null(error);
-        Assert.Equal(3, parsed!.Options.MaxClients);
-        Assert.Equal(4096, parsed.Options.FragmentSize);
-        Assert.Equal(5_000_000_000, parsed.Options.MaxSendQueueBytes);
-        Assert.Equal(64L * 1024 * 1024, overridden!.Options.MaxSendQueueBytes);
-        Assert.Equal("bridge.pfx", parsed.Options.CertificatePath);
-        Assert.Equal("from the environment", parsed.Options.AuthenticationSecret);
-        Assert.Equal("pfx password", parsed.Options.CertificatePassword);
-        Assert.Equal("given", overridden!.Options.AuthenticationSecret);
-        Assert.Equal("p", overridden.Options.CertificatePassword);
-        Assert.DoesNotContain("from the environment", parsed.Options.ToString());
-        Assert.Null(BridgeCommandLine.Parse(new[] { "--max-clients", "0" }, out string? refused));
-        Assert.Contains("--max-clients", refused);
-        Assert.Null(BridgeCommandLine.Parse(new[] { "--fragment-size", "0" }, out string? noSize));
-        Assert.Contains("--fragment-size", noSize);
-        Assert.Null(BridgeCommandLine.Parse(new[] { "--send-queue-bytes", "0" }, out string? noQueue));
-        Assert.Contains("--send-queue-bytes takes a positive number", noQueue);
-    }
-
-    [Fact]
     public async Task The_send_queue_wait_is_read_in_seconds_zero_turns_it_off_and_a_negative_one_is_refused_by_the_bridge()
     {
         (int exit, string help, _) = await RunToEndAsync("--help");

@@ -230,29 +230,6 @@ public class ConnectionSlotTests
         }
     }
 
-    [Fact]
-    public void The_command_line_reads_the_connection_limits_and_idle_stays_off_unless_asked()
-    {
-        BridgeCommandLine? parsed = BridgeCommandLine.Parse(
-            new[] { "--auth-timeout", "2.5", "--max-pending-auth=7", "--idle-timeout", "60", "--max-per-address", "3", "--max-http-connections", "99", "--header-timeout", "4", "--keep-alive-timeout", "8" },
-            out string? error);
-
-        Assert.Null(error);
-        Assert.Equal(TimeSpan.FromSeconds(2.5), parsed!.Options.AuthenticationTimeout);
-        Assert.Equal(7, parsed.Options.MaxPendingAuthentications);
-        Assert.Equal(TimeSpan.FromMinutes(1), parsed.Options.IdleTimeout);
-        Assert.Equal(3, parsed.Options.MaxConnectionsPerAddress);
-        Assert.Equal(99, parsed.Options.MaxHttpConnections);
-        Assert.Equal(TimeSpan.FromSeconds(4), parsed.Options.RequestHeadersTimeout);
-        Assert.Equal(TimeSpan.FromSeconds(8), parsed.Options.KeepAliveTimeout);
-        Assert.Null(BridgeCommandLine.Parse(Array.Empty<string>(), out _)!.Options.IdleTimeout);
-        Assert.Null(BridgeCommandLine.Parse(new[] { "--idle-timeout", "0" }, out string? zero));
-        Assert.Equal("--idle-timeout takes a number of seconds from 0.001 to 2147483, not '0'", zero);
-        Assert.Null(BridgeCommandLine.Parse(new[] { "--auth-timeout", "soon" }, out string? word));
-        Assert.Contains("--auth-timeout", word);
-        Assert.Contains("--max-per-address", BridgeCommandLine.Usage);
-    }
-
     private static Authentication Auth() => RosAuthentication.Create(Secret, "client", "bridge", "user", TimeSpan.FromMinutes(1));
 
     // Reads (and ignores, e.g. a 408) until the server closes the connection, within a bounded wait.

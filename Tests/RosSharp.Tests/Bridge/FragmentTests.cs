@@ -180,16 +180,6 @@ public class FragmentTests
         Assert.Equal(new long[] { 2, 0 }, bridge.GetConnectionStatistics().Select(c => c.FragmentedMessages));
     }
 
-    [Theory]
-    [InlineData(3.0, "3.0")]
-    [InlineData(50.99, "50.99")]
-    [InlineData(1.0, "1.0")]
-    [InlineData(1.001, "1.001")]
-    public void Totals_are_written_as_Python_writes_floats(double total, string expected)
-    {
-        Assert.Equal(expected, FragmentWriter.PythonFloat(total));
-    }
-
     /// <summary>Python 3's <c>(len - 1) / size + 1</c> as <c>json.dumps</c> writes it.</summary>
     private static string PythonTotal(int length, int size)
     {

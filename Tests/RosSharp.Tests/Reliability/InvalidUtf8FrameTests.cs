@@ -6,7 +6,6 @@ using System.Linq;
 using System.Text;
 using System.Threading.Tasks;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.Tests.Support;
 using Xunit;
 using Xunit.Abstractions;
@@ -23,15 +22,6 @@ public class InvalidUtf8FrameTests : LoopbackSocketTest
     public InvalidUtf8FrameTests(ITestOutputHelper output)
         : base(output)
     {
-    }
-
-    [Theory]
-    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
-    public void Both_serializers_refuse_invalid_utf8_in_the_same_words(string serializer)
-    {
-        var error = Assert.Throws<RosSerializationException>(() => SerializerCases.ByName(serializer).Parse(BadPublish("/t")));
-
-        Assert.Equal("The message is not valid UTF-8.", error.Message);
     }
 
     [Theory]
@@ -75,8 +65,8 @@ public class InvalidUtf8FrameTests : LoopbackSocketTest
         Assert.DoesNotContain(lines, line => line.Contains("closed by the server", StringComparison.Ordinal));
     }
 
-    /// <summary>A publish on <paramref name="topic"/> whose string holds 0xC3 0x28, a lead byte without its continuation.</summary>
-    private static byte[] BadPublish(string topic)
+    /// <summary>A publish on <paramref name="topic"/> whose string holds 0xC3 0x28, a lead byte without its continuation; <see cref="InvalidUtf8ParseTests"/> parses it too.</summary>
+    internal static byte[] BadPublish(string topic)
     {
         byte[] head = Encoding.UTF8.GetBytes("{\"op\":\"publish\",\"topic\":\"" + topic + "\",\"msg\":{\"data\":\"");
         return head.Concat(new byte[] { 0xC3, 0x28 }).Concat(Encoding.UTF8.GetBytes("\"}}")).ToArray();

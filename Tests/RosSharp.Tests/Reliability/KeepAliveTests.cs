@@ -148,12 +148,4 @@ public class KeepAliveTests : LoopbackSocketTest
         Assert.Equal(RosSocketState.Connected, socket.State);
         Assert.Equal(0, protocol.SentCounted);
     }
-
-    [Fact]
-    public void A_keep_alive_of_zero_is_refused()
-    {
-        var options = RosSocketOptions.Default with { AutoConnect = false, KeepAlive = new KeepAliveOptions { Interval = TimeSpan.Zero } };
-
-        Assert.Throws<ArgumentException>(() => new RosSocket(new RosSharp.RosBridgeClient.Protocols.WebSocketNetProtocol(new Uri("ws://127.0.0.1:1/")), options));
-    }
 }

@@ -242,17 +242,6 @@ public class PublishBackpressureTests : LoopbackSocketTest
         Assert.Equal(Enumerable.Range((int)dropped, Count - (int)dropped), restarted.ReceivedOps("publish").Select(Number));
     }
 
-    [Fact]
-    public void Options_with_no_room_or_a_negative_wait_are_refused_with_a_clear_message()
-    {
-        var uri = new Uri("ws://127.0.0.1:9/");
-        var noRoom = Assert.Throws<ArgumentException>(() => new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { AutoConnect = false, MaxQueuedPublishBytes = 0 }));
-        var negative = Assert.Throws<ArgumentException>(() => new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { AutoConnect = false, PublishWaitWhenFull = TimeSpan.FromSeconds(-1) }));
-
-        Assert.Contains("MaxQueuedPublishBytes", noRoom.Message, StringComparison.Ordinal);
-        Assert.Contains("PublishWaitWhenFull", negative.Message, StringComparison.Ordinal);
-    }
-
     private static Std.String Text(int n) => new() { data = $"{n:D6}{new string('x', Size - 6)}" };
 
     private static int Number(JsonElement publish) => int.Parse(publish.GetProperty("msg").GetProperty("data").GetString()![..6], System.Globalization.CultureInfo.InvariantCulture);

@@ -22,34 +22,6 @@ public class RosSocketLifecycleTests : LoopbackSocketTest
     }
 
     [Fact]
-    public async Task A_connect_whose_transport_ignores_cancellation_still_times_out_and_says_so()
-    {
-        var transport = new StuckConnectProtocol(inner: null, stuckFrom: 1);
-        await using var socket = new RosSocket(transport, TestTransports.Options("microsoft", Output) with { ConnectTimeout = TimeSpan.FromMilliseconds(200) });
-
-        var error = await Assert.ThrowsAsync<RosConnectionException>(() => socket.ConnectAsync().WaitAsync(Bound));
-
-        Assert.Contains("timed out after 0.2 s", error.Message, StringComparison.Ordinal);
-        Assert.Equal(RosSocketState.Closed, socket.State);
-    }
-
-    [Fact]
-    public async Task Disposing_the_socket_while_its_transport_hangs_connecting_returns_at_once_and_fails_the_connect()
-    {
-        var transport = new StuckConnectProtocol(inner: null, stuckFrom: 1);
-        var socket = new RosSocket(transport, TestTransports.Options("microsoft", Output) with { ConnectTimeout = TimeSpan.FromHours(1) });
-        Task connect = socket.ConnectAsync();
-        await Poll.UntilAsync(() => transport.Connects == 1, "the transport to start connecting");
-
-        await socket.DisposeAsync().AsTask().WaitAsync(Bound);
-
-        var error = await Assert.ThrowsAsync<RosConnectionException>(() => connect.WaitAsync(Bound));
-        Assert.Contains("closed while connecting", error.Message, StringComparison.Ordinal);
-        Assert.Equal(RosSocketState.Closed, socket.State);
-        Assert.True(socket.Completion.IsCompleted);
-    }
-
-    [Fact]
     public async Task Closing_while_the_socket_waits_to_reconnect_returns_at_once_and_it_never_reconnects()
     {
         await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
@@ -88,8 +60,8 @@ public class RosSocketLifecycleTests : LoopbackSocketTest
         Assert.Contains("closed", error.Message, StringComparison.Ordinal);
     }
 
-    /// <summary>A transport whose connects from the <c>stuckFrom</c>-th on never end, whatever their token says.</summary>
-    private sealed class StuckConnectProtocol : IProtocol
+    /// <summary>A transport whose connects from the <c>stuckFrom</c>-th on never end, whatever their token says; <see cref="RosSocketHungConnectTests"/> uses it too.</summary>
+    internal sealed class StuckConnectProtocol : IProtocol
     {
         private readonly IProtocol? inner;
         private readonly int stuckFrom;

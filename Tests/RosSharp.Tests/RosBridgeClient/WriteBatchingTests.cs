@@ -2,31 +2,23 @@ namespace RosSharp.Tests.RosBridgeClient;
 
 using System;
 using System.Collections.Generic;
-using System.Linq;
 using System.Text;
 using System.Threading;
 using System.Threading.Tasks;
-using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;
-using RosSharp.Tests.Support;
 using Xunit;
-using Xunit.Abstractions;
-using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 
 /// <summary>
 /// The socket's writer tells a batching transport when more messages are queued behind the one it
 /// sends, so small ones share a socket write; whatever is held goes out before the writer waits,
 /// and before a message that was asked to be known as sent counts as sent.
 /// </summary>
-[TestKind(Kind.Integration)]
-public class WriteBatchingTests : LoopbackSocketTest
+[TestKind(Kind.Unit)]
+public class WriteBatchingTests
 {
-    public WriteBatchingTests(ITestOutputHelper output)
-        : base(output)
-    {
-    }
+    private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
 
     [Fact]
     public async Task The_writer_says_more_follow_for_all_but_the_last_queued_message_and_flushes_before_it_waits()
@@ -59,34 +51,6 @@ public class WriteBatchingTests : LoopbackSocketTest
         await new OutgoingWriter(transport, new MicrosoftSerializer(), null, queue, new Announcements()).RunAsync(restore: false, CancellationToken.None).WaitAsync(Bound);
 
         Assert.Equal(new[] { "tracked more", "flush", "sent", "after", "flush" }, transport.Log);
-    }
-
-    [Fact]
-    public async Task Publishes_queued_before_the_connection_opens_go_out_in_a_few_socket_writes_all_in_order()
-    {
-        const int Count = 500;
-        await using LoopbackBridge bridge = await LoopbackBridge.StartAsync();
-        var protocol = new WebSocketNetProtocol(bridge.Uri);
-        await using var socket = new RosSocket(protocol, TestTransports.Options("microsoft", Output));
-        string publication = socket.Advertise<Std.String>(UniqueName.For("/batched"));
-        for (int i = 0; i < Count; i++)
-        {
-            socket.Publish(publication, new Std.String { data = i.ToString("D4", System.Globalization.CultureInfo.InvariantCulture) });
-        }
-
-        await socket.ConnectAsync().WaitAsync(Bound);
-        await Poll.UntilAsync(() => bridge.CountOf("publish") == Count, $"all {Count} publishes to arrive", Bound);
-
-        Assert.Equal(
-            Enumerable.Range(0, Count).Select(i => i.ToString("D4", System.Globalization.CultureInfo.InvariantCulture)),
-            bridge.ReceivedOps("publish").Select(p => p.GetProperty("msg").GetProperty("data").GetString()));
-        // About 40 KiB of frames: the upgrade request and a handful of writes, not one per message.
-        Output.WriteLine($"{protocol.ConnectionWrites} socket writes for {Count + 1} messages");
-        Assert.InRange(protocol.ConnectionWrites, 1, 20);
-
-        // Alone, a message still goes out at once: nothing waits for company that is not coming.
-        socket.Publish(publication, new Std.String { data = "last" });
-        await Poll.UntilAsync(() => bridge.CountOf("publish") == Count + 1, "the last publish to arrive", Bound);
     }
 
     /// <summary>A transport that batches, and logs what the writer asked of it.</summary>
