@@ -28,6 +28,7 @@ public class ReadmeExampleTests
         CancellationToken ct = timeout.Token;
         var printed = new List<string>();
 
+#pragma warning disable IDE0011 // The README writes its feedback loop on one line, without braces.
         // --- from README.md, "The library in a few lines" (Console.WriteLine captured) ---
         await using var socket = new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { AutoConnect = false });
         await socket.ConnectAsync(ct);
@@ -52,6 +53,7 @@ public class ReadmeExampleTests
         await foreach (var feedback in handle.ReadFeedbackAsync(ct)) printed.Add(string.Join(", ", feedback.partial_sequence));
         var result = await handle.GetResultAsync(TimeSpan.FromSeconds(30), ct);
         // --- end of the README's code ---
+#pragma warning restore IDE0011
 
         Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
         Assert.Equal(new[] { 0, 1, 1, 2, 3, 5, 8, 13, 21, 34, 55 }, result.Result!.sequence);
