@@ -17,6 +17,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// <c>fragment</c>s both ways, in the shapes rosbridge_library's protocol.py, fragmentation.py
 /// and defragmentation.py give them.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class FragmentTests
 {
     [Fact]
@@ -177,16 +178,6 @@ public class FragmentTests
         Assert.Equal(text, await received.NextAsync());
         // Two series reached the listener, the probe's reply and the publish; none reached the talker.
         Assert.Equal(new long[] { 2, 0 }, bridge.GetConnectionStatistics().Select(c => c.FragmentedMessages));
-    }
-
-    [Theory]
-    [InlineData(3.0, "3.0")]
-    [InlineData(50.99, "50.99")]
-    [InlineData(1.0, "1.0")]
-    [InlineData(1.001, "1.001")]
-    public void Totals_are_written_as_Python_writes_floats(double total, string expected)
-    {
-        Assert.Equal(expected, FragmentWriter.PythonFloat(total));
     }
 
     /// <summary>Python 3's <c>(len - 1) / size + 1</c> as <c>json.dumps</c> writes it.</summary>

@@ -16,6 +16,7 @@ using Xunit;
 using ros2::RosSharp.RosBridgeClient.Actionlib;
 
 // The documentation's code, as written there (README.md and docs/porting-from-ros-sharp.md), so it cannot drift from the library; DocumentedExampleTests checks that the pages still show it.
+[TestKind(Kind.Integration)]
 public class ReadmeExampleTests
 {
     [Fact]
@@ -27,6 +28,7 @@ public class ReadmeExampleTests
         CancellationToken ct = timeout.Token;
         var printed = new List<string>();
 
+#pragma warning disable IDE0011 // The README writes its feedback loop on one line, without braces.
         // --- from README.md, "In code", ROS 2 (Console.WriteLine captured) ---
         await using var socket = new RosSocket(new WebSocketNetProtocol(uri), RosSocketOptions.Default with { AutoConnect = false });
         await socket.ConnectAsync(ct);
@@ -51,6 +53,7 @@ public class ReadmeExampleTests
         await foreach (var feedback in handle.ReadFeedbackAsync(ct)) printed.Add(string.Join(", ", feedback.partial_sequence));
         var result = await handle.GetResultAsync(TimeSpan.FromSeconds(30), ct);
         // --- end of the documented code ---
+#pragma warning restore IDE0011
 
         Assert.Equal(ActionStatus.STATUS_SUCCEEDED, result.Status);
         Assert.Equal(new[] { 0, 1, 1, 2, 3, 5, 8, 13, 21, 34, 55 }, result.Result!.sequence);

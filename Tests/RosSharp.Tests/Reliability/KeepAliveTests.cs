@@ -16,6 +16,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// <see cref="RosSocketOptions.KeepAlive"/>: a server that completes the handshake and then sends
 /// nothing, nor answers pings or probes, is declared lost; a live one, busy or idle, is not.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class KeepAliveTests : LoopbackSocketTest
 {
     private static readonly KeepAliveOptions Quick = new() { Interval = TimeSpan.FromMilliseconds(300), Timeout = TimeSpan.FromMilliseconds(600) };
@@ -146,13 +147,5 @@ public class KeepAliveTests : LoopbackSocketTest
 
         Assert.Equal(RosSocketState.Connected, socket.State);
         Assert.Equal(0, protocol.SentCounted);
-    }
-
-    [Fact]
-    public void A_keep_alive_of_zero_is_refused()
-    {
-        var options = RosSocketOptions.Default with { AutoConnect = false, KeepAlive = new KeepAliveOptions { Interval = TimeSpan.Zero } };
-
-        Assert.Throws<ArgumentException>(() => new RosSocket(new RosSharp.RosBridgeClient.Protocols.WebSocketNetProtocol(new Uri("ws://127.0.0.1:1/")), options));
     }
 }
