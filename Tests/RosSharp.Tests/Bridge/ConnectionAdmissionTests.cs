@@ -5,6 +5,7 @@ using Xunit;
 
 // A connection's way from a pending slot to a client slot: the auth promotes it, the deadline
 // shuts it out for good, and a full bridge refuses it while it keeps the pending slot it holds.
+[TestKind(Kind.Unit)]
 public class ConnectionAdmissionTests
 {
     private int refusals;

@@ -10,6 +10,7 @@ using Xunit;
 // How a client that does not keep up learns what it lost: the first drop at once, the rest of a
 // burst once the interval has passed (by the reporter's own timer, with no drop to trigger it),
 // and what is left at the end only in the log.
+[TestKind(Kind.Unit)]
 public class DropReporterTests
 {
     private static readonly TimeSpan Interval = TimeSpan.FromSeconds(10);

@@ -8,6 +8,7 @@ using Xunit;
 
 // A connection's idle timeout counts the quiet from the last frame the client sent, not from
 // when the timer was started or last fired.
+[TestKind(Kind.Unit)]
 public class IdleTimeoutTests
 {
     private static readonly TimeSpan Timeout = TimeSpan.FromSeconds(10);

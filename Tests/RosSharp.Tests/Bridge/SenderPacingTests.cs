@@ -10,6 +10,7 @@ using Xunit;
 // The sender's side of backpressure: only what a sender's own dispatch queues past a receiver's
 // high-water mark makes that sender wait, and it waits no longer than the receiver needs to
 // come down or the bound allows.
+[TestKind(Kind.Unit)]
 public class SenderPacingTests
 {
     private static readonly TimeSpan Bound = TimeSpan.FromSeconds(1);

@@ -13,6 +13,7 @@ using Xunit;
 /// copy of each documented example between markers that name its page, and these tests read that
 /// page and find every line of the copy in its C# blocks, so an edit of either side alone fails.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class DocumentedExampleTests
 {
     [Fact]

@@ -21,6 +21,7 @@ using Xunit;
 /// <see cref="IGoalContext{TGoal, TFeedback, TResult}"/>) runs against a ROS 1 and a ROS 2 client and
 /// server through the embedded bridge, and reads the same ends in the same words.
 /// </summary>
+[TestKind(Kind.Integration)]
 public class NeutralFaceTests
 {
     private static readonly TimeSpan Limit = TimeSpan.FromSeconds(10);

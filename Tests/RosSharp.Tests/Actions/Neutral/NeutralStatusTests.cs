@@ -15,6 +15,7 @@ using Ros2Fib = ros2::RosSharp.RosBridgeClient.MessageTypes.ActionTutorialsInter
 using Ros2Status = ros2::RosSharp.RosBridgeClient.Actionlib.ActionStatus;
 
 /// <summary>Each dialect's statuses in the words both share: every status has its neutral word, and every terminal one its outcome.</summary>
+[TestKind(Kind.Unit)]
 public class NeutralStatusTests
 {
     private static readonly Dictionary<Ros1Status, GoalState> Ros1 = new()
