@@ -15,7 +15,7 @@ Types are normalised: C# keywords (float, not Single), T[] for arrays, every mes
 name (resolved through the file's namespace and usings against the classes of the same dialect).
 Nothing of ROS#'s code is kept: only the names and types that users of its classes compile against.
 
-    python3 extract-message-classes.py --git /work/.mirror/siemens+ros-sharp/repo --commit master \
+    python3 extract-message-classes.py --git /path/to/ros-sharp/.git --commit master \
         > message-classes.tsv
 """
 
