@@ -2,13 +2,15 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
+using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Globalization;
-using System.Collections.Concurrent;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
+using RosSharp.Protocol;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;

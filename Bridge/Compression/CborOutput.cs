@@ -3,6 +3,7 @@ namespace RosSharp.Bridge.Compression;
 using System;
 using System.Buffers.Binary;
 using System.Text;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>

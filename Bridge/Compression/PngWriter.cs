@@ -4,6 +4,7 @@ using System;
 using System.Buffers.Binary;
 using System.IO;
 using System.IO.Compression;
+using RosSharp.Protocol.Compression;
 using RosSharp.RosBridgeClient.Compression;
 
 /// <summary>

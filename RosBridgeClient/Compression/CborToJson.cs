@@ -4,6 +4,7 @@ using System;
 using System.Formats.Cbor;
 using System.IO;
 using System.Text.Json;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>

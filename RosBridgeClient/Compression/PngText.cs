@@ -4,6 +4,7 @@ using System;
 using System.Buffers.Binary;
 using System.IO;
 using System.IO.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// Unpacks the <c>data</c> of a rosbridge <c>png</c> message: base64 of a PNG whose pixels are the

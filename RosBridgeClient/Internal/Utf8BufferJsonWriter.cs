@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System;
 using System.Globalization;
 using Newtonsoft.Json;
+using RosSharp.Protocol.Buffers;
 
 /// <summary>
 /// Newtonsoft's JSON text writer over a <see cref="Utf8BufferTextWriter"/>, writing a byte array's

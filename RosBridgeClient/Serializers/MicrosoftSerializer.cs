@@ -4,6 +4,7 @@ using System;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 

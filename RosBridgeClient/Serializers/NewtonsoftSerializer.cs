@@ -6,6 +6,7 @@ using System.Runtime.InteropServices;
 using System.Text;
 using Newtonsoft.Json;
 using Newtonsoft.Json.Linq;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 

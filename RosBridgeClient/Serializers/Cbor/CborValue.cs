@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 
 using System;
 using System.Formats.Cbor;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.RosBridgeClient.Internal;
 

@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 using System;
 using System.Collections.Generic;
 using System.Formats.Cbor;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>

@@ -8,6 +8,7 @@ using System.IO.Compression;
 using System.Linq;
 using System.Text;
 using System.Text.Json;
+using RosSharp.Protocol.Compression;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Compression;
 using RosSharp.Tests.Support;

@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.Protocol;
 
 using System;
 using System.Collections.Generic;
@@ -9,7 +9,7 @@ using System.Globalization;
 /// Rate-limits repeated warnings, per kind: the first of a kind goes out at once, later ones
 /// within <see cref="Interval"/> are only counted, and the next one after the interval goes out
 /// after a summary of the count. A peer that repeats bad input without bound (a fragment bomb)
-/// then costs a few log lines, not one per frame. Shared by the client's <see cref="LogSink"/>
+/// then costs a few log lines, not one per frame. Shared by the client's <c>LogSink</c>
 /// and the bridge's per-connection logging. Thread-safe; the lock guards only the dictionary.
 /// </summary>
 internal sealed class RepeatLimiter

@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.Protocol.Buffers;
 
 using System;
 using System.Text;
