@@ -7,6 +7,7 @@ using System.Globalization;
 using System.Linq;
 using System.Text.Encodings.Web;
 using System.Text.Json;
+using RosSharp.Protocol.Fragments;
 using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>

@@ -5,7 +5,6 @@ using System.Buffers.Binary;
 using System.IO;
 using System.IO.Compression;
 using RosSharp.Protocol.Compression;
-using RosSharp.RosBridgeClient.Compression;
 
 /// <summary>
 /// Packs JSON text into a PNG as rosbridge's <c>internal/pngcompression.py</c> does: the UTF-8

@@ -3,7 +3,8 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System;
 using System.Buffers;
 using System.Linq;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
+using RosSharp.Protocol.Fragments;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;
 

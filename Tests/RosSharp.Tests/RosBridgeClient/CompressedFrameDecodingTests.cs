@@ -10,7 +10,6 @@ using System.Text;
 using System.Text.Json;
 using RosSharp.Protocol.Compression;
 using RosSharp.RosBridgeClient;
-using RosSharp.RosBridgeClient.Compression;
 using RosSharp.Tests.Support;
 using Xunit;
 using Sensor = RosSharp.RosBridgeClient.MessageTypes.Sensor;

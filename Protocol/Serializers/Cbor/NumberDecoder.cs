@@ -1,7 +1,7 @@
 namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 
 using System.Formats.Cbor;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// A number member, from a CBOR integer or float, and the elements of an RFC 8746 typed array

@@ -2,7 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 using System;
 using Newtonsoft.Json;
-using RosSharp.RosBridgeClient.Internal;
+using RosSharp.Protocol.Buffers;
 
 // Strings are written by JsonStringLiteral so that both serializers escape them alike, and read
 // only from JSON strings: Newtonsoft would otherwise turn a number into text, which

@@ -3,8 +3,7 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 using System;
 using System.Formats.Cbor;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Compression;
-using RosSharp.RosBridgeClient.Internal;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// Scalar reads of one CBOR item (already checked well-formed), answering as the JSON that

@@ -4,7 +4,7 @@ using System;
 
 /// <summary>
 /// Turns rosbridge envelopes and ROS messages into UTF-8 JSON and back. Implementations must be
-/// thread-safe: one instance serves every thread of a <see cref="RosSocket"/>.
+/// thread-safe: one instance serves every thread of a <c>RosSocket</c>.
 /// </summary>
 /// <remarks>
 /// Both built-in serializers (<see cref="MicrosoftSerializer"/>, <see cref="NewtonsoftSerializer"/>)

@@ -7,7 +7,6 @@ using System.Text;
 using Newtonsoft.Json;
 using Newtonsoft.Json.Linq;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 /// <summary>The serializer on Newtonsoft.Json, for code bases that already use it.</summary>

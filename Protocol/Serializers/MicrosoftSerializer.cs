@@ -5,7 +5,6 @@ using System.Text.Encodings.Web;
 using System.Text.Json;
 using System.Text.Json.Serialization;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 /// <summary>The default serializer, on System.Text.Json.</summary>

@@ -1,11 +1,10 @@
-namespace RosSharp.RosBridgeClient.Compression;
+namespace RosSharp.Protocol.Compression;
 
 using System;
 using System.Formats.Cbor;
 using System.IO;
 using System.Text.Json;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// Turns one CBOR frame from rosbridge (<c>compression: "cbor"</c> or <c>"cbor-raw"</c>) into the

@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.Protocol.Fragments;
 
 using System;
 using System.Buffers;

@@ -1,9 +1,10 @@
-namespace RosSharp.RosBridgeClient.Internal;
+namespace RosSharp.Protocol.Buffers;
 
 using System;
 using System.Globalization;
 using Newtonsoft.Json;
 using RosSharp.Protocol.Buffers;
+using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// Newtonsoft's JSON text writer over a <see cref="Utf8BufferTextWriter"/>, writing a byte array's
@@ -51,15 +52,15 @@ internal sealed class Utf8BufferJsonWriter : JsonTextWriter
     }
 
     /// <summary>
-    /// Writes <paramref name="value"/> as <see cref="Serializers.JsonStringLiteral.Quote"/> writes
+    /// Writes <paramref name="value"/> as <see cref="JsonStringLiteral.Quote"/> writes
     /// it; one that needs nothing escaped (most ids, topics and texts) goes in as it is, without
     /// first being copied into a quoted string of its own.
     /// </summary>
     public void WriteStringLiteral(string value)
     {
-        if (!Serializers.JsonStringLiteral.IsPlain(value))
+        if (!JsonStringLiteral.IsPlain(value))
         {
-            WriteRawValue(Serializers.JsonStringLiteral.Quote(value));
+            WriteRawValue(JsonStringLiteral.Quote(value));
             return;
         }
 

@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Formats.Cbor;
 using System.Threading;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// A binary frame from rosbridge (<c>compression: "cbor"</c> or <c>"cbor-raw"</c>) read as an

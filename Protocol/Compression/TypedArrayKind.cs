@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Compression;
+namespace RosSharp.Protocol.Compression;
 
 /// <summary>What the elements of an RFC 8746 typed array are.</summary>
 internal enum TypedArrayKind

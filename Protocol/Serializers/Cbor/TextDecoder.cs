@@ -2,7 +2,6 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 
 using System.Formats.Cbor;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>A <c>string</c> member: decoded once, from the frame's UTF-8 to the string the member holds.</summary>
 internal sealed class TextDecoder : CborDecoder<string?>

@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Compression;
+namespace RosSharp.Protocol.Compression;
 
 using System;
 using System.Buffers.Binary;

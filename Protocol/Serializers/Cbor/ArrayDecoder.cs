@@ -3,7 +3,7 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 using System;
 using System.Collections.Generic;
 using System.Formats.Cbor;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// An array member (<c>T[]</c>), from a CBOR array, or for numbers from an RFC 8746 typed array

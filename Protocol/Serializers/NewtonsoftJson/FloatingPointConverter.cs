@@ -4,7 +4,7 @@ using System;
 using System.Globalization;
 using System.Numerics;
 using Newtonsoft.Json;
-using RosSharp.RosBridgeClient.Internal;
+using RosSharp.Protocol.Buffers;
 
 // float and double, plain or nullable. Writes the shortest round-trip form, as System.Text.Json
 // does (Newtonsoft alone writes 5 as 5.0), and NaN and Infinity as null, as rosbridge does;

@@ -4,7 +4,6 @@ using System;
 using System.Collections.Generic;
 using System.Formats.Cbor;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// A message class (or any plain class the decoder takes, see <see cref="CborDecoders"/>), from a

@@ -1,7 +1,7 @@
 namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 
 using System.Formats.Cbor;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// Reads one CBOR item straight into a <typeparamref name="T"/>, as the serializers would read the

@@ -2,7 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.Cbor;
 
 using System.Collections.Generic;
 using System.Formats.Cbor;
-using RosSharp.RosBridgeClient.Compression;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// A <c>uint8[]</c> (or <c>char[]</c>) member, from a CBOR byte string as rosbridge sends it,
