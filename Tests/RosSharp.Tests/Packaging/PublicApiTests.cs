@@ -32,6 +32,7 @@ public class PublicApiTests
     {
         typeof(Message).Assembly,
         typeof(RosSocket).Assembly,
+        typeof(RosSharp.RosBridgeClient.Serializers.ISerializer).Assembly,
         typeof(Ros1Header).Assembly,
         typeof(Ros2Header).Assembly,
         typeof(RosSharp.RosBridgeClient.Actions.Core.GoalIds).Assembly,
