@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Security.Cryptography;
 using System.Text;
-using RosSharp.RosBridgeClient;
+using RosSharp.Protocol;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 
@@ -81,7 +81,7 @@ internal sealed class AuthenticationCheck
             return "auth: 't' is too far from the bridge's clock";
         }
 
-        string expected = RosAuthentication.ComputeMac(secret, client, dest, rand, t.Value, level, end.Value);
+        string expected = RosAuthMac.Compute(secret, client, dest, rand, t.Value, level, end.Value);
         bool matches = CryptographicOperations.FixedTimeEquals(Encoding.ASCII.GetBytes(expected), Encoding.ASCII.GetBytes(mac.ToLowerInvariant()));
         if (!matches)
         {

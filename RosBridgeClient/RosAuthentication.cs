@@ -1,9 +1,8 @@
 namespace RosSharp.RosBridgeClient;
 
 using System;
-using System.Globalization;
 using System.Security.Cryptography;
-using System.Text;
+using RosSharp.Protocol;
 using RosSharp.RosBridgeClient.Operations;
 
 /// <summary>
@@ -81,21 +80,8 @@ public static class RosAuthentication
     /// <param name="endSeconds">The expiry, whole seconds since the Unix epoch.</param>
     public static string ComputeMac(string secret, string client, string dest, string rand, long tSeconds, string level, long endSeconds)
     {
-        if (secret is null)
-        {
-            throw new ArgumentNullException(nameof(secret));
-        }
-
-        string text = string.Concat(
-            secret,
-            client,
-            dest,
-            rand,
-            tSeconds.ToString(CultureInfo.InvariantCulture),
-            level,
-            endSeconds.ToString(CultureInfo.InvariantCulture));
-        using var sha = SHA512.Create();
-        return ToHex(sha.ComputeHash(Encoding.UTF8.GetBytes(text)));
+        // One computation for both ends: the bridge checks with the same code.
+        return RosAuthMac.Compute(secret, client, dest, rand, tSeconds, level, endSeconds);
     }
 
     private static AuthTime ToAuthTime(DateTimeOffset time)
@@ -113,17 +99,6 @@ public static class RosAuthentication
             random.GetBytes(bytes);
         }
 
-        return ToHex(bytes);
-    }
-
-    private static string ToHex(byte[] bytes)
-    {
-        var hex = new StringBuilder(bytes.Length * 2);
-        foreach (byte b in bytes)
-        {
-            hex.Append(b.ToString("x2", CultureInfo.InvariantCulture));
-        }
-
-        return hex.ToString();
+        return RosAuthMac.ToHex(bytes);
     }
 }

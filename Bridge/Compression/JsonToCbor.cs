@@ -8,6 +8,7 @@ using System.Runtime.InteropServices;
 using System.Text.Json;
 using RosSharp.Bridge.Types;
 using RosSharp.MessageGeneration;
+using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// Writes a <c>publish</c> as rosbridge's <c>compression: "cbor"</c> does

@@ -1,10 +1,9 @@
-namespace RosSharp.Bridge.Compression;
+namespace RosSharp.Protocol.Compression;
 
 using System;
 using System.Buffers.Binary;
 using System.IO;
 using System.IO.Compression;
-using RosSharp.Protocol.Compression;
 
 /// <summary>
 /// Packs JSON text into a PNG as rosbridge's <c>internal/pngcompression.py</c> does: the UTF-8

@@ -1,10 +1,9 @@
-namespace RosSharp.Bridge.Compression;
+namespace RosSharp.Protocol.Compression;
 
 using System;
 using System.Buffers.Binary;
 using System.Text;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// A CBOR encoder for the bridge's outgoing frames, written as rosbridge's Python encoder writes
