@@ -13,7 +13,6 @@ using RosSharp.Protocol;
 using RosSharp.Protocol.Buffers;
 using RosSharp.Protocol.Compression;
 using RosSharp.Protocol.Fragments;
-using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 

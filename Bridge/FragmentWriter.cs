@@ -8,7 +8,6 @@ using System.Linq;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 using RosSharp.Protocol.Fragments;
-using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// Cuts an outgoing message into <c>fragment</c> operations exactly as rosbridge's protocol.py

@@ -5,6 +5,7 @@ using System.Net.WebSockets;
 using System.Text;
 using Microsoft.Extensions.Logging;
 using RosSharp.Bridge.Rosapi;
+using RosSharp.Protocol;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
@@ -69,7 +70,7 @@ internal sealed class OperationDispatcher
         {
             // Every operation is carried out by now, and nothing keeps an element of its frame (it
             // is over the read loop's buffer): the document's pooled metadata can go back.
-            (message as RosSharp.RosBridgeClient.Serializers.SystemTextJson.MicrosoftIncomingMessage)?.Release();
+            IncomingMessages.Release(message);
         }
     }
 

@@ -1,8 +1,8 @@
 namespace RosSharp.Bridge;
 
 using System.Text.Json;
+using RosSharp.Protocol;
 using RosSharp.RosBridgeClient.Serializers;
-using RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 /// <summary>
 /// Reads the fields of one received operation and refuses, with a message naming the operation
@@ -62,9 +62,9 @@ internal readonly struct OperationReader
     /// </summary>
     public JsonElement RequireElement(string field)
     {
-        if (message is MicrosoftIncomingMessage parsed)
+        if (IncomingMessages.TryGetElement(message, field, out JsonElement value) is { } present)
         {
-            return parsed.TryGetElement(field, out JsonElement value) ? value : throw Refuse(field, "a JSON value");
+            return present ? value : throw Refuse(field, "a JSON value");
         }
 
         using JsonDocument document = JsonDocument.Parse(RequireJson(field).Text);

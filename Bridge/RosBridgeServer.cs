@@ -20,7 +20,6 @@ using Microsoft.Extensions.Hosting;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
 using RosSharp.Protocol;
-using RosSharp.RosBridgeClient.Internal;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>

@@ -12,7 +12,7 @@ using System.Globalization;
 /// then costs a few log lines, not one per frame. Shared by the client's <c>LogSink</c>
 /// and the bridge's per-connection logging. Thread-safe; the lock guards only the dictionary.
 /// </summary>
-internal sealed class RepeatLimiter
+public sealed class RepeatLimiter
 {
     /// <summary>The interval a socket and a bridge connection use unless told otherwise.</summary>
     public static readonly TimeSpan DefaultInterval = TimeSpan.FromSeconds(10);

@@ -8,7 +8,7 @@ using System.Buffers;
 /// a large publish serialized here and returned to the pool once written leaves no large-object
 /// garbage behind, where a fresh array per message would leave one of its size each time.
 /// </summary>
-internal sealed class PooledBufferWriter : IBufferWriter<byte>
+public sealed class PooledBufferWriter : IBufferWriter<byte>
 {
     private byte[] buffer;
     private int written;

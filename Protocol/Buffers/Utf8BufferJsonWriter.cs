@@ -4,7 +4,6 @@ using System;
 using System.Globalization;
 using Newtonsoft.Json;
 using RosSharp.Protocol.Buffers;
-using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
 /// Newtonsoft's JSON text writer over a <see cref="Utf8BufferTextWriter"/>, writing a byte array's

@@ -6,27 +6,37 @@ using System.Text;
 using RosSharp.Protocol.Buffers;
 
 /// <summary>
-/// A CBOR encoder for the bridge's outgoing frames, written as rosbridge's Python encoder writes
+/// A CBOR encoder for outgoing frames (the bridge's <c>compression: "cbor"</c> publishes), written as rosbridge's Python encoder writes
 /// (definite lengths, the shortest argument form, floats as 64-bit), into a pooled buffer. Unlike
 /// <see cref="System.Formats.Cbor.CborWriter"/> it takes text as UTF-8, so strings go from the
 /// JSON's bytes to the frame's without UTF-16 in between, and it hands out the span of a byte
 /// string to fill, so base64 is decoded once, straight into the frame.
 /// </summary>
-internal sealed class CborOutput : IDisposable
+public sealed class CborOutput : IDisposable
 {
     private readonly PooledBufferWriter buffer;
 
+    /// <summary>An encoder whose pooled buffer starts with room for <paramref name="initialCapacity"/> bytes (at least 256).</summary>
+    /// <param name="initialCapacity">About how long the frame will be.</param>
     public CborOutput(int initialCapacity)
     {
         buffer = new PooledBufferWriter(Math.Max(initialCapacity, 256));
     }
 
+    /// <summary>The header of a map of <paramref name="count"/> pairs; the keys and values follow, alternating.</summary>
+    /// <param name="count">How many key-value pairs follow.</param>
     public void WriteMapHeader(int count) => WriteHeader(5, (ulong)count);
 
+    /// <summary>The header of an array of <paramref name="count"/> items, which follow.</summary>
+    /// <param name="count">How many items follow.</param>
     public void WriteArrayHeader(int count) => WriteHeader(4, (ulong)count);
 
+    /// <summary>A tag (major type 6) on the item that follows, for example an RFC 8746 typed array.</summary>
+    /// <param name="tag">The tag number.</param>
     public void WriteTag(ulong tag) => WriteHeader(6, tag);
 
+    /// <summary>An integer, as an unsigned or a negative integer in its shortest form.</summary>
+    /// <param name="value">The integer.</param>
     public void WriteInt64(long value)
     {
         if (value < 0)
@@ -39,8 +49,12 @@ internal sealed class CborOutput : IDisposable
         }
     }
 
+    /// <summary>An unsigned integer in its shortest form.</summary>
+    /// <param name="value">The integer.</param>
     public void WriteUInt64(ulong value) => WriteHeader(0, value);
 
+    /// <summary>A 64-bit float, as rosbridge writes every float.</summary>
+    /// <param name="value">The number.</param>
     public void WriteDouble(double value)
     {
         Span<byte> span = buffer.GetSpan(9);
@@ -49,11 +63,15 @@ internal sealed class CborOutput : IDisposable
         buffer.Advance(9);
     }
 
+    /// <summary><c>true</c> or <c>false</c>.</summary>
+    /// <param name="value">The value.</param>
     public void WriteBoolean(bool value) => WriteByte(value ? (byte)0xF5 : (byte)0xF4);
 
+    /// <summary><c>null</c>.</summary>
     public void WriteNull() => WriteByte(0xF6);
 
     /// <summary>A text string from its UTF-8 bytes.</summary>
+    /// <param name="utf8">The text, UTF-8 encoded.</param>
     public void WriteText(ReadOnlySpan<byte> utf8)
     {
         WriteHeader(3, (ulong)utf8.Length);
@@ -61,6 +79,8 @@ internal sealed class CborOutput : IDisposable
         buffer.Advance(utf8.Length);
     }
 
+    /// <summary>A text string.</summary>
+    /// <param name="text">The text, written as UTF-8.</param>
     public void WriteText(string text)
     {
         int length = Encoding.UTF8.GetByteCount(text);
@@ -70,6 +90,7 @@ internal sealed class CborOutput : IDisposable
     }
 
     /// <summary>The header of a byte string of <paramref name="length"/> bytes and the span to fill with them; <see cref="Advance"/> once filled.</summary>
+    /// <param name="length">How many bytes the string holds.</param>
     public Span<byte> StartByteString(int length)
     {
         WriteHeader(2, (ulong)length);
@@ -77,6 +98,7 @@ internal sealed class CborOutput : IDisposable
     }
 
     /// <summary>Moves past <paramref name="count"/> bytes filled in the span <see cref="StartByteString"/> gave.</summary>
+    /// <param name="count">How many bytes were filled.</param>
     public void Advance(int count) => buffer.Advance(count);
 
     /// <summary>The frame written, in an array of its own length.</summary>
@@ -93,6 +115,7 @@ internal sealed class CborOutput : IDisposable
         }
     }
 
+    /// <summary>Returns the pooled buffer; call it after <see cref="ToArray"/>, or instead of it.</summary>
     public void Dispose() => buffer.Release();
 
     private void WriteByte(byte value)

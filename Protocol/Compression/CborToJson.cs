@@ -15,7 +15,7 @@ using RosSharp.Protocol.Buffers;
 /// of numbers, except the <c>uint8</c> arrays (tags 64 and 68), which are base64 like a byte string;
 /// NaN and ±Infinity become <c>null</c>, as in rosbridge's JSON.
 /// </summary>
-internal static class CborToJson
+public static class CborToJson
 {
     // As deep as the serializers read JSON: deeper nesting is refused, not recursed into.
     private const int MaxDepth = 256;
@@ -29,7 +29,7 @@ internal static class CborToJson
 
     /// <summary>The JSON text (UTF-8) of one CBOR data item.</summary>
     /// <exception cref="FormatException">The bytes are not one well-formed CBOR item that JSON can express.</exception>
-    public static byte[] Convert(ReadOnlyMemory<byte> cbor)
+    internal static byte[] Convert(ReadOnlyMemory<byte> cbor)
     {
         using var output = new MemoryStream(cbor.Length * 2);
         using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { SkipValidation = false, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }))
@@ -46,7 +46,7 @@ internal static class CborToJson
     /// have read, and a frame it would have refused is refused up front, whole.
     /// </summary>
     /// <exception cref="FormatException">The bytes are not one well-formed CBOR item that JSON can express.</exception>
-    public static void Check(ReadOnlyMemory<byte> cbor) => Walk(cbor, null);
+    internal static void Check(ReadOnlyMemory<byte> cbor) => Walk(cbor, null);
 
     private static void Walk(ReadOnlyMemory<byte> cbor, Utf8JsonWriter? writer)
     {

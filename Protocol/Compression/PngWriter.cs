@@ -10,7 +10,7 @@ using System.IO.Compression;
 /// bytes are the pixels of an 8-bit RGB image <c>floor(sqrt(n/3))</c> pixels wide and
 /// <c>ceil(n/3/width)</c> high, the last row padded with <c>\n</c>, and the file is sent base64.
 /// </summary>
-internal static class PngWriter
+public static class PngWriter
 {
     /// <summary>The <c>{"op":"png","data":…}</c> message for the JSON text <paramref name="utf8Json"/>.</summary>
     public static byte[] Message(byte[] utf8Json)
@@ -21,7 +21,7 @@ internal static class PngWriter
     }
 
     /// <summary>The PNG file holding <paramref name="text"/>.</summary>
-    public static byte[] Encode(byte[] text)
+    internal static byte[] Encode(byte[] text)
     {
         // rosbridge divides by the width; any publish is far longer than the 3 bytes it takes to be 1.
         int width = Math.Max(1, (int)Math.Floor(Math.Sqrt(text.Length / 3.0)));

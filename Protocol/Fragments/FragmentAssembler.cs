@@ -14,7 +14,7 @@ using System.Collections.Generic;
 /// byte is a character.
 /// Called only from the receive loop, so it needs no lock.
 /// </summary>
-internal sealed class FragmentAssembler
+public sealed class FragmentAssembler
 {
     private const int MaxOpenSeries = 64;
     private const long MaxSlices = 1_000_000;
@@ -31,6 +31,7 @@ internal sealed class FragmentAssembler
     private readonly bool inArrivalOrder;
     private long buffered;
 
+    /// <summary>An assembler that holds at most <paramref name="maxBytes"/> of open series, each for at most <paramref name="maxAge"/>.</summary>
     /// <param name="maxBytes">The most bytes kept, over all open series.</param>
     /// <param name="maxAge">How long a series may stay incomplete.</param>
     /// <param name="clock">The time; the system clock unless set.</param>
@@ -48,6 +49,7 @@ internal sealed class FragmentAssembler
         this.dropped = dropped;
     }
 
+    /// <summary>How many series are incomplete now.</summary>
     public int OpenSeries => open.Count;
 
     /// <summary>The bytes held by open series.</summary>

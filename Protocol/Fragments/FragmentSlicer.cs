@@ -9,7 +9,7 @@ using System.Collections.Generic;
 /// a slice boundary never splits such a surrogate pair, because a lone surrogate cannot be
 /// written as JSON; the slice it would split grows by one character.
 /// </summary>
-internal static class FragmentSlicer
+public static class FragmentSlicer
 {
     /// <summary>
     /// The slices of the JSON text <paramref name="utf8Json"/> when it is longer than
@@ -29,7 +29,7 @@ internal static class FragmentSlicer
     }
 
     /// <summary>The slices of <paramref name="text"/>, in order; <paramref name="size"/> is at least 1.</summary>
-    public static List<string> Slice(string text, int size)
+    internal static List<string> Slice(string text, int size)
     {
         var slices = new List<string>((int)((text.Length + (long)size - 1) / size));
         int start = 0;

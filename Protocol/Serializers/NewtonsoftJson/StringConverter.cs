@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.NewtonsoftJson;
 
 using System;
 using Newtonsoft.Json;
+using RosSharp.Protocol;
 using RosSharp.Protocol.Buffers;
 
 // Strings are written by JsonStringLiteral so that both serializers escape them alike, and read

@@ -4,6 +4,7 @@ using System;
 using System.Text;
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using RosSharp.Protocol;
 
 // Strings are written by JsonStringLiteral so that both serializers escape them alike.
 internal sealed class StringConverter : JsonConverter<string>

@@ -1,4 +1,4 @@
-namespace RosSharp.RosBridgeClient.Serializers;
+namespace RosSharp.Protocol;
 
 using System.Text;
 
@@ -12,7 +12,7 @@ using System.Text;
 /// The serializers' own escaping differs (System.Text.Json escapes characters outside the BMP,
 /// DEL and U+FEFF even with its most relaxed encoder, in upper-case hex; Newtonsoft does not).
 /// </remarks>
-internal static class JsonStringLiteral
+public static class JsonStringLiteral
 {
     private const string Hex = "0123456789abcdef";
 
