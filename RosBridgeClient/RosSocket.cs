@@ -82,9 +82,9 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
 
         outgoing = new OutgoingQueue<Outgoing>(options.MaxQueuedPublishBytes, dropped: item => item.Release());
         writer = new OutgoingWriter(protocol, serializer, options.FragmentSize, outgoing, announcements);
-        // Only a built-in transport is known to be done with the bytes once its send completes;
-        // a user's own might keep them, so it gets arrays of its own.
-        pooledPublishes = serializer is MicrosoftSerializer or NewtonsoftSerializer && protocol is WebSocketNetProtocol or WebSocketSharpProtocol;
+        // Only a transport that says it is done with the bytes once its send completes gets pooled
+        // ones; any other might keep them, so it gets arrays of its own.
+        pooledPublishes = serializer is MicrosoftSerializer or NewtonsoftSerializer && protocol is INonRetainingSender;
         log = new LogSink(options.Logger, options.Log, new RepeatLimiter(options.RepeatedWarningInterval));
         events = new SerialQueue(log, "RosSocket events");
         authentication = new ConnectionAuthentication(options.Authenticate, serializer);

@@ -10,6 +10,13 @@ using System.Threading.Tasks;
 /// A <see cref="RosSocket"/> calls <see cref="SendAsync"/> from one writer at a time and
 /// <see cref="ReceiveAsync"/> from one reader at a time, so implementations need not lock.
 /// </summary>
+/// <remarks>
+/// A transport may also implement optional capabilities, which a socket looks for by interface:
+/// <see cref="IBatchingSender"/> (several small messages per socket write),
+/// <see cref="IBoundedReceiver"/> (the socket's size limit on what it receives),
+/// <see cref="IServerCloseReport"/> (how the server closed, to tell a refused <c>auth</c> from a
+/// server going away) and <see cref="INonRetainingSender"/> (pooled publish buffers).
+/// </remarks>
 public interface IProtocol : IAsyncDisposable
 {
     /// <summary>The server's address.</summary>

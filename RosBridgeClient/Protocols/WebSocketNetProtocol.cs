@@ -18,7 +18,7 @@ using RosSharp.RosBridgeClient.Internal;
 /// <see cref="RosSocketOptions.MaxMessageSize"/> bytes is read to its end and thrown away as it
 /// arrives, never assembled, with a warning that names its size; the connection goes on.
 /// </remarks>
-public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerCloseReport, IBatchingSender
+public sealed class WebSocketNetProtocol : IProtocol, IBoundedReceiver, IServerCloseReport, IBatchingSender, INonRetainingSender
 {
     private const int ReceiveChunk = 64 * 1024;
     private ClientWebSocket socket = new();

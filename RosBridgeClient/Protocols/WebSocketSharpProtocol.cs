@@ -20,7 +20,7 @@ using WebSocketSharp;
 /// size, only after websocket-sharp has held it in memory. <see cref="WebSocketNetProtocol"/>
 /// bounds messages as they arrive.
 /// </remarks>
-public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver, IServerCloseReport
+public sealed class WebSocketSharpProtocol : IProtocol, IBoundedReceiver, IServerCloseReport, INonRetainingSender
 {
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
     private WebSocket socket;
