@@ -38,25 +38,69 @@ public static class PngWriter
         WriteChunk(file, "IHDR", header);
 
         using var pixels = new MemoryStream();
+#if NET6_0_OR_GREATER
         using (var zlib = new ZLibStream(pixels, CompressionLevel.Optimal, leaveOpen: true))
         {
-            for (int row = 0; row < height; row++)
-            {
-                zlib.WriteByte(0); // filter None: the text's bytes as they are
-                int start = row * stride;
-                int present = Math.Max(0, Math.Min(stride, text.Length - start));
-                zlib.Write(text, start, present);
-                for (int pad = present; pad < stride; pad++)
-                {
-                    zlib.WriteByte((byte)'\n');
-                }
-            }
+            WriteRows(zlib, text, height, stride);
         }
+#else
+        // No ZLibStream before .NET 6: the zlib wrapping (RFC 1950) around raw deflate by hand, a
+        // 2-byte header (deflate, 32 KiB window, best compression) and the Adler-32 of the rows.
+        pixels.WriteByte(0x78);
+        pixels.WriteByte(0xDA);
+        using (var deflate = new DeflateStream(pixels, CompressionLevel.Optimal, leaveOpen: true))
+        {
+            WriteRows(deflate, text, height, stride);
+        }
+
+        Span<byte> adler = stackalloc byte[4];
+        BinaryPrimitives.WriteUInt32BigEndian(adler, Adler32(text, height, stride));
+        pixels.Write(adler);
+#endif
 
         WriteChunk(file, "IDAT", pixels.GetBuffer().AsSpan(0, (int)pixels.Length));
         WriteChunk(file, "IEND", ReadOnlySpan<byte>.Empty);
         return file.ToArray();
     }
+
+    /// <summary>The image's rows, each behind its filter byte (None: the text's bytes as they are), the last padded with <c>\n</c>.</summary>
+    private static void WriteRows(Stream output, byte[] text, int height, int stride)
+    {
+        for (int row = 0; row < height; row++)
+        {
+            output.WriteByte(0);
+            int start = row * stride;
+            int present = Math.Max(0, Math.Min(stride, text.Length - start));
+            output.Write(text, start, present);
+            for (int pad = present; pad < stride; pad++)
+            {
+                output.WriteByte((byte)'\n');
+            }
+        }
+    }
+
+#if !NET6_0_OR_GREATER
+    /// <summary>The Adler-32 of the bytes <see cref="WriteRows"/> writes, without writing them.</summary>
+    private static uint Adler32(byte[] text, int height, int stride)
+    {
+        const uint Modulus = 65521;
+        uint a = 1;
+        uint b = 0;
+        for (int row = 0; row < height; row++)
+        {
+            int start = row * stride;
+            for (int column = -1; column < stride; column++)
+            {
+                int index = start + column;
+                uint value = column < 0 ? 0u : index < text.Length ? text[index] : (uint)'\n';
+                a = (a + value) % Modulus;
+                b = (b + a) % Modulus;
+            }
+        }
+
+        return (b << 16) | a;
+    }
+#endif
 
     private static void WriteChunk(Stream file, string type, ReadOnlySpan<byte> data)
     {
