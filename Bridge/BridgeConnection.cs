@@ -2,13 +2,16 @@ namespace RosSharp.Bridge;
 
 using System;
 using System.Buffers;
-using System.Globalization;
 using System.Collections.Concurrent;
+using System.Globalization;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
-using RosSharp.RosBridgeClient.Internal;
+using RosSharp.Protocol;
+using RosSharp.Protocol.Buffers;
+using RosSharp.Protocol.Compression;
+using RosSharp.Protocol.Fragments;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 

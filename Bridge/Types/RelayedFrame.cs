@@ -3,7 +3,8 @@ namespace RosSharp.Bridge.Types;
 using System;
 using System.Runtime.InteropServices;
 using System.Text.Json;
-using RosSharp.RosBridgeClient.Internal;
+using RosSharp.Protocol;
+using RosSharp.Protocol.Buffers;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>
