@@ -11,6 +11,7 @@ using Xunit;
 /// so a program compiled against the older client, whose metadata names the client's assembly,
 /// still finds them.
 /// </summary>
+[TestKind(Kind.Packaging)]
 public class TypeForwardTests
 {
     [Fact]

@@ -21,6 +21,7 @@ using Std = RosSharp.RosBridgeClient.MessageTypes.Std;
 /// capability interfaces beside <see cref="IProtocol"/>: the socket decides by interface, never
 /// by the transport's type. One that implements none still works as a plain transport.
 /// </summary>
+[TestKind(Kind.Unit)]
 public class TransportCapabilityTests
 {
     private static readonly TimeSpan Bound = TimeSpan.FromSeconds(10);
