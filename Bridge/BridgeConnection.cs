@@ -8,10 +8,10 @@ using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
 using Microsoft.Extensions.Logging;
-using RosSharp.Protocol;
-using RosSharp.Protocol.Buffers;
-using RosSharp.Protocol.Compression;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol;
+using RosSharp.RosBridgeProtocol.Buffers;
+using RosSharp.RosBridgeProtocol.Compression;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 

@@ -3,7 +3,7 @@ namespace RosSharp.Bridge;
 using System.Net.WebSockets;
 using System.Threading;
 using System.Threading.Tasks;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 
 /// <summary>
 /// The one writer of a connection's socket: drains its send queue, each message whole, as a

@@ -4,7 +4,7 @@ using System;
 using System.Globalization;
 using System.Threading;
 using Microsoft.Extensions.Logging;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 
 /// <summary>
 /// Tells a client that does not keep up, and the log, how many of its topic and feedback

@@ -7,7 +7,7 @@ using System.Globalization;
 using System.Linq;
 using System.Text.Encodings.Web;
 using System.Text.Json;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Fragments;
 
 /// <summary>
 /// Cuts an outgoing message into <c>fragment</c> operations exactly as rosbridge's protocol.py

@@ -1,7 +1,7 @@
 namespace RosSharp.Bridge;
 
 using System.Text.Json;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>

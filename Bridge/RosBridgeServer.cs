@@ -19,7 +19,7 @@ using Microsoft.Extensions.DependencyInjection;
 using Microsoft.Extensions.Hosting;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>

@@ -2,7 +2,7 @@ namespace RosSharp.RosBridgeClient;
 
 using System;
 using Microsoft.Extensions.Logging;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>

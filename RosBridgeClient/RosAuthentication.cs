@@ -2,7 +2,7 @@ namespace RosSharp.RosBridgeClient;
 
 using System;
 using System.Security.Cryptography;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Operations;
 
 /// <summary>

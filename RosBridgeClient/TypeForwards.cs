@@ -1,4 +1,4 @@
-// The public types that moved to RosSharp.Protocol keep their names and namespaces; these
+// The public types that moved to RosSharp.RosBridgeProtocol keep their names and namespaces; these
 // forwards send a program built against an earlier RosSharp.RosBridgeClient, which looked for
 // them here, to where they are now.
 using System.Runtime.CompilerServices;

@@ -8,7 +8,7 @@ using System.Runtime.InteropServices;
 using System.Text.Json;
 using RosSharp.Bridge.Types;
 using RosSharp.MessageGeneration;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 
 /// <summary>
 /// Writes a <c>publish</c> as rosbridge's <c>compression: "cbor"</c> does

@@ -4,7 +4,7 @@ using System;
 using System.Collections.Generic;
 using System.Text.Json;
 using RosSharp.Bridge.Types;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 
 /// <summary>
 /// One relayed <c>publish</c> and its encodings, each made at most once however many subscribers

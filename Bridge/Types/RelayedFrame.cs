@@ -3,8 +3,8 @@ namespace RosSharp.Bridge.Types;
 using System;
 using System.Runtime.InteropServices;
 using System.Text.Json;
-using RosSharp.Protocol;
-using RosSharp.Protocol.Buffers;
+using RosSharp.RosBridgeProtocol;
+using RosSharp.RosBridgeProtocol.Buffers;
 using RosSharp.RosBridgeClient.Serializers;
 
 /// <summary>

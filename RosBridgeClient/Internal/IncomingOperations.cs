@@ -3,8 +3,8 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System;
 using System.Buffers;
 using System.Linq;
-using RosSharp.Protocol.Compression;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Compression;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;
 

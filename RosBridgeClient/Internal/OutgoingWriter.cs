@@ -3,7 +3,7 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System;
 using System.Threading;
 using System.Threading.Tasks;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Protocols;
 using RosSharp.RosBridgeClient.Serializers;

@@ -26,7 +26,7 @@ public class AuthenticationMacTests
     [Fact]
     public void The_protocols_mac_is_the_one_the_client_sends_and_the_bridge_checks()
     {
-        string mac = RosSharp.Protocol.RosAuthMac.Compute(Secret, "10.0.0.2", "10.0.0.1", "r4nd", 1_700_000_000, "admin", 1_700_000_600);
+        string mac = RosSharp.RosBridgeProtocol.RosAuthMac.Compute(Secret, "10.0.0.2", "10.0.0.1", "r4nd", 1_700_000_000, "admin", 1_700_000_600);
 
         byte[] expected = System.Security.Cryptography.SHA512.HashData(System.Text.Encoding.UTF8.GetBytes(Secret + "10.0.0.2" + "10.0.0.1" + "r4nd" + "1700000000" + "admin" + "1700000600"));
         Assert.Equal(Convert.ToHexString(expected).ToLowerInvariant(), mac);

@@ -294,7 +294,7 @@ public class CompressedSubscriptionTests : IClassFixture<BridgeFixture>
 
         JsonElement png = await raw.ExpectAsync("png");
         byte[] file = Convert.FromBase64String(png.Str("data")!);
-        byte[] pixels = RosSharp.Protocol.Compression.PngText.Decode(png.Str("data")!, 1 << 20);
+        byte[] pixels = RosSharp.RosBridgeProtocol.Compression.PngText.Decode(png.Str("data")!, 1 << 20);
 
         string json = $$$"""{"op":"publish","topic":"{{{topic}}}","msg":{"data":"abc"}}""";
         Assert.Equal(json, Encoding.UTF8.GetString(pixels));

@@ -3,7 +3,7 @@ namespace RosSharp.Tests.Bridge;
 using System.Text;
 using System.Text.Json;
 using RosSharp.Bridge.Types;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Operations;
 using RosSharp.RosBridgeClient.Serializers;
 using Xunit;

@@ -32,8 +32,8 @@ public class ConsumerPackageTests
     private static readonly Dictionary<string, string[]> Packages = new()
     {
         ["RosSharp.Messages"] = Array.Empty<string>(),
-        ["RosSharp.Protocol"] = new[] { "RosSharp.Messages" },
-        ["RosSharp.RosBridgeClient"] = new[] { "RosSharp.Messages", "RosSharp.Protocol" },
+        ["RosSharp.RosBridgeProtocol"] = new[] { "RosSharp.Messages" },
+        ["RosSharp.RosBridgeClient"] = new[] { "RosSharp.Messages", "RosSharp.RosBridgeProtocol" },
         ["RosSharp.MessageTypes.Ros1"] = new[] { "RosSharp.Messages" },
         ["RosSharp.MessageTypes.Ros2"] = new[] { "RosSharp.Messages" },
         ["RosSharp.Actions"] = new[] { "RosSharp.RosBridgeClient" },
@@ -46,7 +46,7 @@ public class ConsumerPackageTests
     private static readonly Dictionary<string, string> Folders = new()
     {
         ["RosSharp.Messages"] = "MessageTypes/Base",
-        ["RosSharp.Protocol"] = "Protocol",
+        ["RosSharp.RosBridgeProtocol"] = "RosBridgeProtocol",
         ["RosSharp.RosBridgeClient"] = "RosBridgeClient",
         ["RosSharp.MessageTypes.Ros1"] = "MessageTypes/Ros1",
         ["RosSharp.MessageTypes.Ros2"] = "MessageTypes/Ros2",

@@ -7,7 +7,7 @@ using RosSharp.RosBridgeClient.Serializers;
 using Xunit;
 
 /// <summary>
-/// The public types that moved from RosSharp.RosBridgeClient to RosSharp.Protocol are forwarded,
+/// The public types that moved from RosSharp.RosBridgeClient to RosSharp.RosBridgeProtocol are forwarded,
 /// so a program compiled against the older client, whose metadata names the client's assembly,
 /// still finds them.
 /// </summary>
@@ -35,6 +35,6 @@ public class TypeForwardTests
         Type? type = Type.GetType(name + ", RosSharp.RosBridgeClient", throwOnError: false);
 
         Assert.NotNull(type);
-        Assert.Equal("RosSharp.Protocol", type!.Assembly.GetName().Name);
+        Assert.Equal("RosSharp.RosBridgeProtocol", type!.Assembly.GetName().Name);
     }
 }

@@ -5,7 +5,7 @@ using System.Buffers.Binary;
 using System.Formats.Cbor;
 using System.Linq;
 using System.Text;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;

@@ -8,7 +8,7 @@ using System.IO.Compression;
 using System.Linq;
 using System.Text;
 using System.Text.Json;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 using RosSharp.RosBridgeClient;
 using RosSharp.Tests.Support;
 using Xunit;

@@ -5,7 +5,7 @@ using System.Buffers;
 using System.Collections.Generic;
 using System.Linq;
 using System.Text;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 

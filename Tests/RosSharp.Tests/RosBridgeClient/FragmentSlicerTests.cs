@@ -2,7 +2,7 @@ namespace RosSharp.Tests.RosBridgeClient;
 
 using System.Collections.Generic;
 using System.Linq;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 

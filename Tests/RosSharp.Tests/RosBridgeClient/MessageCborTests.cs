@@ -7,7 +7,7 @@ using System.Text;
 using System.Text.Json;
 using RosSharp.Bridge.Compression;
 using RosSharp.Bridge.Types;
-using RosSharp.Protocol.Compression;
+using RosSharp.RosBridgeProtocol.Compression;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Serializers;
 using RosSharp.RosBridgeClient.Serializers.Cbor;

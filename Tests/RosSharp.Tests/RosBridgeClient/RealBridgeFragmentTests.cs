@@ -8,7 +8,7 @@ using System.Linq;
 using System.Text;
 using System.Text.Json;
 using System.Threading.Tasks;
-using RosSharp.Protocol.Fragments;
+using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient;
 using RosSharp.RosBridgeClient.Internal;
 using RosSharp.Tests.Support;

@@ -1,7 +1,7 @@
 namespace RosSharp.Tests.RosBridgeClient;
 
 using System;
-using RosSharp.Protocol;
+using RosSharp.RosBridgeProtocol;
 using RosSharp.RosBridgeClient.Internal;
 using Xunit;
 
