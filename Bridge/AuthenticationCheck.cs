@@ -66,7 +66,7 @@ internal sealed class AuthenticationCheck
         long? end = Seconds(message, "end");
         if (t is null || end is null)
         {
-            return "auth: 't' and 'end' must be times ({secs, nsecs}) or whole seconds";
+            return "auth: 't' and 'end' must be seconds since the Unix epoch";
         }
 
         long now = clock.GetUtcNow().ToUnixTimeSeconds();
@@ -119,38 +119,23 @@ internal sealed class AuthenticationCheck
         }
     }
 
-    // rosbridge sends times as {secs, nsecs} (ROS 1) or {sec, nanosec} (ROS 2); a bare number is taken as seconds.
+    // Whole or fractional seconds, as rosbridge's clients send them (rosauth's MAC covers the whole
+    // seconds), or the {secs, nsecs} and {sec, nanosec} objects of earlier clients of this library.
     private static long? Seconds(IncomingMessage message, string field)
     {
         MessagePayload? payload = message.GetPayload(field);
+        if (payload?.Kind is not (FieldKind.Number or FieldKind.Object))
+        {
+            return null;
+        }
+
         try
         {
-            switch (payload?.Kind)
-            {
-                case FieldKind.Number:
-                    return (long)Math.Floor(payload.Deserialize<double>());
-                case FieldKind.Object:
-                    var time = payload.Deserialize<AuthTime>();
-                    if (time.secs == 0)
-                    {
-                        time.secs = payload.Deserialize<Ros2Time>().sec;
-                    }
-
-                    return time.secs;
-                default:
-                    return null;
-            }
+            return payload.Deserialize<AuthTime>().secs;
         }
         catch (RosSerializationException)
         {
             return null;
         }
     }
-
-#pragma warning disable CA1812, IDE1006, SA1300 // Created by the serializer; field names are the protocol's own.
-    private sealed class Ros2Time
-    {
-        public long sec { get; set; }
-    }
-#pragma warning restore CA1812, IDE1006, SA1300
 }

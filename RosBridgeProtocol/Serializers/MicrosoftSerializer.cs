@@ -158,6 +158,7 @@ public sealed class MicrosoftSerializer : ISerializer
         options.Converters.Add(new ByteArrayConverter());
         options.Converters.Add(new DoubleConverter());
         options.Converters.Add(new SingleConverter());
+        options.Converters.Add(new AuthTimeConverter());
         return options;
     }
 }

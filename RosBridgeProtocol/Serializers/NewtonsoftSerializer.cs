@@ -17,7 +17,7 @@ public sealed class NewtonsoftSerializer : ISerializer
 
     private static readonly JsonConverter[] Converters =
     {
-        new RawJsonConverter(), new StringConverter(), new FloatingPointConverter(), new FloatingPointArrayConverter(), new IntegerConverter(), new BooleanConverter(), new ByteArrayConverter(),
+        new RawJsonConverter(), new StringConverter(), new FloatingPointConverter(), new FloatingPointArrayConverter(), new IntegerConverter(), new BooleanConverter(), new ByteArrayConverter(), new AuthTimeConverter(),
     };
 
     /// <summary>Writes: unset (null) fields are left out, as rosbridge expects of optional fields.</summary>

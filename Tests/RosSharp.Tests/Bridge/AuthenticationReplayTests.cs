@@ -75,14 +75,38 @@ public class AuthenticationReplayTests
         Assert.Equal(1, check.Remembered);
     }
 
+    [Theory]
+    [InlineData("1800000000", "1800000060")]
+    [InlineData("1800000000.75", "1800000060.5")]
+    [InlineData("{\"secs\":1800000000,\"nsecs\":750000000}", "{\"secs\":1800000060,\"nsecs\":0}")]
+    [InlineData("{\"sec\":1800000000,\"nanosec\":750000000}", "{\"sec\":1800000060,\"nanosec\":0}")]
+    public void Times_as_whole_or_fractional_seconds_and_as_the_object_forms_of_earlier_clients_are_read_as_their_whole_seconds(string t, string end)
+    {
+        var check = new AuthenticationCheck(Secret, Skew, clock);
+        string mac = RosAuthentication.ComputeMac(Secret, "client", "bridge", "r" + t.Length, 1_800_000_000, "user", 1_800_000_060);
+
+        Assert.Null(Check(check, $$"""{"op":"auth","mac":"{{mac}}","client":"client","dest":"bridge","rand":"r{{t.Length}}","t":{{t}},"level":"user","end":{{end}}}"""));
+    }
+
+    [Fact]
+    public void A_time_that_is_not_a_number_of_seconds_is_refused_saying_so()
+    {
+        var check = new AuthenticationCheck(Secret, Skew, clock);
+
+        Assert.Equal("auth: 't' and 'end' must be seconds since the Unix epoch", Check(check, """{"op":"auth","mac":"m","client":"client","dest":"bridge","rand":"r","t":"1800000000","level":"user","end":1800000060}"""));
+    }
+
     private static Authentication At(DateTimeOffset t, string rand) => Create("client", rand, t, t.AddMinutes(1));
 
     private static Authentication Create(string client, string rand, DateTimeOffset t, DateTimeOffset end) =>
         RosAuthentication.Create(Secret, client, "bridge", "user", rand, t, end);
 
-    private static string? Check(AuthenticationCheck check, Authentication auth)
+    private static string? Check(AuthenticationCheck check, Authentication auth) =>
+        Check(check, System.Text.Encoding.UTF8.GetString(MicrosoftSerializer.Instance.Serialize(auth)));
+
+    private static string? Check(AuthenticationCheck check, string json)
     {
-        IncomingMessage message = MicrosoftSerializer.Instance.Parse(MicrosoftSerializer.Instance.Serialize(auth));
+        IncomingMessage message = MicrosoftSerializer.Instance.Parse(System.Text.Encoding.UTF8.GetBytes(json));
         return check.Refusal(new OperationReader(message, "auth"), message);
     }
 

@@ -88,9 +88,9 @@ public class OperationJsonTests
         ("set_level minimal", new SetLevel { level = "none" },
             """{"op":"set_level","level":"none"}"""),
         ("auth", new Authentication { mac = "m", client = "192.168.1.2", dest = "192.168.1.3", rand = "r", t = new AuthTime { secs = 1700000000, nsecs = 5 }, level = "admin", end = new AuthTime { secs = 1700000600, nsecs = 0 } },
-            """{"op":"auth","mac":"m","client":"192.168.1.2","dest":"192.168.1.3","rand":"r","t":{"secs":1700000000,"nsecs":5},"level":"admin","end":{"secs":1700000600,"nsecs":0}}"""),
-        ("auth time", new AuthTime { secs = -1, nsecs = 999999999 },
-            """{"secs":-1,"nsecs":999999999}"""),
+            """{"op":"auth","mac":"m","client":"192.168.1.2","dest":"192.168.1.3","rand":"r","t":1700000000,"level":"admin","end":1700000600}"""),
+        ("auth time", new AuthTime { secs = -1, nsecs = 0 },
+            """-1"""),
     };
 
     /// <summary>docs/rosbridge-protocol.md, Operations: each op's required and optional fields, besides <c>op</c>.</summary>
