@@ -317,16 +317,21 @@ internal sealed class ConnectionSupervisor : IDisposable
     /// Whether the server's end of <paramref name="connection"/> was its refusal of the
     /// <c>auth</c>: it came before the answer to what followed the <c>auth</c>, and the bridge
     /// closed with 1008 (policy violation: this project's bridge, which says why in an error
-    /// <c>status</c> first and in the close's reason) or without a status (rosbridge's ROS 1 handlers). A close that says the
-    /// server is done, going away, restarting or full (1000, 1001, 1012, 1013), or a reset (1006),
-    /// is a lost connection like any other. With a user's transport, which does not tell, any close is.
+    /// <c>status</c> first and in the close's reason) or without a status (rosbridge's ROS 1 handlers,
+    /// which ClientWebSocket reports as 1000 with no reason). A close that says the server is done
+    /// with a reason, going away, restarting or full (1000 with a reason, 1001, 1012, 1013), or a
+    /// reset (1006), is a lost connection like any other. With a user's transport, which does not tell, any close is.
     /// </summary>
     /// <returns>The error to close the socket with, or <c>null</c>.</returns>
     private RosConnectionException? RefusedAuthentication(SocketConnection connection)
     {
         var report = protocol as IServerCloseReport;
         int? status = report?.LastCloseStatus;
-        if (!connection.AwaitingAuthentication || status is not (null or 1005 or 1008))
+        // ClientWebSocket reads a close frame that carries no status as 1000 with no reason, which
+        // is exactly how rosbridge's ROS 1 server closes at a refused auth; a server that closes
+        // politely for another reason says why (or says 1001, 1012, 1013).
+        bool statusless = status is null or 1005 || (status == 1000 && string.IsNullOrEmpty(report?.LastCloseReason));
+        if (!connection.AwaitingAuthentication || !(statusless || status == 1008))
         {
             return null;
         }

@@ -79,6 +79,33 @@ public class TransportCapabilityTests
     }
 
     [Fact]
+    public async Task A_report_of_1000_with_no_reason_after_the_auth_is_a_refusal_as_ClientWebSocket_reports_rosbridges_statusless_close()
+    {
+        // rosbridge's ROS 1 server closes at a refused auth with an empty close frame, which
+        // ClientWebSocket reports as 1000 and no reason; the real bridge's lane checks it end to end.
+        var transport = new ReportingTransport { CloseAfterAuth = 1000 };
+        await using RosSocket socket = Authenticating(transport);
+
+        await socket.ConnectAsync().WaitAsync(Bound);
+
+        await socket.Completion.WaitAsync(Bound);
+        Assert.Contains("refused the authentication", socket.CloseReason?.Message, StringComparison.Ordinal);
+        Assert.Equal(1, transport.Connects);
+    }
+
+    [Fact]
+    public async Task A_report_of_1000_with_a_reason_after_the_auth_is_a_lost_connection_and_the_socket_reconnects()
+    {
+        var transport = new ReportingTransport { CloseAfterAuth = 1000, LastCloseReason = "shutting down" };
+        await using RosSocket socket = Authenticating(transport);
+
+        await socket.ConnectAsync().WaitAsync(Bound);
+
+        await Poll.UntilAsync(() => transport.Connects >= 2, "the socket to reconnect", Bound);
+        Assert.Null(socket.CloseReason);
+    }
+
+    [Fact]
     public async Task Without_a_close_report_a_close_after_the_auth_is_taken_for_a_refusal_as_before()
     {
         var transport = new ScriptedTransport { CloseAfterAuth = 1001 };
@@ -248,7 +275,7 @@ public class TransportCapabilityTests
     {
         public int? LastCloseStatus => EndStatus;
 
-        public string? LastCloseReason => null;
+        public string? LastCloseReason { get; init; }
     }
 
     private sealed class NonRetainingTransport : ScriptedTransport, INonRetainingSender
