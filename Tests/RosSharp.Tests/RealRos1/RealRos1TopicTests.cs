@@ -35,7 +35,7 @@ public class RealRos1TopicTests
         var received = new ConcurrentQueue<string>();
         subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data));
         string id = publisher.Advertise<StdString>(topic);
-        await PublishUntilReceivedAsync(publisher, id, received, "probe");
+        await RealRos1.PublishUntilReceivedAsync(publisher, id, received, "probe", Connected);
 
         for (int i = 0; i < Count; i++)
         {
@@ -73,7 +73,7 @@ public class RealRos1TopicTests
         subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data), fragment_size: 100);
         string id = publisher.Advertise<StdString>(topic);
 
-        await PublishUntilReceivedAsync(publisher, id, received, text);
+        await RealRos1.PublishUntilReceivedAsync(publisher, id, received, text, Connected);
 
         Assert.Equal(5_000, text.Length);
         Assert.Contains(text, received);
@@ -92,7 +92,7 @@ public class RealRos1TopicTests
         subscriber.Subscribe<StdString>(topic, message => received.Enqueue(message.data), fragment_size: 7);
         string id = publisher.Advertise<StdString>(topic);
 
-        await PublishUntilReceivedAsync(publisher, id, received, text);
+        await RealRos1.PublishUntilReceivedAsync(publisher, id, received, text, Connected);
 
         Assert.Contains(text, received);
     }
@@ -112,8 +112,8 @@ public class RealRos1TopicTests
         plain.Subscribe<StdString>(topic, message => viaJson.Enqueue(message.data));
         compressed.Subscribe<StdString>(topic, message => viaCompression.Enqueue(message.data), compression: compression);
         string id = publisher.Advertise<StdString>(topic);
-        await PublishUntilReceivedAsync(publisher, id, viaJson, "probe");
-        await PublishUntilReceivedAsync(publisher, id, viaCompression, "probe");
+        await RealRos1.PublishUntilReceivedAsync(publisher, id, viaJson, "probe", Connected);
+        await RealRos1.PublishUntilReceivedAsync(publisher, id, viaCompression, "probe", Connected);
 
         for (int i = 0; i < Count; i++)
         {
@@ -147,17 +147,6 @@ public class RealRos1TopicTests
     }
 
     /// <summary>ROS 1 connects a publisher to a subscriber some time after both exist: publish <paramref name="text"/> until it arrives.</summary>
-    private static async Task PublishUntilReceivedAsync(RosSocket publisher, string id, ConcurrentQueue<string> received, string text)
-    {
-        DateTime deadline = DateTime.UtcNow + Connected;
-        while (!received.Contains(text))
-        {
-            Assert.True(DateTime.UtcNow < deadline, $"'{text[..Math.Min(text.Length, 20)]}…' never arrived within {Connected.TotalSeconds} s");
-            await publisher.PublishAsync(id, new StdString { data = text });
-            await Task.Delay(200);
-        }
-    }
-
     private static async Task<string[]> WaitForAsync(ConcurrentQueue<string> received, string prefix, int count, TimeSpan timeout)
     {
         string[] Seen() => received.Where(m => m.StartsWith(prefix, StringComparison.Ordinal)).ToArray();
