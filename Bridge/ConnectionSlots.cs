@@ -1,6 +1,7 @@
 namespace RosSharp.Bridge;
 
 using System.Collections.Generic;
+using System.Net;
 using System.Net.WebSockets;
 using System.Threading;
 
@@ -15,11 +16,19 @@ internal sealed class ConnectionSlots
     /// <summary>WebSocket close status 1013, "try again later": the refusal is about load, not about the client.</summary>
     public const WebSocketCloseStatus TryAgainLater = (WebSocketCloseStatus)1013;
 
+    /// <summary>
+    /// How many accepted connections an address may have beyond <see cref="MaxPerAddress"/>: room
+    /// for its next upgrade requests to be answered with a 429 that says why, rather than be
+    /// closed without a word, while its WebSockets are at their limit.
+    /// </summary>
+    public const int RefusalRoom = 8;
+
     private readonly int maxClients;
     private readonly int maxPending;
     private readonly int maxPerAddress;
     private readonly object gate = new();
     private readonly Dictionary<string, int> perAddress = new(System.StringComparer.Ordinal);
+    private readonly Dictionary<string, int> acceptedPerAddress = new(System.StringComparer.Ordinal);
     private int clients;
     private int pending;
 
@@ -39,6 +48,13 @@ internal sealed class ConnectionSlots
     /// <summary>The most connections from one address at once.</summary>
     public int MaxPerAddress => maxPerAddress;
 
+    /// <summary>The most accepted TCP connections from one address at once, WebSockets or not: <see cref="MaxPerAddress"/> + <see cref="RefusalRoom"/>.</summary>
+    public long MaxAcceptedPerAddress => (long)maxPerAddress + RefusalRoom;
+
+    /// <summary>The key an address is counted under: IPv4-mapped IPv6 addresses as IPv4, so a dual-stack listener counts a host once.</summary>
+    public static string AddressKey(IPAddress? ip) =>
+        (ip is { IsIPv4MappedToIPv6: true } ? ip.MapToIPv4() : ip)?.ToString() ?? "an unknown address";
+
     /// <summary>The close reason for a client refused because all client slots are taken.</summary>
     public static string FullReason(int maxClients) => $"the bridge is full: at most {maxClients} clients";
 
@@ -48,36 +64,24 @@ internal sealed class ConnectionSlots
     /// <summary>How many connections wait to authenticate now.</summary>
     public int Pending => Volatile.Read(ref pending);
 
-    /// <summary>Counts one more connection from <paramref name="address"/>, unless it already has the most allowed.</summary>
-    public bool TryEnterAddress(string address)
+    /// <summary>Counts one more WebSocket (upgrade request) from <paramref name="address"/>, unless it already has the most allowed.</summary>
+    public bool TryEnterAddress(string address) => TryEnter(perAddress, address, maxPerAddress);
+
+    /// <summary>Counts one WebSocket from <paramref name="address"/> less.</summary>
+    public void LeaveAddress(string address) => Leave(perAddress, address);
+
+    /// <summary>Counts one more accepted TCP connection from <paramref name="address"/>, unless it already has <see cref="MaxAcceptedPerAddress"/>.</summary>
+    public bool TryAccept(string address) => TryEnter(acceptedPerAddress, address, MaxAcceptedPerAddress);
+
+    /// <summary>Counts one accepted TCP connection from <paramref name="address"/> less; called once, when it closes.</summary>
+    public void LeaveAccepted(string address) => Leave(acceptedPerAddress, address);
+
+    /// <summary>How many accepted TCP connections from <paramref name="address"/> are open now.</summary>
+    public int AcceptedFrom(string address)
     {
         lock (gate)
         {
-            perAddress.TryGetValue(address, out int count);
-            if (count >= maxPerAddress)
-            {
-                return false;
-            }
-
-            perAddress[address] = count + 1;
-            return true;
-        }
-    }
-
-    /// <summary>Counts one connection from <paramref name="address"/> less.</summary>
-    public void LeaveAddress(string address)
-    {
-        lock (gate)
-        {
-            if (perAddress.TryGetValue(address, out int count) && count > 1)
-            {
-                perAddress[address] = count - 1;
-            }
-            else
-            {
-                // Gone at zero, so addresses seen once do not pile up.
-                perAddress.Remove(address);
-            }
+            return acceptedPerAddress.TryGetValue(address, out int count) ? count : 0;
         }
     }
 
@@ -107,6 +111,37 @@ internal sealed class ConnectionSlots
         else
         {
             Interlocked.Decrement(ref clients);
+        }
+    }
+
+    private bool TryEnter(Dictionary<string, int> counts, string address, long max)
+    {
+        lock (gate)
+        {
+            counts.TryGetValue(address, out int count);
+            if (count >= max)
+            {
+                return false;
+            }
+
+            counts[address] = count + 1;
+            return true;
+        }
+    }
+
+    private void Leave(Dictionary<string, int> counts, string address)
+    {
+        lock (gate)
+        {
+            if (counts.TryGetValue(address, out int count) && count > 1)
+            {
+                counts[address] = count - 1;
+            }
+            else
+            {
+                // Gone at zero, so addresses seen once do not pile up.
+                counts.Remove(address);
+            }
         }
     }
 

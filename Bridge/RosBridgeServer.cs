@@ -58,15 +58,15 @@ public sealed class RosBridgeServer : IAsyncDisposable
     private long nextClient;
     private int disposed;
 
-    private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger, X509Certificate2? ownedCertificate)
+    private RosBridgeServer(WebApplication app, RosBridgeServerOptions options, ILogger logger, X509Certificate2? ownedCertificate, ConnectionSlots slots, RepeatLimiter refusals)
     {
         this.ownedCertificate = ownedCertificate;
         this.app = app;
         this.options = options;
         this.logger = logger;
         serializer = MicrosoftSerializer.Instance;
-        slots = new ConnectionSlots(options.MaxClients, options.MaxPendingAuthentications, options.MaxConnectionsPerAddress);
-        refusals = new RepeatLimiter(options.RepeatedWarningInterval);
+        this.slots = slots;
+        this.refusals = refusals;
         AuthenticationCheck? authentication = options.AuthenticationSecret is { } secret
             ? new AuthenticationCheck(secret, options.AuthenticationClockSkew)
             : null;
@@ -87,6 +87,9 @@ public sealed class RosBridgeServer : IAsyncDisposable
 
     /// <summary>How many clients are connected now.</summary>
     public int ConnectionCount => running.Count;
+
+    /// <summary>How many accepted TCP connections from <paramref name="address"/> are open now, WebSockets or not (for tests).</summary>
+    internal int AcceptedConnectionsFrom(IPAddress address) => slots.AcceptedFrom(ConnectionSlots.AddressKey(address));
 
     /// <summary>A snapshot of every connected client (send queue, dropped messages, authentication), in connection order.</summary>
     public IReadOnlyList<RosBridgeConnectionStatistics> GetConnectionStatistics() => running.Values
@@ -148,6 +151,11 @@ public sealed class RosBridgeServer : IAsyncDisposable
         X509Certificate2? certificate = LoadCertificate(options);
 
         ILogger logger = options.Logger ?? options.LoggerFactory?.CreateLogger("RosSharp.Bridge") ?? NullLogger.Instance;
+
+        // Made before Kestrel is configured: its connection middleware counts into them.
+        var slots = new ConnectionSlots(options.MaxClients, options.MaxPendingAuthentications, options.MaxConnectionsPerAddress);
+        var refusals = new RepeatLimiter(options.RepeatedWarningInterval);
+        var accepted = new AcceptedConnectionLimit(slots, refusals, logger);
         WebApplicationBuilder builder = WebApplication.CreateEmptyBuilder(new WebApplicationOptions());
         builder.WebHost.UseKestrelCore().ConfigureKestrel(kestrel =>
         {
@@ -162,6 +170,8 @@ public sealed class RosBridgeServer : IAsyncDisposable
             kestrel.Limits.MaxConcurrentUpgradedConnections = options.MaxUpgradedConnections;
             kestrel.Listen(address, options.Port, listen =>
             {
+                // First, before TLS and HTTP: a connection past its address's limit costs nothing but its accept.
+                listen.Use(accepted.Wrap);
                 if (certificate is not null)
                 {
                     listen.UseHttps(certificate);
@@ -171,7 +181,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
         builder.Services.AddSingleton<IHostLifetime, EmbeddedHostLifetime>();
         builder.Services.AddSingleton(options.LoggerFactory ?? NullLoggerFactory.Instance);
         WebApplication app = builder.Build();
-        var server = new RosBridgeServer(app, options, logger, ReferenceEquals(certificate, options.Certificate) ? null : certificate);
+        var server = new RosBridgeServer(app, options, logger, ReferenceEquals(certificate, options.Certificate) ? null : certificate, slots, refusals);
         app.UseWebSockets(new WebSocketOptions { KeepAliveInterval = TimeSpan.FromSeconds(30) });
         app.Run(server.AcceptAsync);
         try
@@ -266,8 +276,7 @@ public sealed class RosBridgeServer : IAsyncDisposable
             return;
         }
 
-        IPAddress? ip = context.Connection.RemoteIpAddress;
-        string address = (ip is { IsIPv4MappedToIPv6: true } ? ip.MapToIPv4() : ip)?.ToString() ?? "an unknown address";
+        string address = ConnectionSlots.AddressKey(context.Connection.RemoteIpAddress);
         string remote = $"{context.Connection.RemoteIpAddress}:{context.Connection.RemotePort}";
 
         // Refused before the upgrade: a plain HTTP answer costs less than a WebSocket and its close.

@@ -3,6 +3,9 @@ namespace RosSharp.Tests.Bridge;
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Net;
+using System.Net.Http;
+using System.Net.Sockets;
 using System.Net.WebSockets;
 using System.Text;
 using System.Text.Json;
@@ -13,10 +16,12 @@ using System.Threading.Tasks;
 internal sealed class RawClient : IAsyncDisposable
 {
     private readonly ClientWebSocket socket = new();
+    private readonly HttpMessageInvoker? invoker;
     private int probes;
 
-    private RawClient()
+    private RawClient(HttpMessageInvoker? invoker = null)
     {
+        this.invoker = invoker;
     }
 
     public static async Task<RawClient> ConnectAsync(Uri uri)
@@ -25,6 +30,44 @@ internal sealed class RawClient : IAsyncDisposable
         using var cts = new CancellationTokenSource(Wait.Default);
         await client.socket.ConnectAsync(uri, cts.Token);
         return client;
+    }
+
+    /// <summary>
+    /// Connects from the local address <paramref name="local"/> (any of 127.0.0.0/8 on Linux), so
+    /// the bridge sees a client from another address than the test's other sockets.
+    /// </summary>
+    public static async Task<RawClient> ConnectFromAsync(Uri uri, IPAddress local)
+    {
+        var handler = new SocketsHttpHandler
+        {
+            ConnectCallback = async (context, cancellationToken) =>
+            {
+                var tcp = new Socket(AddressFamily.InterNetwork, SocketType.Stream, ProtocolType.Tcp) { NoDelay = true };
+                try
+                {
+                    tcp.Bind(new IPEndPoint(local, 0));
+                    await tcp.ConnectAsync(new IPEndPoint(IPAddress.Parse(context.DnsEndPoint.Host), context.DnsEndPoint.Port), cancellationToken);
+                    return new NetworkStream(tcp, ownsSocket: true);
+                }
+                catch
+                {
+                    tcp.Dispose();
+                    throw;
+                }
+            },
+        };
+        var client = new RawClient(new HttpMessageInvoker(handler));
+        try
+        {
+            using var cts = new CancellationTokenSource(Wait.Default);
+            await client.socket.ConnectAsync(uri, client.invoker, cts.Token);
+            return client;
+        }
+        catch
+        {
+            await client.DisposeAsync();
+            throw;
+        }
     }
 
     public Task SendAsync(object envelope) => SendTextAsync(JsonSerializer.Serialize(envelope));
@@ -178,5 +221,6 @@ internal sealed class RawClient : IAsyncDisposable
         }
 
         socket.Dispose();
+        invoker?.Dispose();
     }
 }
