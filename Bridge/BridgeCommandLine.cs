@@ -52,10 +52,13 @@ internal sealed record BridgeCommandLine
                                 (default 64)
           --idle-timeout S      Close a connection that sends nothing for S (default: never,
                                 as a subscriber may only listen)
-          --max-per-address N   Connections from one IP address at once; the next gets
-                                HTTP 429 (default 64; raise it behind a reverse proxy)
+          --max-per-address N   WebSockets from one IP address at once; the next upgrade
+                                gets HTTP 429 (default 64; raise it behind a reverse proxy).
+                                Its TCP connections of any kind, counted from accept to
+                                close, may number N + 8; the next is closed at once
           --max-http-connections N  Connections not yet WebSockets (sending their
-                                upgrade request) at once; the next is closed (default 256)
+                                upgrade request), from all addresses, at once; the next is
+                                closed (default 256)
           --header-timeout S    Time to send the HTTP upgrade request's headers (default 5)
           --keep-alive-timeout S  Time a connection may stay open without a request,
                                 before it becomes a WebSocket (default 10)

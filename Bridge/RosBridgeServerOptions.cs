@@ -63,15 +63,22 @@ public sealed record RosBridgeServerOptions
     public TimeSpan? IdleTimeout { get; init; }
 
     /// <summary>
-    /// How many connections one IP address may have open at once, authenticated or not; the next
-    /// upgrade request from it is answered with HTTP 429 before it becomes a WebSocket, and a
-    /// warning naming the address is logged. Behind a reverse proxy every client has the proxy's
-    /// address: raise this to <see cref="MaxClients"/> there.
+    /// How many WebSocket connections one IP address may have open at once, authenticated or not;
+    /// the next upgrade request from it is answered with HTTP 429 before it becomes a WebSocket,
+    /// and a warning naming the address is logged. It also bounds the address's accepted TCP
+    /// connections, each counted from accept to close whatever it does (a WebSocket, a request
+    /// being sent, nothing at all), at this + 8, room to answer refused upgrades with their 429:
+    /// past that, a new connection from the address is closed as soon as it is accepted, before
+    /// any byte is read, and a warning is logged once per address and
+    /// <see cref="RepeatedWarningInterval"/>. One address's half-open connections thus cannot fill
+    /// <see cref="MaxHttpConnections"/> for everyone. Behind a reverse proxy every client has the
+    /// proxy's address: raise this to <see cref="MaxClients"/> there.
     /// </summary>
     public int MaxConnectionsPerAddress { get; init; } = 64;
 
     /// <summary>
-    /// How many TCP connections may be open at once that are not WebSockets (yet): sending their
+    /// How many TCP connections, from all addresses together, may be open at once that are not
+    /// WebSockets (yet): sending their
     /// upgrade request or being answered (Kestrel's <c>MaxConcurrentConnections</c>, which stops
     /// counting a connection once it is upgraded); past it, new ones are closed as soon as they
     /// are accepted. Each is cut off by <see cref="RequestHeadersTimeout"/> or
