@@ -19,7 +19,9 @@ using RosSharp.RosBridgeClient.Actionlib;
 /// <remarks>
 /// Each transition is decided by the server's owner, in order with the goals, cancels and
 /// publications it handles; a method that says whether its transition took effect returns once
-/// the owner has decided (no lock is held meanwhile).
+/// the owner has decided (no lock is held meanwhile). Each has an <c>…Async</c> twin that holds no
+/// thread meanwhile, for handlers that are async themselves: a burst of goals whose handlers block
+/// would hold the thread-pool threads the owner needs to answer them.
 /// </remarks>
 /// <typeparam name="TGoal">The goal message type.</typeparam>
 /// <typeparam name="TFeedback">The feedback message type.</typeparam>
@@ -106,22 +108,58 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
     }
 
     /// <summary>Takes the goal on: pending → active, or recalling → preempting (the cancel stands).</summary>
-    public bool SetAccepted(string text = "") => Apply(GoalEvent.Accept, null, text, out _);
+    public bool SetAccepted(string text = "") => Wait(SetAcceptedAsync(text));
 
     /// <summary>Refuses the goal before taking it on (pending or recalling → rejected).</summary>
-    public bool SetRejected(string text = "") => Apply(GoalEvent.Reject, null, text, out _);
+    public bool SetRejected(string text = "") => Wait(SetRejectedAsync(text));
 
     /// <summary>Ends an active or preempting goal as succeeded with <paramref name="result"/>.</summary>
-    public bool SetSucceeded(TResult? result = null, string text = "") => Apply(GoalEvent.Succeed, result, text, out _);
+    public bool SetSucceeded(TResult? result = null, string text = "") => Wait(SetSucceededAsync(result, text));
 
     /// <summary>Ends an active or preempting goal as aborted; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
-    public bool SetAborted(TResult? result = null, string text = "") => Apply(GoalEvent.Abort, result, text, out _);
+    public bool SetAborted(TResult? result = null, string text = "") => Wait(SetAbortedAsync(result, text));
 
     /// <summary>
     /// Ends the goal as canceled: recalled if it was never taken on, preempted if it was;
     /// <paramref name="result"/> (a partial result, if any) goes to the client.
     /// </summary>
-    public bool SetCanceled(TResult? result = null, string text = "") => Apply(GoalEvent.Canceled, result, text, out _);
+    public bool SetCanceled(TResult? result = null, string text = "") => Wait(SetCanceledAsync(result, text));
+
+    /// <summary>
+    /// <see cref="SetAccepted"/> without holding a thread while the server decides. On a stopped
+    /// server it completes at once with <c>false</c>, as the blocking one returns.
+    /// </summary>
+    /// <param name="text">The status text.</param>
+    /// <param name="cancellationToken">Stops the wait (with <see cref="OperationCanceledException"/>); the transition, already handed to the server, is still decided.</param>
+    public Task<bool> SetAcceptedAsync(string text = "", CancellationToken cancellationToken = default) =>
+        ApplyAsync(GoalEvent.Accept, null, text, cancellationToken);
+
+    /// <summary><see cref="SetRejected"/> without holding a thread while the server decides; as <see cref="SetAcceptedAsync"/>.</summary>
+    /// <param name="text">The status text.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetRejectedAsync(string text = "", CancellationToken cancellationToken = default) =>
+        ApplyAsync(GoalEvent.Reject, null, text, cancellationToken);
+
+    /// <summary><see cref="SetSucceeded"/> without holding a thread while the server decides; as <see cref="SetAcceptedAsync"/>.</summary>
+    /// <param name="result">The result; an empty one if <c>null</c>.</param>
+    /// <param name="text">The status text.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetSucceededAsync(TResult? result = null, string text = "", CancellationToken cancellationToken = default) =>
+        ApplyAsync(GoalEvent.Succeed, result, text, cancellationToken);
+
+    /// <summary><see cref="SetAborted"/> without holding a thread while the server decides; as <see cref="SetAcceptedAsync"/>.</summary>
+    /// <param name="result">A partial result, if any.</param>
+    /// <param name="text">The status text.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetAbortedAsync(TResult? result = null, string text = "", CancellationToken cancellationToken = default) =>
+        ApplyAsync(GoalEvent.Abort, result, text, cancellationToken);
+
+    /// <summary><see cref="SetCanceled"/> without holding a thread while the server decides; as <see cref="SetAcceptedAsync"/>.</summary>
+    /// <param name="result">A partial result, if any.</param>
+    /// <param name="text">The status text.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetCanceledAsync(TResult? result = null, string text = "", CancellationToken cancellationToken = default) =>
+        ApplyAsync(GoalEvent.Canceled, result, text, cancellationToken);
 
     /// <inheritdoc />
     bool IGoalContext<TGoal, TFeedback, TResult>.SetSucceeded(TResult result) => SetSucceeded(result);
@@ -131,6 +169,18 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
 
     /// <inheritdoc />
     bool IGoalContext<TGoal, TFeedback, TResult>.SetAborted(TResult? result, string? reason) => SetAborted(result, reason ?? "");
+
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetSucceededAsync(TResult result, CancellationToken cancellationToken) =>
+        SetSucceededAsync(result, "", cancellationToken);
+
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetCanceledAsync(TResult? result, CancellationToken cancellationToken) =>
+        SetCanceledAsync(result, "", cancellationToken);
+
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetAbortedAsync(TResult? result, string? reason, CancellationToken cancellationToken) =>
+        SetAbortedAsync(result, reason ?? "", cancellationToken);
 
     /// <summary>
     /// Applies <paramref name="trigger"/> if actionlib's state machine allows it from where the
@@ -144,13 +194,8 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
     /// <param name="reached">The state after the transition.</param>
     public bool Apply(GoalEvent trigger, TResult? result, string? text, out ActionStatus reached)
     {
-        ServerCore<ActionStatus, GoalEvent>.Decision decision = server.Engine.DecideAsync(goal, trigger, text, result).GetAwaiter().GetResult();
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = WaitFor(DecideAsync(trigger, result, text, CancellationToken.None));
         reached = decision.Reached;
-        if (!decision.Applied)
-        {
-            server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {decision.Reached}.");
-        }
-
         return decision.Applied;
     }
 
@@ -162,19 +207,54 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
     /// <param name="status">The state to reach.</param>
     /// <param name="result">The result a terminal transition publishes; an empty one if <c>null</c>.</param>
     /// <param name="text">The status text the transition sets; <c>null</c> keeps the last one.</param>
-    public bool MoveTo(ActionStatus status, TResult? result = null, string? text = null)
+    public bool MoveTo(ActionStatus status, TResult? result = null, string? text = null) => Wait(MoveToAsync(status, result, text));
+
+    /// <summary><see cref="MoveTo"/> without holding a thread while the server decides; as <see cref="SetAcceptedAsync"/>.</summary>
+    /// <param name="status">The state to reach.</param>
+    /// <param name="result">The result a terminal transition publishes; an empty one if <c>null</c>.</param>
+    /// <param name="text">The status text the transition sets; <c>null</c> keeps the last one.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public async Task<bool> MoveToAsync(ActionStatus status, TResult? result = null, string? text = null, CancellationToken cancellationToken = default)
     {
-        ServerCore<ActionStatus, GoalEvent>.Decision decision = server.Engine.DecideAsync(
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = await server.Engine.DecideAsync(
             goal,
             from => from == status ? new ServerCore<ActionStatus, GoalEvent>.Step(Array.Empty<GoalEvent>(), null)
                 : GoalTransitions.TryFindEvent(from, status, out GoalEvent trigger) ? new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, text)
                 : null,
-            result).GetAwaiter().GetResult();
+            result,
+            cancellationToken).ConfigureAwait(false);
         if (!decision.Applied)
         {
             server.Log.Warn($"Goal {Id} of {ActionName}: no transition leads from {decision.Reached} to {status}; refused.");
         }
 
         return decision.Applied;
+    }
+
+    // The blocking transitions wait here for the async ones. Nothing those await resumes on the
+    // caller's context (ConfigureAwait(false) throughout), so a caller on a UI or single-threaded
+    // context does not deadlock; the thread is held only until the owner loop decides.
+    private static bool Wait(Task<bool> decided) => decided.GetAwaiter().GetResult();
+
+    private static ServerCore<ActionStatus, GoalEvent>.Decision WaitFor(Task<ServerCore<ActionStatus, GoalEvent>.Decision> decided) =>
+        decided.GetAwaiter().GetResult();
+
+    private async Task<bool> ApplyAsync(GoalEvent trigger, TResult? result, string? text, CancellationToken cancellationToken) =>
+        (await DecideAsync(trigger, result, text, cancellationToken).ConfigureAwait(false)).Applied;
+
+    // The one path every transition takes: decided by the owner loop, a refusal logged.
+    private async Task<ServerCore<ActionStatus, GoalEvent>.Decision> DecideAsync(GoalEvent trigger, TResult? result, string? text, CancellationToken cancellationToken)
+    {
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = await server.Engine.DecideAsync(
+            goal,
+            _ => new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, text),
+            result,
+            cancellationToken).ConfigureAwait(false);
+        if (!decision.Applied)
+        {
+            server.Log.Warn($"Goal {Id} of {ActionName}: {trigger} refused in state {decision.Reached}.");
+        }
+
+        return decision;
     }
 }

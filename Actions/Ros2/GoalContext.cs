@@ -75,15 +75,27 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
     /// Accepts the goal and starts executing it (unknown → accepted → executing). A cancel that
     /// arrived before this is applied right after, so it is never lost.
     /// </summary>
-    public bool SetExecuting() =>
-        Decide(s => new ServerCore<ActionStatus, GoalEvent>.Step(s == ActionStatus.STATUS_UNKNOWN ? AcceptAndExecute : Execute, null), null);
+    public bool SetExecuting() => Wait(SetExecutingAsync());
+
+    /// <summary>
+    /// <see cref="SetExecuting"/> without holding a thread while the server decides. On a stopped
+    /// server it completes at once with <c>false</c>, as the blocking one returns.
+    /// </summary>
+    /// <param name="cancellationToken">Stops the wait (with <see cref="OperationCanceledException"/>); the transition, already handed to the server, is still decided.</param>
+    public Task<bool> SetExecutingAsync(CancellationToken cancellationToken = default) =>
+        DecideAsync(s => new ServerCore<ActionStatus, GoalEvent>.Step(s == ActionStatus.STATUS_UNKNOWN ? AcceptAndExecute : Execute, null), null, cancellationToken);
 
     /// <summary>
     /// Refuses the goal before it is accepted. Through rosbridge that is aborting it: the ROS 2
     /// goal was accepted before the bridge passed it on, so the client sees it aborted (status 6,
     /// no result). <paramref name="reason"/> goes to the log; rosbridge has no field that carries it.
     /// </summary>
-    public bool SetRejected(string reason)
+    public bool SetRejected(string reason) => Wait(SetRejectedAsync(reason));
+
+    /// <summary><see cref="SetRejected"/> without holding a thread while the server decides; as <see cref="SetExecutingAsync"/>.</summary>
+    /// <param name="reason">Goes to the log.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetRejectedAsync(string reason, CancellationToken cancellationToken = default)
     {
         // Written before the result leaves, so whoever hears the end can read why; only a goal
         // not yet accepted can be refused, and a drop meanwhile is logged as the refusal it prevents.
@@ -92,7 +104,7 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
             log.Info($"Goal {GoalId} of {ActionName} refused: {reason ?? "no reason given"}");
         }
 
-        return Decide(GoalEvent.Reject, null);
+        return DecideAsync(GoalEvent.Reject, null, cancellationToken);
     }
 
     /// <summary>
@@ -115,14 +127,26 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
     }
 
     /// <summary>Ends the goal as succeeded with <paramref name="result"/>.</summary>
-    public bool SetSucceeded(TResult result) => Decide(GoalEvent.Succeed, result ?? new TResult());
+    public bool SetSucceeded(TResult result) => Wait(SetSucceededAsync(result));
+
+    /// <summary><see cref="SetSucceeded"/> without holding a thread while the server decides; as <see cref="SetExecutingAsync"/>.</summary>
+    /// <param name="result">The result; an empty one if <c>null</c>.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetSucceededAsync(TResult result, CancellationToken cancellationToken = default) =>
+        DecideAsync(GoalEvent.Succeed, result ?? new TResult(), cancellationToken);
 
     /// <summary>
     /// Ends the goal as aborted (status 6). <paramref name="result"/>, a partial result, reaches
     /// the client if given; <paramref name="reason"/> goes to the log, since rosbridge carries no
     /// error text from an advertiser.
     /// </summary>
-    public bool SetAborted(TResult? result = null, string? reason = null)
+    public bool SetAborted(TResult? result = null, string? reason = null) => Wait(SetAbortedAsync(result, reason));
+
+    /// <summary><see cref="SetAborted"/> without holding a thread while the server decides; as <see cref="SetExecutingAsync"/>.</summary>
+    /// <param name="result">A partial result, if any.</param>
+    /// <param name="reason">Goes to the log.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetAbortedAsync(TResult? result = null, string? reason = null, CancellationToken cancellationToken = default)
     {
         // Before the result leaves, as for a refusal.
         if (reason is not null && Status is (ActionStatus.STATUS_EXECUTING or ActionStatus.STATUS_CANCELING))
@@ -130,18 +154,41 @@ public sealed class GoalContext<TGoal, TFeedback, TResult> : IGoalContext<TGoal,
             log.Info($"Goal {GoalId} of {ActionName} aborted: {reason}");
         }
 
-        return Decide(GoalEvent.Abort, result);
+        return DecideAsync(GoalEvent.Abort, result, cancellationToken);
     }
 
     /// <summary>Ends a canceling goal as canceled; <paramref name="result"/> (a partial result, if any) goes to the client.</summary>
-    public bool SetCanceled(TResult? result = null) => Decide(GoalEvent.Canceled, result ?? new TResult());
+    public bool SetCanceled(TResult? result = null) => Wait(SetCanceledAsync(result));
 
-    private bool Decide(GoalEvent trigger, TResult? result) =>
-        Decide(_ => new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, null), result);
+    /// <summary><see cref="SetCanceled"/> without holding a thread while the server decides; as <see cref="SetExecutingAsync"/>.</summary>
+    /// <param name="result">A partial result, if any.</param>
+    /// <param name="cancellationToken">Stops the wait, not the transition.</param>
+    public Task<bool> SetCanceledAsync(TResult? result = null, CancellationToken cancellationToken = default) =>
+        DecideAsync(GoalEvent.Canceled, result ?? new TResult(), cancellationToken);
 
-    private bool Decide(Func<ActionStatus, ServerCore<ActionStatus, GoalEvent>.Step?> choose, TResult? result)
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetSucceededAsync(TResult result, CancellationToken cancellationToken) =>
+        SetSucceededAsync(result, cancellationToken);
+
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetCanceledAsync(TResult? result, CancellationToken cancellationToken) =>
+        SetCanceledAsync(result, cancellationToken);
+
+    /// <inheritdoc />
+    Task<bool> IGoalContext<TGoal, TFeedback, TResult>.SetAbortedAsync(TResult? result, string? reason, CancellationToken cancellationToken) =>
+        SetAbortedAsync(result, reason, cancellationToken);
+
+    // The blocking transitions wait here for the async ones. Nothing those await resumes on the
+    // caller's context (ConfigureAwait(false) throughout), so a caller on a UI or single-threaded
+    // context does not deadlock; the thread is held only until the owner loop decides.
+    private static bool Wait(Task<bool> decided) => decided.GetAwaiter().GetResult();
+
+    private Task<bool> DecideAsync(GoalEvent trigger, TResult? result, CancellationToken cancellationToken) =>
+        DecideAsync(_ => new ServerCore<ActionStatus, GoalEvent>.Step(new[] { trigger }, null), result, cancellationToken);
+
+    private async Task<bool> DecideAsync(Func<ActionStatus, ServerCore<ActionStatus, GoalEvent>.Step?> choose, TResult? result, CancellationToken cancellationToken)
     {
-        ServerCore<ActionStatus, GoalEvent>.Decision decision = engine.DecideAsync(goal, choose, result).GetAwaiter().GetResult();
+        ServerCore<ActionStatus, GoalEvent>.Decision decision = await engine.DecideAsync(goal, choose, result, cancellationToken).ConfigureAwait(false);
         if (!decision.Applied)
         {
             log.Warn($"Goal {GoalId} of {ActionName}: {decision.Trigger} refused in state {decision.Reached}.");

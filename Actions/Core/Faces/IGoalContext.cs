@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient.Actions;
 
 using System;
 using System.Threading;
+using System.Threading.Tasks;
 
 /// <summary>
 /// One goal on an action server of either dialect, as its execute delegate sees it: ROS 1's and
@@ -51,4 +52,17 @@ public interface IGoalContext<TGoal, TFeedback, TResult>
     /// text; ROS 2 logs it).
     /// </summary>
     bool SetAborted(TResult? result, string? reason);
+
+    /// <summary>
+    /// <see cref="SetSucceeded"/> without holding a thread while the server decides. On a stopped
+    /// server it completes at once with <c>false</c>; <paramref name="cancellationToken"/> stops the
+    /// wait (with <see cref="OperationCanceledException"/>), not the transition.
+    /// </summary>
+    Task<bool> SetSucceededAsync(TResult result, CancellationToken cancellationToken = default);
+
+    /// <summary><see cref="SetCanceled"/> without holding a thread while the server decides; as <see cref="SetSucceededAsync"/>.</summary>
+    Task<bool> SetCanceledAsync(TResult? result, CancellationToken cancellationToken = default);
+
+    /// <summary><see cref="SetAborted"/> without holding a thread while the server decides; as <see cref="SetSucceededAsync"/>.</summary>
+    Task<bool> SetAbortedAsync(TResult? result, string? reason, CancellationToken cancellationToken = default);
 }

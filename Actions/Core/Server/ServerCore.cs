@@ -5,6 +5,7 @@ using System.Collections.Generic;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
+using RosSharp.RosBridgeClient.Internal;
 
 /// <summary>
 /// The dialect-neutral engine of an action server: one owner loop holds the goal table, the
@@ -111,6 +112,23 @@ internal sealed class ServerCore<TState, TEvent> : IServerStatusHost<TState, TEv
         }
 
         return reply.Task;
+    }
+
+    /// <summary>
+    /// The same decision, awaited under <paramref name="cancellationToken"/>: a cancel stops the
+    /// wait (with <see cref="OperationCanceledException"/>), not the decision, which the loop still
+    /// makes. On a stopped server it completes at once, refused, as the overload without a token does.
+    /// </summary>
+    public Task<Decision> DecideAsync(ServerGoal<TState, TEvent> goal, Func<TState, Step?> choose, object? result, CancellationToken cancellationToken)
+    {
+        Task<Decision> decided = DecideAsync(goal, choose, result);
+        return decided.IsCompleted || !cancellationToken.CanBeCanceled ? decided : AwaitUnder(decided, cancellationToken);
+
+        static async Task<Decision> AwaitUnder(Task<Decision> decided, CancellationToken cancellationToken)
+        {
+            await Waits.WaitAsync(decided, cancellationToken).ConfigureAwait(false);
+            return await decided.ConfigureAwait(false);
+        }
     }
 
     /// <summary>Applies one event, as the overload with a chooser does.</summary>
@@ -472,14 +490,23 @@ internal sealed class ServerCore<TState, TEvent> : IServerStatusHost<TState, TEv
             Action<ServerGoal<TState, TEvent>, TState>? hook = handlers.CancelRequested;
             userQueue.Post(() =>
             {
+                // Not waited for on the queue: that would hold a pool thread until the loop, which
+                // runs on the pool too, decides. The hook is queued once it has decided.
                 var reply = new TaskCompletionSource<Decision>(TaskCreationOptions.RunContinuationsAsynchronously);
-                if (loop.Post(new CancelHanded(goal, reply)))
+                if (loop.Post(new CancelHanded(goal, reply)) && hook is not null)
                 {
-                    Decision decision = reply.Task.GetAwaiter().GetResult();
-                    if (decision.Applied)
-                    {
-                        hook?.Invoke(goal, decision.Reached);
-                    }
+                    _ = reply.Task.ContinueWith(
+                        decided =>
+                        {
+                            Decision decision = decided.Result;
+                            if (decision.Applied)
+                            {
+                                userQueue.Post(() => hook(goal, decision.Reached));
+                            }
+                        },
+                        CancellationToken.None,
+                        TaskContinuationOptions.OnlyOnRanToCompletion | TaskContinuationOptions.ExecuteSynchronously,
+                        TaskScheduler.Default);
                 }
             });
             return;
