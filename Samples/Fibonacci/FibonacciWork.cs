@@ -62,7 +62,7 @@ public sealed class FibonacciWork<TGoal, TFeedback, TResult>
                 // Orders above 46 run until here, so a cancel sent meanwhile still cancels them.
                 TResult partial = messages.Result(sequence.ToArray());
                 log("Fibonacci Action Server: " + FibonacciSequence.OrderTooLarge);
-                goal.SetAborted(partial, FibonacciSequence.OrderTooLarge);
+                await goal.SetAbortedAsync(partial, FibonacciSequence.OrderTooLarge).ConfigureAwait(false);
                 return partial;
             }
 
