@@ -194,12 +194,24 @@ public sealed partial class RosSocket
         }
 
         string type = Message.GetRosMessageName<TRequest>();
-        var queue = new SerialQueue(log, $"service {service}");
+        // Calls of one service are answered one at a time, in order: each starts when the one
+        // before has been answered. A chain of tasks rather than a queue of blocking work items,
+        // so an awaiting handler holds no thread while it awaits.
+        var order = new object();
+        Task answered = Task.CompletedTask;
         services.Set(service, new ServiceProvider(type, (id, args) =>
         {
-            // Held from the receive loop until AnswerCall has read it.
+            // Held from the receive loop until AnswerCallAsync has read it.
             args?.Retain();
-            queue.Post(() => AnswerCall(service, id, args, handler));
+            lock (order)
+            {
+                // Not ExecuteSynchronously: the handler never runs on the receive loop.
+                answered = answered.ContinueWith(
+                    _ => AnswerCallAsync(service, id, args, handler),
+                    CancellationToken.None,
+                    TaskContinuationOptions.None,
+                    TaskScheduler.Default).Unwrap();
+            }
         }));
         Announce("advertise_service:" + service, new ServiceAdvertisement { type = type, service = service });
         return service;
@@ -215,7 +227,7 @@ public sealed partial class RosSocket
         }
     }
 
-    private void AnswerCall<TRequest, TResponse>(string service, string? id, MessagePayload? args, Func<TRequest, CancellationToken, Task<TResponse?>> handler)
+    private async Task AnswerCallAsync<TRequest, TResponse>(string service, string? id, MessagePayload? args, Func<TRequest, CancellationToken, Task<TResponse?>> handler)
         where TRequest : Message
         where TResponse : Message
     {
@@ -235,8 +247,8 @@ public sealed partial class RosSocket
                 args?.Release();
             }
 
-            // The queue runs one call at a time; waiting here keeps calls of one service in order.
-            TResponse? response = handler(request, supervisor.Lifetime).GetAwaiter().GetResult();
+            // The chain runs one call at a time; awaiting here keeps calls of one service in order.
+            TResponse? response = await handler(request, supervisor.Lifetime).ConfigureAwait(false);
             result = response is not null;
             if (!result)
             {

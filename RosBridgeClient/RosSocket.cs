@@ -158,7 +158,8 @@ public sealed partial class RosSocket : IAsyncDisposable, IDisposable
     public void Close(int millisecondsWait = 0)
     {
         TimeSpan grace = TimeSpan.FromMilliseconds(Math.Max(millisecondsWait, ConnectionSupervisor.CloseGrace.TotalMilliseconds));
-        // Sync over async is safe here: nothing inside captures a context.
+        // Sync over async is safe here: nothing inside captures a context. It is ROS#'s blocking
+        // Close; nothing in the async API calls it (DisposeAsync awaits CloseAsync).
         Task.Run(() => supervisor.CloseAsync(grace)).GetAwaiter().GetResult();
     }
 
