@@ -84,7 +84,7 @@ internal sealed class BridgeConnection
         outgoing = new SendQueue(options.MaxSendQueueBytes);
         writer = new ConnectionWriter(socket, outgoing, options.FragmentSize);
         admission = new ConnectionAdmission(slots, pendingSlot: options.AuthenticationSecret is not null);
-        pacing = new SenderPacing(number, options.SendQueueWait, this.clock, logger);
+        pacing = new SenderPacing(number, options.SendQueueWait, this.clock, logger, options.MaxSendQueueBytes);
         drops = new DropReporter(number, remote, options.MaxSendQueueBytes, () => outgoing.Dropped, text => SendStatus(StatusLevel.Warning, text, null), logger, options.RepeatedWarningInterval, this.clock);
         idle = new IdleTimeout(options.IdleTimeout, this.clock);
         Fragments = new FragmentAssembler(options.MaxMessageSize, options.FragmentTimeout, inArrivalOrder: true);
@@ -312,13 +312,20 @@ internal sealed class BridgeConnection
         byte[] discard = new byte[ReceiveChunk];
         long length = 0;
         bool tooLarge = false;
+
         while (true)
         {
             Memory<byte> space = tooLarge ? discard : message.GetMemory(ReceiveChunk);
-            ValueWebSocketReceiveResult received = await socket.ReceiveAsync(space, abort.Token).ConfigureAwait(false);
+            ValueWebSocketReceiveResult received = await ReceiveAsync(space).ConfigureAwait(false);
             idle.Received();
             if (received.MessageType == WebSocketMessageType.Close)
             {
+                // What it sent before the close goes out as it would have unpaced, only later.
+                while (pacing.HoldsAny)
+                {
+                    await pacing.ReleaseAsync(Dispatch, abort.Token).ConfigureAwait(false);
+                }
+
                 return refusal?.Description ?? "closed by the client";
             }
 
@@ -339,6 +346,12 @@ internal sealed class BridgeConnection
                 continue;
             }
 
+            if (pacing.CanRelease)
+            {
+                // The wait is over: what it held goes first, in order.
+                await pacing.ReleaseAsync(Dispatch, abort.Token).ConfigureAwait(false);
+            }
+
             if (refusal is not null)
             {
                 // Refused: what it still sends is read and ignored until it answers the close
@@ -353,6 +366,20 @@ internal sealed class BridgeConnection
                 }
                 dispatcher.Oversized(this);
             }
+            else if (pacing.Holds(message.WrittenMemory.Span))
+            {
+                // Paced: a publish (anything but a call, goal or cancel) waits behind the wait under
+                // way, in order; the loop reads on, so what passes is not stuck behind it.
+                pacing.Hold(message.WrittenMemory);
+                while (pacing.MustRelease)
+                {
+                    // Held as much as it may: reading stops, so TCP slows the sender.
+                    await pacing.ReleaseAsync(Dispatch, abort.Token).ConfigureAwait(false);
+
+                    // Time the bridge spent not reading is not the client's silence (IdleTimeout).
+                    idle.Received();
+                }
+            }
             else
             {
                 // Binary frames are read as JSON text too: rosbridge clients send JSON either way.
@@ -361,14 +388,8 @@ internal sealed class BridgeConnection
                 {
                     dispatcher.Dispatch(this, message.WrittenMemory);
                 }
-            }
 
-            if (pacing.MustWait)
-            {
-                await pacing.WaitForReceiversAsync(abort.Token).ConfigureAwait(false);
-
-                // Time the bridge spent not reading is not the client's silence (IdleTimeout).
-                idle.Received();
+                pacing.StartWaitIfDue(abort.Token);
             }
 
             length = 0;
@@ -383,6 +404,36 @@ internal sealed class BridgeConnection
                 message.Clear();
             }
         }
+    }
+
+    // Dispatches a message read earlier and held while the sender was paced.
+    private void Dispatch(ReadOnlyMemory<byte> utf8Json) => dispatcher.Dispatch(this, utf8Json);
+
+    // Receives the next frame; while messages are held, also lets them go the moment the wait
+    // they are held behind ends, though the client sends nothing more.
+    private async ValueTask<ValueWebSocketReceiveResult> ReceiveAsync(Memory<byte> space)
+    {
+        ValueTask<ValueWebSocketReceiveResult> receiving = socket.ReceiveAsync(space, abort.Token);
+        if (receiving.IsCompleted || !pacing.HoldsAny)
+        {
+            return await receiving.ConfigureAwait(false);
+        }
+
+        Task<ValueWebSocketReceiveResult> next = receiving.AsTask();
+        while (pacing.HoldsAny && !next.IsCompleted)
+        {
+            if (!pacing.CanRelease)
+            {
+                // Only the wait's end matters here; its failure is the release's to throw.
+                Task ended = pacing.Pending!;
+                await Task.WhenAny(next, ended).ConfigureAwait(false);
+                continue;
+            }
+
+            await pacing.ReleaseAsync(Dispatch, abort.Token).ConfigureAwait(false);
+        }
+
+        return await next.ConfigureAwait(false);
     }
 
     private async Task WriteLoopAsync()
