@@ -312,7 +312,6 @@ internal sealed class BridgeConnection
         byte[] discard = new byte[ReceiveChunk];
         long length = 0;
         bool tooLarge = false;
-
         while (true)
         {
             Memory<byte> space = tooLarge ? discard : message.GetMemory(ReceiveChunk);

@@ -9,9 +9,9 @@ using Microsoft.Extensions.Logging;
 
 /// <summary>
 /// Backpressure on one client as a sender: when a message it sent took other clients' send
-/// queues past their high-water mark, its read loop waits — reading nothing more, so TCP slows
-/// the client's sending — until their writers have taken them down to their low-water mark, for
-/// at most <see cref="RosBridgeServerOptions.SendQueueWait"/>.
+/// queues past their high-water mark, its publishes wait — held, and past a bound not read, so
+/// TCP slows the client's sending — until their writers have taken them down to their low-water
+/// mark, for at most <see cref="RosBridgeServerOptions.SendQueueWait"/>.
 /// </summary>
 /// <remarks>
 /// <para>

@@ -92,8 +92,82 @@ public class SenderPacingTests
         Assert.False(sender.MustWait);
     }
 
+    [Theory]
+    [InlineData("{\"op\":\"call_service\",\"service\":\"/s\"}", true)]
+    [InlineData("{\"id\":\"1\",\"args\":{\"op\":\"publish\"},\"op\":\"send_action_goal\"}", true)]
+    [InlineData("{\"op\":\"cancel_action_goal\"}", true)]
+    [InlineData("{\"op\":\"service_response\"}", true)]
+    [InlineData("{\"op\":\"action_result\"}", true)]
+    [InlineData("{\"msg\":{\"op\":\"call_service\"},\"op\":\"publish\"}", false)]
+    [InlineData("{\"op\":\"action_feedback\"}", false)]
+    [InlineData("{\"op\":\"fragment\"}", false)]
+    [InlineData("{\"op\":\"advertise\"}", false)]
+    [InlineData("{\"op\":5}", false)]
+    [InlineData("{\"op\":\"call_serv", false)]
+    [InlineData("[\"call_service\"]", false)]
+    public void Only_calls_responses_goals_results_and_cancels_pass_a_wait(string message, bool passes) =>
+        Assert.Equal(passes, SenderPacing.PassesPacing(System.Text.Encoding.UTF8.GetBytes(message)));
+
+    [Fact(Timeout = 10_000)]
+    public async Task What_is_held_behind_a_wait_is_dispatched_in_order_once_it_ends_and_one_that_backs_a_receiver_up_again_holds_the_rest()
+    {
+        SenderPacing sender = Pacing(Bound);
+        BackUp();
+        using (sender.BeginDispatch())
+        {
+            SenderPacing.Queued(2, receiver);
+        }
+
+        sender.StartWaitIfDue(CancellationToken.None);
+        Assert.True(sender.IsPaced);
+        Assert.True(sender.Holds("{\"op\":\"publish\"}"u8));
+        Assert.False(sender.Holds("{\"op\":\"call_service\"}"u8));
+        sender.Hold(Encoding("first"));
+        sender.Hold(Encoding("second"));
+        sender.Hold(Encoding("third"));
+        Assert.False(sender.CanRelease);
+
+        var dispatched = new System.Collections.Generic.List<string>();
+        Assert.True(receiver.TryDequeue(out _)); // down to its low-water mark: the wait ends
+        await sender.Pending!.WaitAsync(TimeSpan.FromSeconds(5));
+        await sender.ReleaseAsync(
+            m =>
+            {
+                string text = System.Text.Encoding.UTF8.GetString(m.Span);
+                dispatched.Add(text);
+                if (text == "second")
+                {
+                    BackUp();
+                    SenderPacing.Queued(2, receiver); // the second backs it up again
+                }
+            },
+            CancellationToken.None);
+
+        Assert.Equal(new[] { "first", "second" }, dispatched);
+        Assert.True(sender.IsPaced);
+        Assert.True(sender.HoldsAny);
+
+        Assert.True(receiver.TryDequeue(out _));
+        await sender.ReleaseAsync(m => dispatched.Add(System.Text.Encoding.UTF8.GetString(m.Span)), CancellationToken.None).AsTask().WaitAsync(TimeSpan.FromSeconds(5));
+        Assert.Equal(new[] { "first", "second", "third" }, dispatched);
+        Assert.False(sender.IsPaced);
+        Assert.False(sender.HoldsAny);
+
+        static byte[] Encoding(string text) => System.Text.Encoding.UTF8.GetBytes(text);
+    }
+
+    [Fact]
+    public void Holding_past_the_bound_asks_the_read_loop_to_stop_reading()
+    {
+        SenderPacing sender = Pacing(Bound);
+        sender.Hold(new byte[60]);
+        Assert.False(sender.MustRelease);
+        sender.Hold(new byte[60]);
+        Assert.True(sender.MustRelease);
+    }
+
     // 60 of 100 bytes: past the high-water mark.
     private void BackUp() => receiver.EnqueueDroppable(new byte[60], new SendQueue.Lane());
 
-    private SenderPacing Pacing(TimeSpan wait) => new(number: 1, wait, clock, log.CreateLogger("bridge"));
+    private SenderPacing Pacing(TimeSpan wait) => new(number: 1, wait, clock, log.CreateLogger("bridge"), maxHeldBytes: 100);
 }
