@@ -144,7 +144,9 @@ public sealed partial class RosSocket
     {
         if (pooledPublishes)
         {
-            (byte[] rented, int length) = serializer is NewtonsoftSerializer ? NewtonsoftSerializer.SerializePooled(envelope) : MicrosoftSerializer.SerializePooled(envelope);
+            (byte[] rented, int length) = serializer is NewtonsoftSerializer newtonsoft
+                ? NewtonsoftSerializer.SerializePooled(envelope, newtonsoft.NonFiniteAsNull)
+                : MicrosoftSerializer.SerializePooled(envelope, ((MicrosoftSerializer)serializer).NonFiniteAsNull);
             // What the queue holds is the whole rented array, so that is what counts against its bound.
             size = rented.Length;
             return new Outgoing(rented, sent, wanted, length);

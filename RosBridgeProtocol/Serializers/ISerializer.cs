@@ -9,7 +9,7 @@ using System;
 /// <remarks>
 /// Both built-in serializers (<see cref="MicrosoftSerializer"/>, <see cref="NewtonsoftSerializer"/>)
 /// write the same bytes for the same object: fields in declaration order, <c>null</c> fields
-/// omitted, <c>uint8[]</c> as base64, non-finite floating-point numbers as <c>null</c>, and
+/// omitted, <c>uint8[]</c> as base64, non-finite floating-point numbers as <c>NaN</c>, <c>Infinity</c> and <c>-Infinity</c> (as Python's json, and so rosbridge, reads them; <c>null</c> with the <c>nonFiniteAsNull</c> constructor), and
 /// non-ASCII text unescaped.
 /// </remarks>
 public interface ISerializer

@@ -13,7 +13,28 @@ public sealed class MicrosoftSerializer : ISerializer
     /// <summary>One shared instance; the serializer holds no per-call state.</summary>
     public static MicrosoftSerializer Instance { get; } = new();
 
-    internal static readonly JsonSerializerOptions Options = CreateOptions();
+    internal static readonly JsonSerializerOptions Options = CreateOptions(nonFiniteAsNull: false);
+
+    // For a strict-JSON peer: NaN and the infinities as null. Reading is the same either way.
+    private static readonly JsonSerializerOptions NullOptions = CreateOptions(nonFiniteAsNull: true);
+
+    /// <summary>A serializer that writes NaN and the infinities as <c>NaN</c>, <c>Infinity</c> and <c>-Infinity</c>, as <see cref="Instance"/> does.</summary>
+    public MicrosoftSerializer()
+    {
+    }
+
+    /// <summary>A serializer that writes NaN and the infinities as <paramref name="nonFiniteAsNull"/> says.</summary>
+    /// <param name="nonFiniteAsNull">
+    /// <c>true</c> to write them as <c>null</c>, for a peer that reads strict JSON only; rosbridge
+    /// refuses a message with <c>null</c> in a float field, so a bridge then never gets it.
+    /// <c>false</c> (the default) to write the bare words Python's json (and so rosbridge) reads.
+    /// </param>
+    public MicrosoftSerializer(bool nonFiniteAsNull) => NonFiniteAsNull = nonFiniteAsNull;
+
+    /// <summary>Whether NaN and the infinities are written as <c>null</c> rather than as <c>NaN</c>, <c>Infinity</c> and <c>-Infinity</c>.</summary>
+    public bool NonFiniteAsNull { get; }
+
+    private JsonSerializerOptions WriteOptions => NonFiniteAsNull ? NullOptions : Options;
 
     /// <inheritdoc />
     public string Name => "microsoft";
@@ -23,23 +44,25 @@ public sealed class MicrosoftSerializer : ISerializer
     {
         // The runtime type, not T: a Message passed as its base class must keep its fields.
         return value is null
-            ? JsonSerializer.SerializeToUtf8Bytes<object?>(null, Options)
-            : JsonSerializer.SerializeToUtf8Bytes(value, value.GetType(), Options);
+            ? JsonSerializer.SerializeToUtf8Bytes<object?>(null, WriteOptions)
+            : JsonSerializer.SerializeToUtf8Bytes(value, value.GetType(), WriteOptions);
     }
 
     /// <summary>
     /// Serializes <paramref name="value"/> as <see cref="Serialize{T}"/> does, byte for byte, into an
     /// array rented from the shared pool; the caller returns it there once done with it.
+    /// NaN and the infinities go out as <c>null</c> when <paramref name="nonFiniteAsNull"/>.
     /// </summary>
-    internal static (byte[] Buffer, int Length) SerializePooled(object value)
+    internal static (byte[] Buffer, int Length) SerializePooled(object value, bool nonFiniteAsNull = false)
     {
+        JsonSerializerOptions options = nonFiniteAsNull ? NullOptions : Options;
         // Small to start: the outgoing queue counts the whole rented array against its bound.
         var output = new PooledBufferWriter(512);
         try
         {
-            using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { Encoder = Options.Encoder, Indented = Options.WriteIndented, MaxDepth = Options.MaxDepth }))
+            using (var writer = new Utf8JsonWriter(output, new JsonWriterOptions { Encoder = options.Encoder, Indented = options.WriteIndented, MaxDepth = options.MaxDepth }))
             {
-                JsonSerializer.Serialize(writer, value, value.GetType(), Options);
+                JsonSerializer.Serialize(writer, value, value.GetType(), options);
             }
 
             return output.Detach();
@@ -119,7 +142,7 @@ public sealed class MicrosoftSerializer : ISerializer
     {
         try
         {
-            return JsonSerializer.Deserialize<T>(utf8Json.Span, Options)!;
+            return NullFields.Checked(JsonSerializer.Deserialize<T>(utf8Json.Span, Options)!);
         }
         catch (JsonException) when (NonFiniteLiterals.Replace(utf8Json.Span) is { } rewritten)
         {
@@ -135,7 +158,7 @@ public sealed class MicrosoftSerializer : ISerializer
     {
         try
         {
-            return element.Deserialize<T>(Options)!;
+            return NullFields.Checked(element.Deserialize<T>(Options)!);
         }
         catch (Exception e) when (e is JsonException or InvalidOperationException or NotSupportedException or FormatException or OverflowException)
         {
@@ -143,7 +166,7 @@ public sealed class MicrosoftSerializer : ISerializer
         }
     }
 
-    private static JsonSerializerOptions CreateOptions()
+    private static JsonSerializerOptions CreateOptions(bool nonFiniteAsNull)
     {
         var options = new JsonSerializerOptions
         {
@@ -156,8 +179,8 @@ public sealed class MicrosoftSerializer : ISerializer
         options.Converters.Add(new RawJsonConverter());
         options.Converters.Add(new StringConverter());
         options.Converters.Add(new ByteArrayConverter());
-        options.Converters.Add(new DoubleConverter());
-        options.Converters.Add(new SingleConverter());
+        options.Converters.Add(new DoubleConverter(nonFiniteAsNull));
+        options.Converters.Add(new SingleConverter(nonFiniteAsNull));
         options.Converters.Add(new AuthTimeConverter());
         return options;
     }

@@ -15,22 +15,36 @@ public sealed class NewtonsoftSerializer : ISerializer
     // Strict, as System.Text.Json is: text that is not UTF-8 is an error, not a silent U+FFFD.
     private static readonly UTF8Encoding Utf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
 
-    private static readonly JsonConverter[] Converters =
-    {
-        new RawJsonConverter(), new StringConverter(), new FloatingPointConverter(), new FloatingPointArrayConverter(), new IntegerConverter(), new BooleanConverter(), new ByteArrayConverter(), new AuthTimeConverter(),
-    };
-
     /// <summary>Writes: unset (null) fields are left out, as rosbridge expects of optional fields.</summary>
-    internal static readonly JsonSerializer Writer = Create(NullValueHandling.Ignore);
+    internal static readonly JsonSerializer Writer = Create(NullValueHandling.Ignore, nonFiniteAsNull: false);
 
     /// <summary>
     /// Reads: a null is read, not skipped, so that it becomes NaN in a float and is refused in an
     /// int, as System.Text.Json does (Newtonsoft's Ignore also skips nulls when reading).
     /// </summary>
-    internal static readonly JsonSerializer Reader = Create(NullValueHandling.Include);
+    internal static readonly JsonSerializer Reader = Create(NullValueHandling.Include, nonFiniteAsNull: false);
+
+    // For a strict-JSON peer: writes NaN and the infinities as null.
+    private static readonly JsonSerializer NullWriter = Create(NullValueHandling.Ignore, nonFiniteAsNull: true);
 
     /// <summary>One shared instance; the serializer holds no per-call state.</summary>
     public static NewtonsoftSerializer Instance { get; } = new();
+
+    /// <summary>A serializer that writes NaN and the infinities as <c>NaN</c>, <c>Infinity</c> and <c>-Infinity</c>, as <see cref="Instance"/> does.</summary>
+    public NewtonsoftSerializer()
+    {
+    }
+
+    /// <summary>A serializer that writes NaN and the infinities as <paramref name="nonFiniteAsNull"/> says.</summary>
+    /// <param name="nonFiniteAsNull">
+    /// <c>true</c> to write them as <c>null</c>, for a peer that reads strict JSON only; rosbridge
+    /// refuses a message with <c>null</c> in a float field, so a bridge then never gets it.
+    /// <c>false</c> (the default) to write the bare words Python's json (and so rosbridge) reads.
+    /// </param>
+    public NewtonsoftSerializer(bool nonFiniteAsNull) => NonFiniteAsNull = nonFiniteAsNull;
+
+    /// <summary>Whether NaN and the infinities are written as <c>null</c> rather than as <c>NaN</c>, <c>Infinity</c> and <c>-Infinity</c>.</summary>
+    public bool NonFiniteAsNull { get; }
 
     /// <inheritdoc />
     public string Name => "newtonsoft";
@@ -42,7 +56,7 @@ public sealed class NewtonsoftSerializer : ISerializer
         using (var writer = new StreamWriter(stream, Utf8, 4096, leaveOpen: true))
         using (var json = new JsonTextWriter(writer))
         {
-            Writer.Serialize(json, value);
+            (NonFiniteAsNull ? NullWriter : Writer).Serialize(json, value);
         }
 
         return stream.ToArray();
@@ -51,8 +65,9 @@ public sealed class NewtonsoftSerializer : ISerializer
     /// <summary>
     /// Serializes <paramref name="value"/> as <see cref="Serialize{T}"/> does, byte for byte, encoded
     /// as it is written into an array rented from the shared pool; the caller returns it there once done with it.
+    /// NaN and the infinities go out as <c>null</c> when <paramref name="nonFiniteAsNull"/>.
     /// </summary>
-    internal static (byte[] Buffer, int Length) SerializePooled(object value)
+    internal static (byte[] Buffer, int Length) SerializePooled(object value, bool nonFiniteAsNull = false)
     {
         // Small to start: the outgoing queue counts the whole rented array against its bound.
         var output = new PooledBufferWriter(512);
@@ -61,7 +76,7 @@ public sealed class NewtonsoftSerializer : ISerializer
             using (var text = new Utf8BufferTextWriter(output))
             using (var json = new Utf8BufferJsonWriter(text))
             {
-                Writer.Serialize(json, value);
+                (nonFiniteAsNull ? NullWriter : Writer).Serialize(json, value);
             }
 
             return output.Detach();
@@ -147,7 +162,7 @@ public sealed class NewtonsoftSerializer : ISerializer
     {
         try
         {
-            return read();
+            return NullFields.Checked(read());
         }
         catch (Exception e) when (e is JsonException or ArgumentException or FormatException or InvalidCastException or OverflowException)
         {
@@ -155,8 +170,12 @@ public sealed class NewtonsoftSerializer : ISerializer
         }
     }
 
-    private static JsonSerializer Create(NullValueHandling nulls)
+    private static JsonSerializer Create(NullValueHandling nulls, bool nonFiniteAsNull)
     {
+        JsonConverter[] converters =
+        {
+            new RawJsonConverter(), new StringConverter(), new FloatingPointConverter(nonFiniteAsNull), new FloatingPointArrayConverter(nonFiniteAsNull), new IntegerConverter(), new BooleanConverter(), new ByteArrayConverter(), new AuthTimeConverter(),
+        };
         var settings = new JsonSerializerSettings
         {
             NullValueHandling = nulls,
@@ -165,7 +184,7 @@ public sealed class NewtonsoftSerializer : ISerializer
             FloatParseHandling = FloatParseHandling.Double,
             MaxDepth = 256,
         };
-        foreach (JsonConverter converter in Converters)
+        foreach (JsonConverter converter in converters)
         {
             settings.Converters.Add(converter);
         }

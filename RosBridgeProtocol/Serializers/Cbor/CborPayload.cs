@@ -19,7 +19,7 @@ internal sealed class CborPayload : MessagePayload
     public override FieldKind Kind => CborValue.KindOf(value);
 
     public override T Deserialize<T>() =>
-        CborDecoders.TryRead(value, owner.IgnoreCase, out T decoded) ? decoded : Json.Deserialize<T>();
+        CborDecoders.TryRead(value, owner.IgnoreCase, out T decoded) ? NullFields.Checked(decoded) : Json.Deserialize<T>();
 
     public override string GetRawText() => Json.GetRawText();
 

@@ -8,6 +8,10 @@ using Newtonsoft.Json;
 // looking up its converter. Reading is Newtonsoft's own, each element through FloatingPointConverter.
 internal sealed class FloatingPointArrayConverter : JsonConverter
 {
+    private readonly bool nonFiniteAsNull;
+
+    public FloatingPointArrayConverter(bool nonFiniteAsNull) => this.nonFiniteAsNull = nonFiniteAsNull;
+
     public override bool CanRead => false;
 
     public override bool CanConvert(Type objectType) => objectType == typeof(double[]) || objectType == typeof(float[]);
@@ -22,14 +26,14 @@ internal sealed class FloatingPointArrayConverter : JsonConverter
         {
             foreach (double d in doubles)
             {
-                FloatingPointConverter.Write(writer, d, single: false);
+                FloatingPointConverter.Write(writer, d, single: false, nonFiniteAsNull);
             }
         }
         else
         {
             foreach (float f in (float[])value!)
             {
-                FloatingPointConverter.Write(writer, f, single: true);
+                FloatingPointConverter.Write(writer, f, single: true, nonFiniteAsNull);
             }
         }
 

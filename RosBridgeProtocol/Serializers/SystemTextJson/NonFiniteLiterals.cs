@@ -2,6 +2,7 @@ namespace RosSharp.RosBridgeClient.Serializers.SystemTextJson;
 
 using System;
 using System.Collections.Generic;
+using System.Text.Json;
 
 /// <summary>
 /// Python's <c>json.dumps</c> writes a float that is NaN or infinite as the bare words
@@ -20,6 +21,27 @@ internal static class NonFiniteLiterals
         ("Infinity"u8.ToArray(), "1e999"u8.ToArray()),
         ("-Infinity"u8.ToArray(), "-1e999"u8.ToArray()),
     };
+
+    private static readonly byte[] NaN = "NaN"u8.ToArray();
+    private static readonly byte[] PositiveInfinity = "Infinity"u8.ToArray();
+    private static readonly byte[] NegativeInfinity = "-Infinity"u8.ToArray();
+
+    /// <summary>
+    /// Writes a NaN or infinite <paramref name="value"/> as the bare word Python's json reads
+    /// (what rosbridge needs: it refuses <c>null</c> in a float field), or as <c>null</c> when
+    /// <paramref name="asNull"/> (for a strict-JSON peer).
+    /// </summary>
+    public static void Write(Utf8JsonWriter writer, double value, bool asNull)
+    {
+        if (asNull)
+        {
+            writer.WriteNullValue();
+            return;
+        }
+
+        // Not JSON, so the writer's own check must be skipped.
+        writer.WriteRawValue(double.IsNaN(value) ? NaN : value > 0 ? PositiveInfinity : NegativeInfinity, skipInputValidation: true);
+    }
 
     /// <summary>The text with the bare words replaced, or <c>null</c> when it has none.</summary>
     public static byte[]? Replace(ReadOnlySpan<byte> json)

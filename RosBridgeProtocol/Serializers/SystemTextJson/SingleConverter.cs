@@ -4,9 +4,16 @@ using System;
 using System.Text.Json;
 using System.Text.Json.Serialization;
 
-// JSON has no NaN or Infinity; rosbridge writes them as null, and so do we.
+// JSON has no NaN or Infinity. rosbridge reads Python's bare NaN, Infinity and -Infinity (its
+// json module does) but refuses null in a float field, dropping the whole message; so these go out
+// as the bare words, unless the serializer was made for a strict-JSON peer (then null, which is
+// what rosbridge itself writes for them). A null read back is NaN.
 internal sealed class SingleConverter : JsonConverter<float>
 {
+    private readonly bool nonFiniteAsNull;
+
+    public SingleConverter(bool nonFiniteAsNull) => this.nonFiniteAsNull = nonFiniteAsNull;
+
     public override float Read(ref Utf8JsonReader reader, Type typeToConvert, JsonSerializerOptions options) =>
         reader.TokenType == JsonTokenType.Null ? float.NaN : reader.GetSingle();
 
@@ -14,7 +21,7 @@ internal sealed class SingleConverter : JsonConverter<float>
     {
         if (float.IsNaN(value) || float.IsInfinity(value))
         {
-            writer.WriteNullValue();
+            NonFiniteLiterals.Write(writer, value, nonFiniteAsNull);
         }
         else
         {

@@ -138,9 +138,23 @@ public class NewtonsoftReceiveTests
         return new NewtonsoftIncomingMessage((JObject)JToken.ReadFrom(reader));
     }
 
+    // What the payload reads as, written back; or why it was refused (a null string is), which
+    // both readings must agree on too.
     private static string Written(string type, MessagePayload payload)
     {
-        Message message = type switch
+        try
+        {
+            return Encoding.UTF8.GetString(NewtonsoftSerializer.Instance.Serialize(Read(type, payload)));
+        }
+        catch (RosSerializationException e)
+        {
+            return "refused: " + e.Message;
+        }
+    }
+
+    private static Message Read(string type, MessagePayload payload)
+    {
+        return type switch
         {
             "uuid" => payload.Deserialize<M2.UniqueIdentifier.UUID>(),
             "string" => payload.Deserialize<RosSharp.RosBridgeClient.MessageTypes.Std.String>(),
@@ -149,6 +163,5 @@ public class NewtonsoftReceiveTests
             "image" => payload.Deserialize<M2.Sensor.Image>(),
             _ => throw new ArgumentException(type, nameof(type)),
         };
-        return Encoding.UTF8.GetString(NewtonsoftSerializer.Instance.Serialize(message));
     }
 }

@@ -101,7 +101,7 @@ public class SerializerValueTests
 
     [Theory]
     [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
-    public void NaN_and_infinity_are_written_as_null(string serializer)
+    public void NaN_and_infinity_are_written_as_the_bare_words_rosbridge_reads(string serializer)
     {
         var numbers = new Numbers
         {
@@ -115,6 +115,27 @@ public class SerializerValueTests
 
         string json = Write(SerializerCases.ByName(serializer), numbers);
 
+        Assert.Equal("""{"d":NaN,"f":Infinity,"maybe_d":-Infinity,"maybe_f":NaN,"ds":[NaN,1,Infinity],"fs":[-Infinity]}""", json);
+    }
+
+    [Theory]
+    [MemberData(nameof(SerializerCases.Names), MemberType = typeof(SerializerCases))]
+    public void NaN_and_infinity_are_written_as_null_for_a_strict_JSON_peer_when_asked(string serializer)
+    {
+        var numbers = new Numbers
+        {
+            d = double.NaN,
+            f = float.PositiveInfinity,
+            maybe_d = double.NegativeInfinity,
+            maybe_f = float.NaN,
+            ds = new[] { double.NaN, 1, double.PositiveInfinity },
+            fs = new[] { float.NegativeInfinity },
+        };
+        ISerializer strict = serializer == "newtonsoft" ? new NewtonsoftSerializer(nonFiniteAsNull: true) : new MicrosoftSerializer(nonFiniteAsNull: true);
+
+        string json = Write(strict, numbers);
+
+        Assert.True(strict is MicrosoftSerializer { NonFiniteAsNull: true } or NewtonsoftSerializer { NonFiniteAsNull: true });
         Assert.Equal("""{"d":null,"f":null,"maybe_d":null,"maybe_f":null,"ds":[null,1,null],"fs":[null]}""", json);
     }
 
