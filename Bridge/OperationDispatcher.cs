@@ -64,7 +64,10 @@ internal sealed class OperationDispatcher
 
         try
         {
-            Dispatch(client, message);
+            using (Types.NonFiniteFrame.Enter(IncomingMessages.HadNonFiniteLiterals(message)))
+            {
+                Dispatch(client, message);
+            }
         }
         finally
         {

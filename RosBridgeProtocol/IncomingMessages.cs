@@ -35,6 +35,15 @@ public static class IncomingMessages
     }
 
     /// <summary>
+    /// Whether <paramref name="message"/>, parsed by System.Text.Json, held Python's bare
+    /// <c>NaN</c>, <c>Infinity</c> or <c>-Infinity</c> (what rosbridge reads, and our serializers
+    /// write, for a float that is not finite). System.Text.Json reads them as <c>null</c> and
+    /// <c>±1e999</c>, so a <c>null</c> in such a message may stand for a NaN.
+    /// </summary>
+    /// <param name="message">A received message.</param>
+    public static bool HadNonFiniteLiterals(IncomingMessage message) => message is MicrosoftIncomingMessage { NonFiniteLiterals: true };
+
+    /// <summary>
     /// Gives back the parser's hold on <paramref name="message"/>: once every hold is given back,
     /// the pooled memory it was parsed into returns to its pool, and nothing of the message, its
     /// payloads or its elements may be read any more. Call it once, when the frame is dispatched;

@@ -19,7 +19,9 @@ using RosSharp.MessageGeneration;
 /// What passes, as in rosbridge (both branches): a number for a float, an integer literal (no
 /// fraction, no exponent) within the type's range for an integer, <c>true</c>/<c>false</c> for a
 /// bool, a string for a string, a list for an array, base64 text or a list for
-/// <c>uint8[]</c>/<c>char[]</c>, an object for a message or a time, <c>"now"</c> for a time.
+/// <c>uint8[]</c>/<c>char[]</c>, an object for a message or a time, <c>"now"</c> for a time;
+/// Python's bare <c>NaN</c>, <c>Infinity</c>, <c>-Infinity</c> for a float (relayed as
+/// <c>null</c>, <c>1e999</c>, <c>-1e999</c>).
 /// Everything else — <c>null</c> anywhere, a float for an integer, a bool for a number — is
 /// refused with the field's path.
 /// </remarks>
@@ -359,7 +361,14 @@ internal sealed class ShapeWriter
     private void Float(ValueShape shape, JsonElement value)
     {
         // An integer passes: rosbridge casts it to float. A number too large for a double
-        // (1e999) is an infinity there, as Python's json reads it.
+        // (1e999) is an infinity there, as Python's json reads it. A null is refused, as rosbridge
+        // refuses it, unless the frame held the bare word NaN, which is what became that null: it
+        // is relayed as null, as rosbridge writes a NaN.
+        if (value.ValueKind == JsonValueKind.Null && NonFiniteFrame.NullIsNaN)
+        {
+            return;
+        }
+
         if (value.ValueKind != JsonValueKind.Number)
         {
             throw Mismatch($"a number ({shape.RosName})", value);

@@ -86,7 +86,8 @@ public sealed class MicrosoftSerializer : ISerializer
     {
         try
         {
-            return new MicrosoftIncomingMessage(ParseDocument(utf8Json), rented);
+            JsonDocument document = ParseDocument(utf8Json, out bool nonFiniteLiterals);
+            return new MicrosoftIncomingMessage(document, rented, nonFiniteLiterals);
         }
         catch
         {
@@ -99,8 +100,9 @@ public sealed class MicrosoftSerializer : ISerializer
         }
     }
 
-    private static JsonDocument ParseDocument(ReadOnlyMemory<byte> utf8Json)
+    private static JsonDocument ParseDocument(ReadOnlyMemory<byte> utf8Json, out bool nonFiniteLiterals)
     {
+        nonFiniteLiterals = false;
         // JsonDocument checks the UTF-8 of strings only when they are read; a bad byte would then
         // surface as an InvalidOperationException on the receive loop, far from here.
         if (!Utf8Text.IsValid(utf8Json.Span))
@@ -120,6 +122,7 @@ public sealed class MicrosoftSerializer : ISerializer
             try
             {
                 document = JsonDocument.Parse(rewritten, new JsonDocumentOptions { MaxDepth = 256 });
+                nonFiniteLiterals = true;
             }
             catch (JsonException)
             {

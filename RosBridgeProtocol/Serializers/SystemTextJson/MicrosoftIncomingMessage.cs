@@ -17,12 +17,20 @@ internal sealed class MicrosoftIncomingMessage : IncomingMessage
     /// <summary>A message of <paramref name="document"/>, parsed for it alone, which it disposes once the last hold is given back.</summary>
     /// <param name="document">The parsed message.</param>
     /// <param name="rented">The pooled array the document was parsed over, returned with it; <c>null</c> when the bytes are not pooled.</param>
-    public MicrosoftIncomingMessage(JsonDocument document, byte[]? rented = null)
+    /// <param name="nonFiniteLiterals">Whether the text held Python's bare NaN or Infinity, parsed as <c>null</c> and <c>1e999</c>.</param>
+    public MicrosoftIncomingMessage(JsonDocument document, byte[]? rented = null, bool nonFiniteLiterals = false)
     {
         root = document.RootElement;
         this.document = document;
         this.rented = rented;
+        NonFiniteLiterals = nonFiniteLiterals;
     }
+
+    /// <summary>
+    /// Whether the text held Python's bare <c>NaN</c>, <c>Infinity</c> or <c>-Infinity</c>: then a
+    /// <c>null</c> in it may be a NaN (see <see cref="SystemTextJson.NonFiniteLiterals"/>).
+    /// </summary>
+    public bool NonFiniteLiterals { get; }
 
     /// <inheritdoc />
     internal override void Retain() => Interlocked.Increment(ref holds);
