@@ -71,13 +71,26 @@ public class RealRos1NonFiniteTests
 
             // Until the real bridge has wired its ROS publisher to the subscriber, publishes are lost.
             Task<string?> line = listener.ReadLineAsync(timeout.Token);
+            int published = 0;
             while (!line.IsCompleted)
             {
                 await publisher.PublishAsync(id, scan);
+                published++;
                 await Task.WhenAny(line, Task.Delay(200));
             }
 
-            Assert.Equal("RANGES inf -inf nan 1.5", await line);
+            string? ranges;
+            try
+            {
+                ranges = await line;
+            }
+            catch (OperationCanceledException)
+            {
+                ranges = null;
+            }
+
+            Assert.True(ranges is not null, $"none of {published} scans reached the rospy subscriber; it wrote: {listener.Error}");
+            Assert.Equal("RANGES inf -inf nan 1.5", ranges);
         }
         finally
         {
