@@ -229,6 +229,17 @@ public class CborDirectDecodingTests
         }
     }
 
+    [Theory]
+    [MemberData(nameof(Serializers))]
+    public void A_null_string_in_a_cbor_frame_is_refused_as_in_JSON_and_a_null_float_is_NaN(string serializer)
+    {
+        byte[] nullString = Publish(w => Map(w, ("data", x => x.WriteNull())));
+
+        Assert.Throws<RosSerializationException>(() => Envelope(serializer, nullString).GetPayload("msg")!.Deserialize<Std.String>());
+        Assert.Throws<RosSerializationException>(() => ViaJson<Std.String>(serializer, nullString));
+        Assert.True(double.IsNaN(Envelope(serializer, nullString).GetPayload("msg")!.Deserialize<Std.Float64>().data));
+    }
+
     private static T DirectAndSame<T>(string serializer, byte[] frame)
         where T : Message
     {
