@@ -60,6 +60,12 @@ public sealed partial class RosSocket
                     {
                         read = onFeedback is null ? default! : values.Deserialize<TFeedback>();
                     }
+                    catch (RosSerializationException e)
+                    {
+                        // Refused as a publish that does not fit is: warned (rate-limited), not handed on.
+                        log.WarnRepeated("Skipped a feedback that does not fit", $"Skipped a feedback of goal {id} on {action}: {e.Message.TrimEnd('.')}; the handler was not called.");
+                        return;
+                    }
                     finally
                     {
                         values.Release();
