@@ -20,11 +20,11 @@ public class TypeCheckProperties
 
     [Fact]
     public void A_generated_laser_scan_passes_its_definitions_check_as_itself_and_a_mistyped_field_is_refused() =>
-        Checked(Generators.LaserScan, "sensor_msgs/LaserScan", "angle_min");
+        Checked(Generators.FiniteLaserScan, "sensor_msgs/LaserScan", "angle_min");
 
     [Fact]
     public void A_generated_joint_state_passes_its_definitions_check_as_itself_and_a_mistyped_field_is_refused() =>
-        Checked(Generators.JointState, "sensor_msgs/JointState", "seq");
+        Checked(Generators.FiniteJointState, "sensor_msgs/JointState", "seq");
 
     [Fact]
     public void A_generated_image_passes_its_definitions_check_as_itself_and_a_mistyped_field_is_refused() =>
