@@ -47,16 +47,23 @@ internal sealed class LogSink
     /// Writes a warning that input from the peer can repeat without bound, rate-limited per
     /// <paramref name="kind"/> (a stable name of the call site, not the varying text).
     /// </summary>
-    internal void WarnRepeated(string kind, string message)
+    internal void WarnRepeated(string kind, string message) => WriteRepeated(LogLevel.Warning, kind, message);
+
+    /// <summary>
+    /// Writes a line at <paramref name="level"/> that the peer can repeat without bound, rate-limited
+    /// per <paramref name="kind"/> as <see cref="WarnRepeated"/> is; the summary of those held back
+    /// goes out at the same level.
+    /// </summary>
+    internal void WriteRepeated(LogLevel level, string kind, string message)
     {
         if (repeats.Admit(kind, out string? summary))
         {
             if (summary is not null)
             {
-                Write(LogLevel.Warning, summary, null);
+                Write(level, summary, null);
             }
 
-            Write(LogLevel.Warning, message, null);
+            Write(level, message, null);
         }
     }
 

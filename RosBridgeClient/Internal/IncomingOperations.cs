@@ -3,6 +3,7 @@ namespace RosSharp.RosBridgeClient.Internal;
 using System;
 using System.Buffers;
 using System.Linq;
+using Microsoft.Extensions.Logging;
 using RosSharp.RosBridgeProtocol.Compression;
 using RosSharp.RosBridgeProtocol.Fragments;
 using RosSharp.RosBridgeClient.Serializers;
@@ -351,18 +352,16 @@ internal sealed class IncomingOperations
         string text = message.GetString("msg") ?? "";
         var status = new RosStatusMessage(level, text, message.Id);
         string line = $"rosbridge {level}: {text}" + (status.Id is null ? "" : $" (id {status.Id})");
-        if (level == "error")
+
+        // A bridge can repeat a status without bound (the same error for each message of a
+        // flood): the log gets the first of each level and a count, the event every one.
+        LogLevel logLevel = level switch
         {
-            log.Error(line);
-        }
-        else if (level == "warning")
-        {
-            log.Warn(line);
-        }
-        else
-        {
-            log.Info(line);
-        }
+            "error" => LogLevel.Error,
+            "warning" => LogLevel.Warning,
+            _ => LogLevel.Information,
+        };
+        log.WriteRepeated(logLevel, $"rosbridge {(logLevel == LogLevel.Information ? "info" : level)}", line);
 
         statusReceived(status);
     }

@@ -64,6 +64,34 @@ public class RepeatedWarningTests : LoopbackSocketTest
     }
 
     [Fact]
+    public async Task A_thousand_identical_status_errors_log_one_line_and_a_count_while_the_event_sees_every_one()
+    {
+        const int Statuses = 1_000;
+        var lines = new ConcurrentQueue<string>();
+        await using LoopbackSession session = await StartAsync("net", "microsoft", o => o with { Log = lines.Enqueue });
+        (LoopbackBridge bridge, RosSocket socket) = session;
+        int seen = 0;
+        socket.StatusReceived += (_, status) => System.Threading.Interlocked.Increment(ref seen);
+        for (int n = 0; n < Statuses; n++)
+        {
+            await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "status", level = "error", msg = "publish: no such topic" }));
+        }
+
+        await bridge.SendAsync(LoopbackBridge.ToJson(new { op = "status", level = "warning", msg = "another level" }));
+        await Poll.UntilAsync(() => System.Threading.Volatile.Read(ref seen) == Statuses + 1, "every status to reach the event", Bound);
+
+        Assert.Single(lines, l => l == "rosbridge error: publish: no such topic");
+        // Another level is its own kind: its first line is not held back behind the errors.
+        Assert.Single(lines, l => l == "rosbridge warning: another level");
+        Assert.DoesNotContain(lines, l => l.Contains("more like it", StringComparison.Ordinal));
+
+        await socket.CloseAsync();
+
+        Assert.Single(lines, l => l == $"rosbridge error: … and {Statuses - 1} more like it in the last 10 s.");
+        Assert.InRange(lines.Count(l => l.StartsWith("rosbridge error", StringComparison.Ordinal)), 2, 2);
+    }
+
+    [Fact]
     public async Task With_a_zero_interval_every_warning_is_logged()
     {
         var lines = new ConcurrentQueue<string>();
