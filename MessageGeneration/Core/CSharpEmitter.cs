@@ -154,7 +154,9 @@ public static class CSharpEmitter
         // ROS 1: the messages on the action's five topics (actionlib's generated ones). ROS 2: the
         // rosbridge operations' shapes that RosSharp's ROS 2 ActionClient and ActionServer take.
         // A field type with a dot is the dialect's standard message: the base class fixes it, whatever
-        // the options say of std_msgs; one without is this action's part.
+        // the options say of std_msgs; a C# keyword is itself; any other is this action's part. Each
+        // wrapper's constructor takes the parameters ROS#'s generated one takes, in its order, so code
+        // written against ROS#'s wrappers compiles here.
         var wrappers = ros1
             ? new[]
             {
@@ -164,9 +166,9 @@ public static class CSharpEmitter
             }
             : new[]
             {
-                (Class: name + "ActionGoal", Base: "ActionGoal", Part: goal, Doc: $"A goal of <c>{definition.RosTypeName}</c> as rosbridge's <c>send_action_goal</c> carries it.", Fields: Array.Empty<(string, string)>()),
-                (Class: name + "ActionResult", Base: "ActionResult", Part: result, Doc: $"A result of <c>{definition.RosTypeName}</c> as rosbridge's <c>action_result</c> carries it.", Fields: Array.Empty<(string, string)>()),
-                (Class: name + "ActionFeedback", Base: "ActionFeedback", Part: feedback, Doc: $"A feedback of <c>{definition.RosTypeName}</c> as rosbridge's <c>action_feedback</c> carries it.", Fields: Array.Empty<(string, string)>()),
+                (Class: name + "ActionGoal", Base: "ActionGoal", Part: goal, Doc: $"A goal of <c>{definition.RosTypeName}</c> as rosbridge's <c>send_action_goal</c> carries it.", Fields: new[] { ("Std.Header", "header"), ("Action.GoalInfo", "goalInfo"), (goal, "args") }),
+                (Class: name + "ActionResult", Base: "ActionResult", Part: result, Doc: $"A result of <c>{definition.RosTypeName}</c> as rosbridge's <c>action_result</c> carries it.", Fields: new[] { ("Std.Header", "header"), ("string", "action"), ("sbyte", "status"), ("bool", "result"), ("string", "id"), (result, "values") }),
+                (Class: name + "ActionFeedback", Base: "ActionFeedback", Part: feedback, Doc: $"A feedback of <c>{definition.RosTypeName}</c> as rosbridge's <c>action_feedback</c> carries it.", Fields: new[] { ("Std.Header", "header"), ("string", "id"), ("string", "action"), (feedback, "values") }),
             };
         foreach (var wrapper in wrappers)
         {
@@ -184,7 +186,7 @@ public static class CSharpEmitter
             {
                 code.Blank();
                 code.Summary("Creates the message with each field given.");
-                string Type(string type) => type.IndexOf('.') >= 0 ? MessageTypes + "." + type : Local(type);
+                string Type(string type) => type is "string" or "sbyte" or "bool" ? type : type.IndexOf('.') >= 0 ? MessageTypes + "." + type : Local(type);
                 code.Line($"public {wrapper.Class}({string.Join(", ", wrapper.Fields.Select(field => $"{Type(field.Item1)} {field.Item2}"))})");
                 code.Open();
                 foreach ((string _, string field) in wrapper.Fields)
@@ -207,6 +209,24 @@ public static class CSharpEmitter
 
         // ROS 1 names the message <Name>Action; rosbridge's ROS 2 action operations take the action's own type name.
         action.RosMessageName(ros1 ? prefix + actionClass : definition.RosTypeName);
+        if (ros1)
+        {
+            // ROS#'s ROS 1 actions take their three messages; its ROS 2 ones only the default constructor.
+            action.Blank();
+            action.Summary("Creates the action with each message at its default.");
+            action.Line($"public {actionClass}()");
+            action.Open();
+            action.Close();
+            action.Blank();
+            action.Summary("Creates the action with each message given.");
+            action.Line($"public {actionClass}({Local(name + "ActionGoal")} action_goal, {Local(name + "ActionResult")} action_result, {Local(name + "ActionFeedback")} action_feedback)");
+            action.Open();
+            action.Line("this.action_goal = action_goal;");
+            action.Line("this.action_result = action_result;");
+            action.Line("this.action_feedback = action_feedback;");
+            action.Close();
+        }
+
         action.Close();
         yield return new GeneratedFile(actionClass + ".cs", space, actionClass, action.ToString());
     }

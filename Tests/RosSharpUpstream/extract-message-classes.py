@@ -4,16 +4,19 @@
 Reads the message class sources of a ROS# checkout (siemens/ros-sharp), either a folder or a bare git
 repository at a commit, and writes one row per class:
 
-    dialect  namespace  class  ros_message_name  fields  constants  path
+    dialect  namespace  class  ros_message_name  fields  constants  constructors  path
 
 fields:    name:type pairs in declaration order, ';'-separated, those of the base class first (the
            action wrappers inherit theirs from ROS#'s ActionGoal/ActionResult/ActionFeedback/Action,
            whose type parameters are replaced by the wrapper's arguments).
 constants: name:type pairs, ';'-separated, RosMessageName left out.
+constructors: each public constructor's parameter types in order, in parentheses, ';'-separated
+           (the parameterless one is "()"); the class's own, not its base's, as C# does not inherit them.
 
 Types are normalised: C# keywords (float, not Single), T[] for arrays, every message type by its full
 name (resolved through the file's namespace and usings against the classes of the same dialect).
-Nothing of ROS#'s code is kept: only the names and types that users of its classes compile against.
+Nothing of ROS#'s code is kept: only the names and types that users of its classes compile against
+(no constructor bodies, no parameter names).
 
     python3 extract-message-classes.py --git /path/to/ros-sharp/.git --commit master \
         > message-classes.tsv
@@ -41,6 +44,7 @@ CONSTANT = re.compile(r"^\s*public\s+const\s+([\w.]+)\s+@?(\w+)\s*=")
 CLASS = re.compile(r"^\s*public\s+(?:abstract\s+)?class\s+(\w+)(<[^>]*>)?\s*(?::\s*(\w+)\s*(<.*>)?)?")
 NAMESPACE = re.compile(r"^\s*namespace\s+([\w.]+)")
 USING = re.compile(r"^\s*using\s+([\w.]+)\s*;")
+CONSTRUCTOR = re.compile(r"^\s*public\s+(\w+)\s*\(([^)]*)\)")
 ROS_MESSAGE_NAME = re.compile(r'RosMessageName\s*=\s*"([^"]*)"')
 
 
@@ -105,7 +109,7 @@ def parse(text, ros2):
             params = [p.strip() for p in m.group(2)[1:-1].split(",")] if m.group(2) else []
             args = [a.strip() for a in m.group(4)[1:-1].split(",")] if m.group(4) else []
             current = {"name": m.group(1), "params": params, "base": m.group(3), "args": args,
-                       "fields": [], "constants": [], "ros": None}
+                       "fields": [], "constants": [], "constructors": [], "ros": None}
             classes.append(current)
         elif current is None:
             continue
@@ -114,6 +118,9 @@ def parse(text, ros2):
                 current["ros"] = ROS_MESSAGE_NAME.search(line).group(1)
             else:
                 current["constants"].append((m.group(2), m.group(1)))
+        elif (m := CONSTRUCTOR.match(line)) and m.group(1) == current["name"]:
+            parameters = [p.strip() for p in m.group(2).split(",") if p.strip()]
+            current["constructors"].append([p.rsplit(None, 1)[0].replace(" ", "") for p in parameters])
         elif m := PROPERTY.match(line):
             current["fields"].append((m.group(2), m.group(1).replace(" ", "")))
     return namespace, usings, classes
@@ -177,14 +184,17 @@ def main():
                 sys.exit(f"{path}: unexpected base {c['base']}")
             fields += [(n, resolve(t, namespace, usings, {})) for n, t in c["fields"]]
             constants = [(n, resolve(t, namespace, usings, {})) for n, t in c["constants"]]
+            constructors = ["(" + ",".join(resolve(t, namespace, usings, {}) for t in parameters) + ")"
+                            for parameters in c["constructors"]]
             rows.append((dialect, namespace, c["name"], c["ros"] or "",
                          ";".join(f"{n}:{t}" for n, t in fields),
                          ";".join(f"{n}:{t}" for n, t in constants),
+                         ";".join(constructors),
                          path))
 
     out = sys.stdout
     out.write(f"# ROS# (siemens/ros-sharp) {source.revision()}: {len(rows)} message classes. Written by extract-message-classes.py.\n")
-    out.write("dialect\tnamespace\tclass\tros_message_name\tfields\tconstants\tpath\n")
+    out.write("dialect\tnamespace\tclass\tros_message_name\tfields\tconstants\tconstructors\tpath\n")
     for row in rows:
         out.write("\t".join(row) + "\n")
 

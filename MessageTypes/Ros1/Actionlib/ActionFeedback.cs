@@ -14,4 +14,16 @@ public abstract class ActionFeedback<TFeedback> : Message
 
     /// <summary>The feedback.</summary>
     public TFeedback feedback { get; set; } = new TFeedback();
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionFeedback()
+    {
+    }
+
+    /// <summary>Creates the message with the header and status given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionFeedback(Std.Header header, GoalStatus status)
+    {
+        this.header = header;
+        this.status = status;
+    }
 }

@@ -14,4 +14,16 @@ public abstract class ActionGoal<TGoal> : Message
 
     /// <summary>The goal.</summary>
     public TGoal goal { get; set; } = new TGoal();
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionGoal()
+    {
+    }
+
+    /// <summary>Creates the message with the header and goal id given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionGoal(Std.Header header, GoalID goal_id)
+    {
+        this.header = header;
+        this.goal_id = goal_id;
+    }
 }

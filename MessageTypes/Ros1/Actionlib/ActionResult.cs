@@ -14,4 +14,16 @@ public abstract class ActionResult<TResult> : Message
 
     /// <summary>The result.</summary>
     public TResult result { get; set; } = new TResult();
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionResult()
+    {
+    }
+
+    /// <summary>Creates the message with the header and status given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionResult(Std.Header header, GoalStatus status)
+    {
+        this.header = header;
+        this.status = status;
+    }
 }

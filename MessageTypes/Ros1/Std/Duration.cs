@@ -13,4 +13,16 @@ public class Duration : Message
 
     /// <summary>Nanoseconds past <see cref="secs"/>.</summary>
     public int nsecs { get; set; }
+
+    /// <summary>Creates a zero duration.</summary>
+    public Duration()
+    {
+    }
+
+    /// <summary>Creates the duration of <paramref name="secs"/> seconds and <paramref name="nsecs"/> nanoseconds.</summary>
+    public Duration(int secs, int nsecs)
+    {
+        this.secs = secs;
+        this.nsecs = nsecs;
+    }
 }

@@ -13,4 +13,16 @@ public class Time : Message
 
     /// <summary>Nanoseconds past <see cref="secs"/>.</summary>
     public uint nsecs { get; set; }
+
+    /// <summary>Creates a zero time.</summary>
+    public Time()
+    {
+    }
+
+    /// <summary>Creates the time of <paramref name="secs"/> seconds and <paramref name="nsecs"/> nanoseconds.</summary>
+    public Time(uint secs, uint nsecs)
+    {
+        this.secs = secs;
+        this.nsecs = nsecs;
+    }
 }

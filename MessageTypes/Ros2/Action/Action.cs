@@ -19,4 +19,17 @@ public abstract class Action<TActionGoal, TActionResult, TActionFeedback, TGoal,
 
     /// <summary>The feedback.</summary>
     public TActionFeedback action_feedback { get; set; } = new TActionFeedback();
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected Action()
+    {
+    }
+
+    /// <summary>Creates the message with the three messages given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected Action(TActionGoal action_goal, TActionResult action_result, TActionFeedback action_feedback)
+    {
+        this.action_goal = action_goal;
+        this.action_result = action_result;
+        this.action_feedback = action_feedback;
+    }
 }

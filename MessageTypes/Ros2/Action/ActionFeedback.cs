@@ -21,4 +21,17 @@ public abstract class ActionFeedback<TFeedback> : Message
 
     /// <summary>The action's name.</summary>
     public string action { get; set; } = "";
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionFeedback()
+    {
+    }
+
+    /// <summary>Creates the message with the header, action and goal id given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionFeedback(Std.Header header, string action, string id)
+    {
+        this.header = header;
+        this.action = action;
+        this.id = id;
+    }
 }

@@ -37,4 +37,16 @@ public abstract class ActionGoal<TGoal> : Message
 
     /// <summary>Compression of messages to the sender.</summary>
     public string compression { get; set; } = "none";
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionGoal()
+    {
+    }
+
+    /// <summary>Creates the message with the header and goal info given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionGoal(Std.Header header, GoalInfo goalInfo)
+    {
+        this.header = header;
+        this.goalInfo = goalInfo;
+    }
 }

@@ -31,4 +31,19 @@ public abstract class ActionResult<TResult> : Message
 
     /// <summary>The goal's id.</summary>
     public string id { get; set; } = "";
+
+    /// <summary>Creates the message with each field at its default.</summary>
+    protected ActionResult()
+    {
+    }
+
+    /// <summary>Creates the message with the header, action, status, result flag and goal id given and the rest at their defaults, as ROS#'s base constructor does for its generated subclasses.</summary>
+    protected ActionResult(Std.Header header, string action, sbyte status, bool result, string id)
+    {
+        this.header = header;
+        this.action = action;
+        this.status = status;
+        this.result = result;
+        this.id = id;
+    }
 }

@@ -18,8 +18,9 @@ using Ros2Header = ros2::RosSharp.RosBridgeClient.MessageTypes.Std.Header;
 /// ROS#'s message classes (their names and types, extracted into
 /// <c>Tests/RosSharpUpstream/message-classes.tsv</c>) against ours: a class is a twin when the same
 /// dialect's assembly has a class of the same namespace and name whose public fields and properties
-/// have the same names and types in the same order, base class members first, and whose constants
-/// have the same names and types. Code written against ROS#'s class compiles against its twin.
+/// have the same names and types in the same order, base class members first, whose constants
+/// have the same names and types, and which has each of ROS#'s public constructors (the same parameter
+/// types in the same order). Code written against ROS#'s class compiles against its twin.
 /// </summary>
 [TestKind(Kind.Packaging)]
 public class RosSharpTwinTests
@@ -91,9 +92,21 @@ public class RosSharpTwinTests
         // The comparison itself: Header's stamp typed as ROS 2's Time is no twin of ROS 1's Header.
         var header = new UpstreamClass("ros1", "RosSharp.RosBridgeClient.MessageTypes.Std", "Header", "std_msgs/Header",
             new[] { ("seq", "uint"), ("stamp", "RosSharp.RosBridgeClient.MessageTypes.BuiltinInterfaces.Time"), ("frame_id", "string") },
-            Array.Empty<(string, string)>());
+            Array.Empty<(string, string)>(),
+            new[] { "()" });
         Assert.Contains("stamp", Difference(header), StringComparison.Ordinal);
         Assert.Null(Difference(header with { Fields = new[] { ("seq", "uint"), ("stamp", "RosSharp.RosBridgeClient.MessageTypes.Std.Time"), ("frame_id", "string") } }));
+    }
+
+    [Fact]
+    public void A_class_that_lacks_one_of_RosSharps_constructors_is_not_a_twin()
+    {
+        var header = new UpstreamClass("ros1", "RosSharp.RosBridgeClient.MessageTypes.Std", "Header", "std_msgs/Header",
+            new[] { ("seq", "uint"), ("stamp", "RosSharp.RosBridgeClient.MessageTypes.Std.Time"), ("frame_id", "string") },
+            Array.Empty<(string, string)>(),
+            new[] { "()", "(uint,RosSharp.RosBridgeClient.MessageTypes.Std.Time,string)" });
+        Assert.Null(Difference(header));
+        Assert.Contains("no constructor (string,uint)", Difference(header with { Constructors = new[] { "()", "(string,uint)" } }), StringComparison.Ordinal);
     }
 
     /// <summary>Why ours is no twin of <paramref name="upstream"/>, or <c>null</c> when it is.</summary>
@@ -108,6 +121,8 @@ public class RosSharpTwinTests
         var problems = new List<string>();
         Compare("field", upstream.Fields, Members(ours), problems, ordered: true);
         Compare("constant", upstream.Constants, Constants(ours), problems, ordered: false);
+        HashSet<string> constructors = Constructors(ours);
+        problems.AddRange(upstream.Constructors.Where(c => !constructors.Contains(c)).Select(c => $"no constructor {c}"));
         return problems.Count == 0 ? null : string.Join("; ", problems);
     }
 
@@ -150,6 +165,12 @@ public class RosSharpTwinTests
             .ToList();
     }
 
+    /// <summary>The public constructors' parameter types, as the data file writes them: <c>(int,string)</c>.</summary>
+    private static HashSet<string> Constructors(Type type) =>
+        type.GetConstructors(BindingFlags.Public | BindingFlags.Instance)
+            .Select(constructor => "(" + string.Join(",", constructor.GetParameters().Select(p => TypeName(p.ParameterType))) + ")")
+            .ToHashSet(StringComparer.Ordinal);
+
     private static List<(string Name, string Type)> Constants(Type type) =>
         type.GetFields(BindingFlags.Public | BindingFlags.Static)
             .Where(field => field.IsLiteral && field.Name != "RosMessageName")
@@ -171,7 +192,7 @@ public class RosSharpTwinTests
             .Where(line => !line.StartsWith('#'))
             .Skip(1)
             .Select(line => line.Split('\t'))
-            .Select(cells => new UpstreamClass(cells[0], cells[1], cells[2], cells[3], Pairs(cells[4]), Pairs(cells[5])))
+            .Select(cells => new UpstreamClass(cells[0], cells[1], cells[2], cells[3], Pairs(cells[4]), Pairs(cells[5]), cells[6].Length == 0 ? Array.Empty<string>() : cells[6].Split(';')))
             .ToList();
     }
 
@@ -192,8 +213,8 @@ public class RosSharpTwinTests
         return listed;
     }
 
-    /// <summary>One ROS# class: its dialect, namespace, name, RosMessageName, fields and constants (name and normalised type).</summary>
-    private sealed record UpstreamClass(string Dialect, string Namespace, string Name, string RosMessageName, IReadOnlyList<(string Name, string Type)> Fields, IReadOnlyList<(string Name, string Type)> Constants)
+    /// <summary>One ROS# class: its dialect, namespace, name, RosMessageName, fields and constants (name and normalised type), and constructors (parameter types).</summary>
+    private sealed record UpstreamClass(string Dialect, string Namespace, string Name, string RosMessageName, IReadOnlyList<(string Name, string Type)> Fields, IReadOnlyList<(string Name, string Type)> Constants, IReadOnlyList<string> Constructors)
     {
         public string Key => $"{Dialect} {Namespace}.{Name}";
     }
