@@ -59,6 +59,10 @@ internal sealed class ActionRouter
 
     public void Advertise(BridgeConnection client, string action, string type)
     {
+        // Actions through rosbridge are ROS 2's: the client speaks ROS 2, and so does the type's name.
+        type = RosTypeName.Complete(client, type, RosTypeName.Kind.Action, onlyRos2Defines: true);
+        RosTypeName.NoteRos2(client);
+
         // Parsed now, outside the lock, so no goal waits on the first parse of the type's definitions.
         types.Action(type);
         lock (gate)
@@ -87,6 +91,8 @@ internal sealed class ActionRouter
 
     public void SendGoal(BridgeConnection client, string action, string actionType, string? id, RawJson args, bool feedback)
     {
+        actionType = RosTypeName.Complete(client, actionType, RosTypeName.Kind.Action, onlyRos2Defines: true);
+        RosTypeName.NoteRos2(client);
         lock (gate)
         {
             if (!advertisers.TryGet(action, out OfferRegistry.Offer? advertiser))

@@ -36,7 +36,12 @@ internal sealed class ServiceRouter
     public void Advertise(BridgeConnection client, string service, string type)
     {
         // Parsed now, outside the lock, so no call waits on the first parse of the type's definitions.
-        types.Service(type);
+        type = RosTypeName.Complete(client, type, RosTypeName.Kind.Service);
+        if (types.Service(type) is { } known && known.Request.Shapes[0].Dialect == RosSharp.MessageGeneration.RosDialect.Ros2)
+        {
+            type = RosTypeName.Complete(client, type, RosTypeName.Kind.Service, onlyRos2Defines: true);
+        }
+
         lock (gate)
         {
             providers.Add("advertise_service", client, service, type);

@@ -40,7 +40,7 @@ internal sealed class TopicRouter
     public void Advertise(BridgeConnection client, string topic, string type, string? id, bool latch)
     {
         // Looked up before the lock: the first use of a type parses its definitions.
-        MessageConformer? conformer = types.Message(type);
+        MessageConformer? conformer = Complete(client, ref type);
         lock (gate)
         {
             Topic state = Open(topic);
@@ -153,7 +153,7 @@ internal sealed class TopicRouter
 
     public void Subscribe(BridgeConnection client, string topic, string? id, string? type, int throttleRate, int queueLength, TopicCompression compression = TopicCompression.None)
     {
-        MessageConformer? conformer = type is null ? null : types.Message(type);
+        MessageConformer? conformer = type is null ? null : Complete(client, ref type);
         lock (gate)
         {
             Topic state = Open(topic);
@@ -241,6 +241,19 @@ internal sealed class TopicRouter
                 CloseIfUnused(name, state);
             }
         }
+    }
+
+    /// <summary>Completes <paramref name="type"/> in the shape of <paramref name="client"/>'s dialect (see <see cref="RosTypeName"/>) and finds its definition under that name.</summary>
+    private MessageConformer? Complete(BridgeConnection client, ref string type)
+    {
+        type = RosTypeName.Complete(client, type, RosTypeName.Kind.Message);
+        MessageConformer? conformer = types.Message(type);
+        if (conformer is not null && conformer.Shapes[0].Dialect == RosSharp.MessageGeneration.RosDialect.Ros2)
+        {
+            type = RosTypeName.Complete(client, type, RosTypeName.Kind.Message, onlyRos2Defines: true);
+        }
+
+        return conformer;
     }
 
     private void RequireType(Topic state, string topic, string type, string op, MessageConformer? conformer)
