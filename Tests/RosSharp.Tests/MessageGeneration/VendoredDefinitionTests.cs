@@ -63,8 +63,13 @@ public class VendoredDefinitionTests
         // action wrappers derive from MessageTypes' hand-written actionlib bases, whose header is
         // the hand-written std_msgs/Header, so beside a generated std_msgs they cannot compile
         // until the standard packages are generated into MessageTypes itself; ROS 2's have no
-        // such base and all compile.
-        InterfaceDefinition[] compiled = definitions.Where(d => dialect == "ros2" || d.Kind != InterfaceKind.Action).ToArray();
+        // such base and all compile. Their constructors take ROS#'s parameters, among them the
+        // bases' std_msgs/Header and action_msgs/GoalInfo, so those two come from the referenced
+        // MessageTypes (as when MessageTypes itself is built), not from a second copy generated here.
+        InterfaceDefinition[] compiled = definitions
+            .Where(d => dialect == "ros2" || d.Kind != InterfaceKind.Action)
+            .Where(d => dialect != "ros2" || !((d.PackageName == "std_msgs" && d.Name == "Header") || (d.PackageName == "action_msgs" && d.Name == "GoalInfo")))
+            .ToArray();
         Type[] types = GeneratedAssembly.Compile("Vendored" + dialect, compiled).GetExportedTypes();
         Assert.True(types.Length >= compiled.Length, $"{types.Length} classes from {compiled.Length} definitions");
     }
