@@ -60,8 +60,11 @@ public class RosSocketReconnectTests : LoopbackSocketTest
         await bridge.WaitForOpAsync("advertise_action");
 
         await bridge.DisposeAsync();
+        // Held while the bridge is down, so that no other test's server gets the port and the socket's reconnect.
+        PortHold hold = PortHold.Take(port);
         await Poll.UntilAsync(() => socket.State == RosSocketState.Reconnecting, "the socket to start reconnecting");
         Task[] queued = Enumerable.Range(1, 3).Select(n => socket.PublishAsync(publication, new Std.String { data = "queued " + n }).AsTask()).ToArray();
+        hold.Dispose();
         await using LoopbackBridge restarted = await LoopbackBridge.StartAsync(port);
         await Task.WhenAll(queued).WaitAsync(Bound);
         await Poll.UntilAsync(() => restarted.CountOf("publish") == 3, "the queued publishes to arrive");
